@@ -1,0 +1,1 @@
+# Integration tests that cross components; unit tests live beside their code.
