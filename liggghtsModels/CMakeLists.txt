@@ -1,0 +1,29 @@
+# liggghtsModels/: C kernels, LIGGGHTS styles over them, and the liggghtsBFB launcher,
+# built against Debian's prebuilt LIGGGHTS 3.8 (libliggghts-dev).
+find_package(MPI REQUIRED COMPONENTS C CXX)
+find_path(LIGGGHTS_INCLUDE_DIR lammps.h PATHS /usr/include/liggghts NO_DEFAULT_PATH)
+find_library(LIGGGHTS_LIBRARY liggghts)
+if(NOT LIGGGHTS_INCLUDE_DIR OR NOT LIGGGHTS_LIBRARY)
+  message(FATAL_ERROR "LIGGGHTS 3.8 not found: install Debian's liggghts and libliggghts-dev "
+                      "(./Allwmake does), or configure with -DBFB_BUILD_LIGGGHTS=OFF")
+endif()
+
+# C kernels: no LIGGGHTS dependency, unit-tested on their own.
+add_library(bfbliggghtskernels STATIC kernels/contact/bfbLsd.c)
+target_include_directories(bfbliggghtskernels PUBLIC kernels/contact)
+target_link_libraries(bfbliggghtskernels PUBLIC m)
+
+# The styles and their registration: one shared library, used by liggghtsBFB and by
+# the coupled solver (which calls bfbRegisterStyles on its in-process instance).
+add_library(bfbliggghts SHARED
+  launcher/bfbRegisterStyles.cpp
+  styles/fix_contact_lsd.cpp)
+target_include_directories(bfbliggghts PUBLIC launcher styles ${LIGGGHTS_INCLUDE_DIR})
+target_link_libraries(bfbliggghts PUBLIC bfbliggghtskernels ${LIGGGHTS_LIBRARY} MPI::MPI_CXX)
+# LIGGGHTS's headers are old-style C++; keep our warnings for our code only.
+target_compile_options(bfbliggghts PRIVATE -Wno-unused-parameter -Wno-deprecated-copy)
+
+add_executable(liggghtsBFB launcher/liggghtsBFB.cpp)
+target_link_libraries(liggghtsBFB PRIVATE bfbliggghts)
+
+add_subdirectory(tests)

@@ -1,0 +1,62 @@
+/* The one place where BFBcoupling's styles are registered: one line per style below.
+ *
+ * Modify::fix_map is private.  An explicit template instantiation may name a private
+ * member ([temp.explicit]/14 of C++11: the usual access checking rules do not apply
+ * to names used to specify explicit instantiations), so the template below captures
+ * the member pointer &Modify::fix_map in a friend function defined at instantiation.
+ * Force::pair_map is public and needs no such step. */
+#include "bfbRegisterStyles.h"
+
+#include "force.h"
+#include "lammps.h"
+#include "modify.h"
+
+#include "fix_contact_lsd.h"
+
+#include <map>
+#include <string>
+
+using namespace LAMMPS_NS;
+
+namespace {
+
+typedef Fix *(*FixCreator)(LAMMPS *, int, char **);
+typedef std::map<std::string, FixCreator> FixMap;
+
+// Tag type naming the private member Modify::fix_map.
+struct ModifyFixMap {
+    typedef FixMap *Modify::*type;
+    friend type member(ModifyFixMap);
+};
+
+template <typename Tag, typename Tag::type Member>
+struct ExposeMember {
+    friend typename Tag::type member(Tag) { return Member; }
+};
+template struct ExposeMember<ModifyFixMap, &Modify::fix_map>;
+
+template <typename T>
+Fix *createFix(LAMMPS *lmp, int narg, char **arg) { return new T(lmp, narg, arg); }
+
+const char *const styleNames[] = {
+    "fix contact/lsd",
+    nullptr
+};
+
+} // namespace
+
+void bfbRegisterStyles(LAMMPS *lmp)
+{
+    // A pair style would go into *lmp->force->pair_map the same way.
+    FixMap &fixes = *(lmp->modify->*member(ModifyFixMap()));
+    fixes["contact/lsd"] = &createFix<FixContactLsd>;
+}
+
+extern "C" int bfb_liggghts_register_styles(void *lmp)
+{
+    if (!lmp) return 1;
+    bfbRegisterStyles(static_cast<LAMMPS *>(lmp));
+    return 0;
+}
+
+extern "C" const char *const *bfb_liggghts_style_names(void) { return styleNames; }

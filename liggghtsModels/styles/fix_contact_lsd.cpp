@@ -1,0 +1,278 @@
+#include "fix_contact_lsd.h"
+
+#include "atom.h"
+#include "comm.h"
+#include "error.h"
+#include "force.h"
+#include "modify.h"
+#include "update.h"
+
+extern "C" {
+#include "bfbLsd.h"
+}
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <limits>
+#include <mpi.h>
+#include <sstream>
+
+using namespace LAMMPS_NS;
+
+namespace {
+
+// Parses a positive number for keyword 'key', or stops with an error naming both.
+double positiveNumber(Error *error, const char *value, const char *key, bool allowZero = false)
+{
+    char *end = nullptr;
+    const double x = std::strtod(value, &end);
+    if (end == value || *end != '\0' || !std::isfinite(x) || x < 0.0 || (!allowZero && x == 0.0)) {
+        std::string msg = std::string("fix contact/lsd: keyword '") + key + "' needs a "
+                          + (allowZero ? "non-negative" : "positive") + " number, got '" + value + "'";
+        error->all(FLERR, msg.c_str());
+    }
+    return x;
+}
+
+int typeNumber(Error *error, const char *value, const char *key, int ntypes)
+{
+    char *end = nullptr;
+    const long t = std::strtol(value, &end, 10);
+    if (end == value || *end != '\0' || t < 1 || t > ntypes) {
+        std::ostringstream msg;
+        msg << "fix contact/lsd: keyword '" << key << "' needs an atom type 1.." << ntypes
+            << ", got '" << value << "'";
+        error->all(FLERR, msg.str().c_str());
+    }
+    return static_cast<int>(t);
+}
+
+} // namespace
+
+FixContactLsd::FixContactLsd(LAMMPS *lmp, int narg, char **arg)
+    : Fix(lmp, narg, arg),
+      ntypes_(atom->ntypes), kn_(-1.0), kt_(-1.0), ktRatio_(2.0 / 7.0), en_(-1.0), et_(-1.0),
+      mu_(-1.0), ktGiven_(false), etGiven_(false), dtFraction_(50.0),
+      minCollisionTime_(std::numeric_limits<double>::infinity())
+{
+    if (ntypes_ < 1) error->all(FLERR, "fix contact/lsd: define it after create_box");
+    radius_.assign(ntypes_ + 1, 0.0);
+    density_.assign(ntypes_ + 1, 0.0);
+    isWall_.assign(ntypes_ + 1, false);
+    sizeGiven_.assign(ntypes_ + 1, false);
+
+    bool ktRatioGiven = false;
+    int i = 3;
+    auto need = [&](int n, const char *key) {
+        if (i + n >= narg) {
+            std::string msg = std::string("fix contact/lsd: keyword '") + key + "' needs "
+                              + std::to_string(n) + " value(s)";
+            error->all(FLERR, msg.c_str());
+        }
+    };
+    while (i < narg) {
+        const char *key = arg[i];
+        if (!std::strcmp(key, "kn")) {
+            need(1, key); kn_ = positiveNumber(error, arg[i + 1], key); i += 2;
+        } else if (!std::strcmp(key, "kt")) {
+            need(1, key); kt_ = positiveNumber(error, arg[i + 1], key); ktGiven_ = true; i += 2;
+        } else if (!std::strcmp(key, "kt_ratio")) {
+            need(1, key); ktRatio_ = positiveNumber(error, arg[i + 1], key); ktRatioGiven = true; i += 2;
+        } else if (!std::strcmp(key, "en")) {
+            need(1, key); en_ = positiveNumber(error, arg[i + 1], key); i += 2;
+        } else if (!std::strcmp(key, "et")) {
+            need(1, key); et_ = positiveNumber(error, arg[i + 1], key); etGiven_ = true; i += 2;
+        } else if (!std::strcmp(key, "mu")) {
+            need(1, key); mu_ = positiveNumber(error, arg[i + 1], key, true); i += 2;
+        } else if (!std::strcmp(key, "dt_fraction")) {
+            need(1, key); dtFraction_ = positiveNumber(error, arg[i + 1], key); i += 2;
+        } else if (!std::strcmp(key, "type")) {
+            need(5, key);
+            const int t = typeNumber(error, arg[i + 1], key, ntypes_);
+            if (std::strcmp(arg[i + 2], "radius") || std::strcmp(arg[i + 4], "density"))
+                error->all(FLERR, "fix contact/lsd: use 'type <t> radius <m> density <kg/m3>'");
+            radius_[t] = positiveNumber(error, arg[i + 3], "radius");
+            density_[t] = positiveNumber(error, arg[i + 5], "density");
+            sizeGiven_[t] = true;
+            i += 6;
+        } else if (!std::strcmp(key, "wall_type")) {
+            need(1, key); isWall_[typeNumber(error, arg[i + 1], key, ntypes_)] = true; i += 2;
+        } else {
+            std::string msg = std::string("fix contact/lsd: unknown keyword '") + key
+                              + "'; allowed: kn kt kt_ratio en et mu dt_fraction type wall_type";
+            error->all(FLERR, msg.c_str());
+        }
+    }
+    if (kn_ < 0.0) error->all(FLERR, "fix contact/lsd: keyword 'kn' (N/m) is required");
+    if (en_ < 0.0) error->all(FLERR, "fix contact/lsd: keyword 'en' is required");
+    if (mu_ < 0.0) error->all(FLERR, "fix contact/lsd: keyword 'mu' is required");
+    if (ktGiven_ && ktRatioGiven) error->all(FLERR, "fix contact/lsd: give 'kt' or 'kt_ratio', not both");
+    if (en_ > 1.0) error->all(FLERR, "fix contact/lsd: keyword 'en' must be in (0, 1]");
+    if (!ktGiven_) kt_ = ktRatio_ * kn_;
+    if (!etGiven_) et_ = en_;
+    if (et_ > 1.0) error->all(FLERR, "fix contact/lsd: keyword 'et' must be in (0, 1]");
+
+    readTypeSizesFromAtoms();
+    computePairs();
+}
+
+int FixContactLsd::setmask() { return 0; } // it only sets properties and checks dt
+
+void FixContactLsd::readTypeSizesFromAtoms()
+{
+    // Types are size classes: every particle of a type has the same radius and density.
+    const int n = ntypes_ + 1;
+    std::vector<double> rMin(n, HUGE_VAL), rMax(n, -HUGE_VAL), dMin(n, HUGE_VAL), dMax(n, -HUGE_VAL);
+    for (int i = 0; i < atom->nlocal; ++i) {
+        const int t = atom->type[i];
+        const double r = atom->radius ? atom->radius[i] : 0.0;
+        double rho = 0.0;
+        if (atom->rmass && r > 0.0) rho = atom->rmass[i] / (4.0 / 3.0 * M_PI * r * r * r);
+        else if (atom->density) rho = atom->density[i];
+        rMin[t] = std::min(rMin[t], r); rMax[t] = std::max(rMax[t], r);
+        dMin[t] = std::min(dMin[t], rho); dMax[t] = std::max(dMax[t], rho);
+    }
+    std::vector<double> g(4 * n);
+    MPI_Allreduce(rMin.data(), g.data(), n, MPI_DOUBLE, MPI_MIN, world);
+    MPI_Allreduce(rMax.data(), g.data() + n, n, MPI_DOUBLE, MPI_MAX, world);
+    MPI_Allreduce(dMin.data(), g.data() + 2 * n, n, MPI_DOUBLE, MPI_MIN, world);
+    MPI_Allreduce(dMax.data(), g.data() + 3 * n, n, MPI_DOUBLE, MPI_MAX, world);
+    for (int t = 1; t <= ntypes_; ++t) {
+        if (isWall_[t] || sizeGiven_[t] || g[t] == HUGE_VAL) continue; // no atoms of type t
+        const double rLo = g[t], rHi = g[n + t], dLo = g[2 * n + t], dHi = g[3 * n + t];
+        if (rHi - rLo > 1e-9 * rHi || dHi - dLo > 1e-9 * dHi) {
+            std::ostringstream msg;
+            msg << "fix contact/lsd: atom type " << t << " is polydisperse (radius " << rLo << ".." << rHi
+                << " m, density " << dLo << ".." << dHi << " kg/m3); use one atom type per size class";
+            error->all(FLERR, msg.str().c_str());
+        }
+        if (!(rHi > 0.0) || !(dHi > 0.0)) {
+            std::ostringstream msg;
+            msg << "fix contact/lsd: atom type " << t << " has no radius/density (atom_style sphere?)";
+            error->all(FLERR, msg.str().c_str());
+        }
+        radius_[t] = rHi;
+        density_[t] = dHi;
+        sizeGiven_[t] = true;
+    }
+}
+
+void FixContactLsd::computePairs()
+{
+    const int n = ntypes_;
+    pairKn_.assign(n * n, 0.0); pairKt_ = pairEtaN_ = pairEtaT_ = pairRateN_ = pairRateT_ = pairMu_ = pairTcol_ = pairMeff_ = pairKn_;
+    bfb_lsd_parameters p;
+    p.normal_stiffness = kn_;
+    p.tangential_stiffness = kt_;
+    p.normal_restitution = en_;
+    p.tangential_restitution = et_;
+    p.friction_coefficient = mu_;
+    for (int a = 1; a <= n; ++a) {
+        if (!isWall_[a] && !sizeGiven_[a]) {
+            std::ostringstream msg;
+            msg << "fix contact/lsd: no radius/density for atom type " << a
+                << ": give 'type " << a << " radius <m> density <kg/m3>', mark it 'wall_type " << a
+                << "', or create the particles before this fix";
+            error->all(FLERR, msg.str().c_str());
+        }
+    }
+    for (int a = 1; a <= n; ++a) {
+        for (int b = 1; b <= n; ++b) {
+            const int k = (a - 1) * n + (b - 1);
+            pairKn_[k] = kn_;
+            pairKt_[k] = kt_;
+            pairMu_[k] = mu_;
+            if (isWall_[a] && isWall_[b]) continue; // walls never meet walls: zero damping
+            const double ma = isWall_[a] ? INFINITY : bfb_sphere_mass(radius_[a], density_[a]);
+            const double mb = isWall_[b] ? INFINITY : bfb_sphere_mass(radius_[b], density_[b]);
+            bfb_lsd_pair pair;
+            const int status = bfb_lsd_pair_compute(&p, ma, mb, &pair);
+            if (status != BFB_LSD_OK) {
+                std::string msg = std::string("fix contact/lsd: ") + bfb_lsd_strerror(status);
+                error->all(FLERR, msg.c_str());
+            }
+            pairEtaN_[k] = pair.normal_damping;
+            pairEtaT_[k] = pair.tangential_damping;
+            pairRateN_[k] = pair.normal_damping_rate;
+            pairRateT_[k] = pair.tangential_damping_rate;
+            pairTcol_[k] = pair.collision_time;
+            pairMeff_[k] = pair.effective_mass;
+            minCollisionTime_ = std::min(minCollisionTime_, pair.collision_time);
+        }
+    }
+}
+
+void FixContactLsd::addPropertyGlobal(const char *name, const std::vector<double> &perTypePair)
+{
+    if (modify->find_fix_property(name, "property/global", "peratomtypepair", ntypes_, ntypes_, style, false)) {
+        std::string msg = std::string("fix contact/lsd sets property/global '") + name
+                          + "' itself; remove your own 'fix ... property/global " + name + "'";
+        error->all(FLERR, msg.c_str());
+    }
+    std::vector<std::string> words;
+    words.push_back(std::string(id) + "_" + name);
+    words.push_back("all");
+    words.push_back("property/global");
+    words.push_back(name);
+    words.push_back("peratomtypepair");
+    words.push_back(std::to_string(ntypes_));
+    char buffer[64];
+    for (double v : perTypePair) {
+        std::snprintf(buffer, sizeof buffer, "%.17g", v);
+        words.push_back(buffer);
+    }
+    std::vector<char *> argv;
+    for (auto &w : words) argv.push_back(&w[0]);
+    modify->add_fix(static_cast<int>(argv.size()), argv.data());
+    createdFixIds_.push_back(words[0]);
+}
+
+void FixContactLsd::post_create()
+{
+    // Created here, not in the constructor: Modify::add_fix is not re-entrant.
+    addPropertyGlobal("kn", pairKn_);
+    addPropertyGlobal("kt", pairKt_);
+    addPropertyGlobal("gamman_abs", pairEtaN_);
+    addPropertyGlobal("gammat_abs", pairEtaT_);
+    addPropertyGlobal("gamman", pairRateN_);
+    addPropertyGlobal("gammat", pairRateT_);
+    addPropertyGlobal("coefficientFriction", pairMu_);
+    report();
+}
+
+void FixContactLsd::report() const
+{
+    if (comm->me != 0) return;
+    for (FILE *out : {screen, logfile}) {
+        if (!out) continue;
+        std::fprintf(out, "fix contact/lsd: kn = %g N/m, kt = %g N/m, en = %g, et = %g, mu = %g\n",
+                     kn_, kt_, en_, et_, mu_);
+        std::fprintf(out, "  types i j        m_eff (kg)   gamman_abs (kg/s)   t_col (s)\n");
+        for (int a = 1; a <= ntypes_; ++a)
+            for (int b = a; b <= ntypes_; ++b) {
+                if (isWall_[a] && isWall_[b]) continue;
+                const int k = (a - 1) * ntypes_ + (b - 1);
+                const char *what = (isWall_[a] || isWall_[b]) ? "wall    " : "particle";
+                const double m = pairMeff_[k];
+                std::fprintf(out, "  %-8s %3d %3d   %12.5e   %12.5e   %12.5e\n", what, a, b, m,
+                             pairEtaN_[k], pairTcol_[k]);
+            }
+        std::fprintf(out, "  min t_col = %.5e s; the time step must not exceed t_col/%g = %.5e s\n",
+                     minCollisionTime_, dtFraction_, minCollisionTime_ / dtFraction_);
+    }
+}
+
+void FixContactLsd::init()
+{
+    const double limit = minCollisionTime_ / dtFraction_;
+    if (update->dt > limit * (1.0 + 1e-12)) {
+        char msg[512];
+        std::snprintf(msg, sizeof msg,
+                      "fix contact/lsd: time step %.6e s exceeds t_col/dt_fraction = %.6e/%g = %.6e s; "
+                      "reduce 'timestep' or change 'dt_fraction'",
+                      update->dt, minCollisionTime_, dtFraction_, limit);
+        error->all(FLERR, msg);
+    }
+}
