@@ -1,1 +1,17 @@
-# Integration tests that cross components; unit tests live beside their code.
+# Tests that cross components or need the wmake-built OpenFOAM side. Unit tests of a
+# component live beside its code.
+
+# The C core of the bedStatistics function object (built by wmake for OpenFOAM).
+add_executable(bedProfileTest foam/bedProfileTest.c
+               ${PROJECT_SOURCE_DIR}/foamCoupling/functionObjects/bedStatistics/bfbBedProfile.c)
+target_include_directories(bedProfileTest PRIVATE include
+                           ${PROJECT_SOURCE_DIR}/foamCoupling/functionObjects/bedStatistics)
+target_link_libraries(bedProfileTest PRIVATE m)
+bfb_add_test(NAME foam_bed_profile_kernel LABEL unit COMMAND bedProfileTest)
+
+if(BFB_BUILD_FOAM_TESTS)
+  # Runs Debian's OpenFOAM applications in the project's environment (etc/bashrc).
+  set(BFB_FOAM_ENV ". ${PROJECT_SOURCE_DIR}/etc/bashrc &&")
+  bfb_add_test(NAME foam_bedStatistics_postProcess LABEL integration
+    COMMAND bash -c "${BFB_FOAM_ENV} exec ${BFB_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/foam/bedStatisticsCase.py")
+endif()

@@ -1,0 +1,94 @@
+/*---------------------------------------------------------------------------*\
+Class
+    Foam::functionObjects::bedStatistics
+
+Group
+    BFBcoupling function objects
+
+Description
+    Writes, per time step, the bed-averaged gas fraction, its extremes, and the bed
+    expansion height: the height at which the section-mean gas fraction (Eq. (31) of
+    the model paper) first reaches a threshold going up (0.8 in the paper).
+
+Usage
+    \verbatim
+    bed
+    {
+        type            bedStatistics;
+        libs            ("libbfbFunctionObjects.so");
+        field           voidfraction;   // gas fraction field (default)
+        direction       (0 1 0);        // upwards (default: minus gravity if set, else y)
+        threshold       0.8;            // bed surface (default 0.8; 0 < threshold < 1)
+        nBins           180;            // height sections (default 100)
+        writeControl    timeStep;
+    }
+    \endverbatim
+
+    In a solver it uses the registered field; under postProcess it reads the field
+    from each time directory.
+
+    Output: postProcessing/<name>/<startTime>/bedStatistics.dat with columns
+    time, min, max and volume mean of the field, and the bed height (m).
+
+SourceFiles
+    bedStatistics.C
+    bfbBedProfile.c  (the computation, in C)
+\*---------------------------------------------------------------------------*/
+
+#ifndef functionObjects_bedStatistics_H
+#define functionObjects_bedStatistics_H
+
+#include "fvMeshFunctionObject.H"
+#include "writeFile.H"
+#include "vector.H"
+
+namespace Foam
+{
+namespace functionObjects
+{
+
+class bedStatistics
+:
+    public fvMeshFunctionObject,
+    public writeFile
+{
+    // Private data
+
+        word fieldName_;
+        vector direction_;
+        scalar threshold_;
+        label nBins_;
+
+        // Last computed values
+        scalar minValue_, maxValue_, meanValue_, bedHeight_;
+        bool computed_;
+
+
+    // Private Member Functions
+
+        virtual void writeFileHeader(Ostream& os);
+
+        bedStatistics(const bedStatistics&) = delete;
+        void operator=(const bedStatistics&) = delete;
+
+
+public:
+
+    TypeName("bedStatistics");
+
+    bedStatistics(const word& name, const Time& runTime, const dictionary& dict);
+
+    virtual ~bedStatistics() = default;
+
+    virtual bool read(const dictionary& dict);
+    virtual bool execute();
+    virtual bool write();
+
+    //- Bed expansion height of the last execute(), m
+    scalar bedHeight() const { return bedHeight_; }
+};
+
+} // End namespace functionObjects
+} // End namespace Foam
+
+#endif

@@ -1,0 +1,50 @@
+#include "bfbBedProfile.h"
+
+#include <math.h>
+
+int bfb_bed_profile_accumulate(size_t n_cells, const double *height, const double *volume,
+                               const double *gas_fraction, double height_min,
+                               double height_max, int n_bins, double *bin_volume,
+                               double *bin_gas_volume)
+{
+    if (n_bins < 1 || !(height_max > height_min)) return BFB_BED_BAD_INPUT;
+    const double bins_per_metre = n_bins / (height_max - height_min);
+    for (size_t i = 0; i < n_cells; ++i) {
+        if (!isfinite(height[i]) || !isfinite(gas_fraction[i])) return BFB_BED_BAD_INPUT;
+        long bin = (long)floor((height[i] - height_min) * bins_per_metre);
+        if (bin < 0) bin = 0;
+        if (bin >= n_bins) bin = n_bins - 1;
+        bin_volume[bin] += volume[i];
+        bin_gas_volume[bin] += volume[i] * gas_fraction[i];
+    }
+    return BFB_BED_OK;
+}
+
+int bfb_bed_expansion_height(int n_bins, double height_min, double height_max,
+                             const double *bin_volume, const double *bin_gas_volume,
+                             double threshold, double *section_mean, double *bed_height)
+{
+    if (n_bins < 1 || !(height_max > height_min)) return BFB_BED_BAD_INPUT;
+    const double width = (height_max - height_min) / n_bins;
+    double previous_mean = NAN, previous_centre = height_min;
+    *bed_height = height_max;
+    int status = BFB_BED_NOT_REACHED;
+    for (int b = 0; b < n_bins; ++b) {
+        const double mean = bin_volume[b] > 0.0 ? bin_gas_volume[b] / bin_volume[b] : NAN;
+        if (section_mean) section_mean[b] = mean;
+        if (status == BFB_BED_OK || isnan(mean)) continue;
+        const double centre = height_min + (b + 0.5) * width;
+        if (mean >= threshold) {
+            if (isnan(previous_mean)) {
+                *bed_height = height_min; /* the lowest section is already that dilute */
+            } else {
+                const double f = (threshold - previous_mean) / (mean - previous_mean);
+                *bed_height = previous_centre + f * (centre - previous_centre);
+            }
+            status = BFB_BED_OK;
+        }
+        previous_mean = mean;
+        previous_centre = centre;
+    }
+    return status;
+}

@@ -1,0 +1,41 @@
+/* Section-mean gas fraction over the bed height, Eq. (31) of the model paper, and the
+ * bed expansion height: the height where the section mean first reaches a threshold
+ * (0.8 in the paper) going up.
+ *
+ * The work is split so that a parallel caller can sum the per-bin totals over its
+ * ranks between the two steps: accumulate on each rank, reduce, then evaluate. */
+#ifndef BFB_BED_PROFILE_H
+#define BFB_BED_PROFILE_H
+
+#include <stddef.h>
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+enum bfb_bed_status {
+    BFB_BED_OK = 0,
+    BFB_BED_NOT_REACHED = 1, /* the section mean never reaches the threshold */
+    BFB_BED_BAD_INPUT = 2    /* n_bins < 1, height_max <= height_min, or NaN data */
+};
+
+/* Adds each cell's volume (m^3) and gas volume (m^3) to the height bin holding its
+ * centre. height (m) is the cell centre along the upward direction; bins split
+ * [height_min, height_max] evenly; cells outside it go to the end bins. */
+int bfb_bed_profile_accumulate(size_t n_cells, const double *height, const double *volume,
+                               const double *gas_fraction, double height_min,
+                               double height_max, int n_bins, double *bin_volume,
+                               double *bin_gas_volume);
+
+/* From the (reduced) per-bin totals: the section means (may be NULL) and the expansion
+ * height (m), interpolated linearly between the centres of the bins where the mean
+ * crosses the threshold.  Empty bins are skipped.  When the mean never reaches the
+ * threshold the height is height_max and the status is BFB_BED_NOT_REACHED. */
+int bfb_bed_expansion_height(int n_bins, double height_min, double height_max,
+                             const double *bin_volume, const double *bin_gas_volume,
+                             double threshold, double *section_mean, double *bed_height);
+
+#ifdef __cplusplus
+}
+#endif
+#endif

@@ -1,0 +1,38 @@
+/* Unit test of the C core of bedStatistics (bfbBedProfile.h). */
+#include "bfbBedProfile.h"
+#include "bfbCheck.h"
+
+int main(void)
+{
+    /* 10 sections of 1 mm: dense (0.4) below 6 mm, 0.7 at 6-7 mm, freeboard (1) above. */
+    double h[10], v[10], eps[10], bin_v[10] = {0}, bin_g[10] = {0}, mean[10], height;
+    for (int i = 0; i < 10; ++i) {
+        h[i] = (i + 0.5) * 1e-3;
+        v[i] = 1e-9;
+        eps[i] = i < 6 ? 0.4 : (i == 6 ? 0.7 : 1.0);
+    }
+    BFB_CHECK(bfb_bed_profile_accumulate(10, h, v, eps, 0.0, 0.01, 10, bin_v, bin_g) == BFB_BED_OK);
+    BFB_CHECK(bfb_bed_expansion_height(10, 0.0, 0.01, bin_v, bin_g, 0.8, mean, &height) == BFB_BED_OK);
+    BFB_CHECK_CLOSE(mean[6], 0.7, 1e-14);
+    /* crossing between the centres 6.5 mm (0.7) and 7.5 mm (1.0): 6.5 + 0.1/0.3 mm */
+    BFB_CHECK_CLOSE(height, (6.5 + 0.1 / 0.3) * 1e-3, 1e-12);
+
+    /* never reaching the threshold: the top of the range, and a status that says so */
+    for (int i = 0; i < 10; ++i) bin_g[i] = 0.5 * bin_v[i];
+    BFB_CHECK(bfb_bed_expansion_height(10, 0.0, 0.01, bin_v, bin_g, 0.8, NULL, &height) == BFB_BED_NOT_REACHED);
+    BFB_CHECK(height == 0.01);
+
+    /* empty sections are skipped; out-of-range cells go to the end sections */
+    double b2v[4] = {0}, b2g[4] = {0};
+    double h2[2] = {-1.0, 5.0}, v2[2] = {1.0, 1.0}, e2[2] = {0.4, 1.0};
+    BFB_CHECK(bfb_bed_profile_accumulate(2, h2, v2, e2, 0.0, 4.0, 4, b2v, b2g) == BFB_BED_OK);
+    BFB_CHECK(b2v[0] == 1.0 && b2v[3] == 1.0 && b2v[1] == 0.0);
+    BFB_CHECK(bfb_bed_expansion_height(4, 0.0, 4.0, b2v, b2g, 0.8, NULL, &height) == BFB_BED_OK);
+    BFB_CHECK_CLOSE(height, 0.5 + 3.0 * 0.4 / 0.6, 1e-12);
+
+    /* bad input */
+    double bad = NAN;
+    BFB_CHECK(bfb_bed_profile_accumulate(1, h, v, &bad, 0.0, 0.01, 10, bin_v, bin_g) == BFB_BED_BAD_INPUT);
+    BFB_CHECK(bfb_bed_expansion_height(0, 0.0, 0.01, bin_v, bin_g, 0.8, NULL, &height) == BFB_BED_BAD_INPUT);
+    return bfb_check_summary("bedProfileTest");
+}
