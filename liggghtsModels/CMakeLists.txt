@@ -9,15 +9,18 @@ if(NOT LIGGGHTS_INCLUDE_DIR OR NOT LIGGGHTS_LIBRARY)
 endif()
 
 # C kernels: no LIGGGHTS dependency, unit-tested on their own.
-add_library(bfbliggghtskernels STATIC kernels/contact/bfbLsd.c)
-target_include_directories(bfbliggghtskernels PUBLIC kernels/contact)
+add_library(bfbliggghtskernels STATIC
+  kernels/contact/bfbLsd.c
+  kernels/exchange/bfbRelaxation.c)
+target_include_directories(bfbliggghtskernels PUBLIC kernels/contact kernels/exchange)
 target_link_libraries(bfbliggghtskernels PUBLIC m)
 
 # The styles and their registration: one shared library, used by liggghtsBFB and by
 # the coupled solver (which calls bfbRegisterStyles on its in-process instance).
 add_library(bfbliggghts SHARED
   launcher/bfbRegisterStyles.cpp
-  styles/fix_contact_lsd.cpp)
+  styles/fix_contact_lsd.cpp
+  styles/fix_bfb_exchange.cpp)
 target_include_directories(bfbliggghts PUBLIC launcher styles ${LIGGGHTS_INCLUDE_DIR})
 target_link_libraries(bfbliggghts PUBLIC bfbliggghtskernels ${LIGGGHTS_LIBRARY} MPI::MPI_CXX)
 # LIGGGHTS's headers are old-style C++; keep our warnings for our code only.

@@ -11,6 +11,7 @@
 #include "lammps.h"
 #include "modify.h"
 
+#include "fix_bfb_exchange.h"
 #include "fix_contact_lsd.h"
 
 #include <map>
@@ -40,6 +41,7 @@ Fix *createFix(LAMMPS *lmp, int narg, char **arg) { return new T(lmp, narg, arg)
 
 const char *const styleNames[] = {
     "fix contact/lsd",
+    "fix bfb/exchange",
     nullptr
 };
 
@@ -50,6 +52,7 @@ void bfbRegisterStyles(LAMMPS *lmp)
     // A pair style would go into *lmp->force->pair_map the same way.
     FixMap &fixes = *(lmp->modify->*member(ModifyFixMap()));
     fixes["contact/lsd"] = &createFix<FixContactLsd>;
+    fixes["bfb/exchange"] = &createFix<FixBfbExchange>;
 }
 
 extern "C" int bfb_liggghts_register_styles(void *lmp)

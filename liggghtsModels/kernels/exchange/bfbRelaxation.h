@@ -1,0 +1,63 @@
+/* Langevin-style gas-particle exchange as linear relaxations, integrated exactly over a
+ * DEM step so that it is stable for any relaxation time, however small against dt.
+ *
+ * Momentum, Eq. (6) with the drag of Eq. (9):  m dv/dt = K (u - v) + F,
+ *   K = beta V_p/(1 - eps_g) (kg/s), u the gas velocity, F every other force.
+ * Heat, Eq. (8) with Table 1's convection:      m c dT/dt = hA (T_g - T) + q,
+ *   hA (W/K), q every other heat flow (W).
+ *
+ * With z = K dt/m and E = exp(-z), the exact solution for F constant over the step is
+ *   v(dt) = E v0 + (1 - E) u + (dt/m) phi(z) F
+ *   x(dt) = x0 + dt phi(z) v0 + dt (1 - phi(z)) u + (dt^2/m) psi(z) F
+ * with phi(z) = (1 - e^-z)/z and psi(z) = (z - 1 + e^-z)/z^2, both evaluated without
+ * cancellation; as K -> 0 they tend to 1 and 1/2 and the step becomes velocity Verlet.
+ * In the DEM step F is the mean of the forces at the two ends (second order, exact
+ * for constant F, e.g. gravity and a constant pressure-gradient force).
+ *
+ * The optional Ornstein-Uhlenbeck forcing (Uhlenbeck & Ornstein 1930; exact update of
+ * Gillespie 1996, Phys. Rev. E 54, 2084) models unresolved gas velocity fluctuations of
+ * variance sigma^2 per component: dv = (u - v)/tau dt + sqrt(2 sigma^2/tau) dW with
+ * tau = m/K.  Its exact step adds sqrt(sigma^2 (1 - E^2)) xi, xi ~ N(0,1), so the
+ * stationary velocity variance about u is sigma^2 (fluctuation-dissipation).
+ *
+ * SI units throughout: m kg, K kg/s, u v m/s, F N, x m, dt s, T K, hA W/K, q W. */
+#ifndef BFB_RELAXATION_H
+#define BFB_RELAXATION_H
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* E = exp(-z), phi(z), psi(z) for z = K dt/m >= 0. */
+void bfb_relaxation_factors(double z, double *decay, double *phi, double *psi);
+
+/* Position over the step and the mid-step velocity (used by contact damping while the
+ * forces at the end of the step are computed).  f_start: forces at the step start. */
+void bfb_exchange_drift(double dt, double mass, double drag_coefficient,
+                        const double gas_velocity[3], const double v_start[3],
+                        const double f_start[3], double x[3], double v_mid[3]);
+
+/* Velocity at the end of the step and the impulse the exchange gave the particle,
+ * m (v_end - v_start) - dt (f_start + f_end)/2, which the gas takes back.
+ * noise[3]: standard normal numbers times the OU amplitude (zeros for none). */
+void bfb_exchange_kick(double dt, double mass, double drag_coefficient,
+                       const double gas_velocity[3], const double v_start[3],
+                       const double f_start[3], const double f_end[3],
+                       const double noise[3], double v_end[3], double impulse[3]);
+
+/* sqrt(sigma^2 (1 - exp(-2 z))): the OU kick amplitude per component, m/s. */
+double bfb_ou_amplitude(double velocity_variance, double z);
+
+/* The heat flow (W) that, added to q_other and integrated explicitly over dt, gives the
+ * exact exponential relaxation of T towards T_g + q_other/hA:
+ *   q = (1 - E)/z' hA (T_g - T) + ((1 - E)/z' - 1) q_other,  z' = hA dt/(m c),
+ * i.e. phi(z') times the instantaneous convection, corrected for q_other.  The heat the
+ * gas gave the particle over the step is q dt.  heat_capacity = m c (J/K). */
+double bfb_exchange_heat_flow(double dt, double heat_capacity, double hA,
+                              double particle_temperature, double gas_temperature,
+                              double other_heat_flow);
+
+#ifdef __cplusplus
+}
+#endif
+#endif

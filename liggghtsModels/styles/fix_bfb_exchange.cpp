@@ -1,0 +1,335 @@
+#include "fix_bfb_exchange.h"
+
+#include "atom.h"
+#include "comm.h"
+#include "error.h"
+#include "fix_property_atom.h"
+#include "fix_property_global.h"
+#include "modify.h"
+#include "random_park.h"
+#include "update.h"
+
+extern "C" {
+#include "bfbRelaxation.h"
+}
+
+#include <cmath>
+#include <cstdlib>
+#include <cstring>
+#include <mpi.h>
+#include <string>
+#include <vector>
+
+using namespace LAMMPS_NS;
+using namespace FixConst;
+
+const char *const FixBfbExchange::dragCoefficientName = "bfbDragCoefficient";
+const char *const FixBfbExchange::gasVelocityName = "bfbGasVelocity";
+const char *const FixBfbExchange::pressureForceName = "bfbPressureForce";
+const char *const FixBfbExchange::gasTemperatureName = "bfbGasTemperature";
+const char *const FixBfbExchange::heatTransferCoefficientName = "bfbHeatTransferCoefficient";
+const char *const FixBfbExchange::impulseName = "bfbExchangeImpulse";
+const char *const FixBfbExchange::heatName = "bfbExchangeHeat";
+
+namespace {
+
+double number(Error *error, const char *value, const char *key, bool nonNegative)
+{
+    char *end = nullptr;
+    const double x = std::strtod(value, &end);
+    if (end == value || *end != '\0' || !std::isfinite(x) || (nonNegative && x < 0.0)) {
+        std::string msg = std::string("fix bfb/exchange: keyword '") + key + "' needs a "
+                          + (nonNegative ? "non-negative " : "") + "number, got '" + value + "'";
+        error->all(FLERR, msg.c_str());
+    }
+    return x;
+}
+
+bool yesNo(Error *error, const char *value, const char *key)
+{
+    if (!std::strcmp(value, "yes")) return true;
+    if (!std::strcmp(value, "no")) return false;
+    std::string msg = std::string("fix bfb/exchange: keyword '") + key + "' takes yes or no, got '" + value + "'";
+    error->all(FLERR, msg.c_str());
+    return false;
+}
+
+} // namespace
+
+FixBfbExchange::FixBfbExchange(LAMMPS *lmp, int narg, char **arg)
+    : Fix(lmp, narg, arg), momentum_(true), heat_(false), explicit_(false), dragCoefficient_(0.0),
+      gasTemperature_(0.0), hA_(0.0), noiseVariance_(0.0), random_(nullptr), seed_(nullptr),
+      fixK_(nullptr), fixU_(nullptr), fixFp_(nullptr), fixTg_(nullptr), fixHA_(nullptr),
+      fixImpulse_(nullptr), fixHeat_(nullptr), fixVStart_(nullptr), fixFStart_(nullptr),
+      fixTemp_(nullptr), fixHeatFlux_(nullptr), fixCapacity_(nullptr), totalsValid_(false)
+{
+    for (int k = 0; k < 3; ++k) gasVelocity_[k] = pressureForce_[k] = 0.0;
+    if (!atom->rmass_flag) error->all(FLERR, "fix bfb/exchange needs per-atom mass (atom_style granular/sphere)");
+    int i = 3;
+    auto need = [&](int n, const char *key) {
+        if (i + n >= narg) {
+            std::string msg = std::string("fix bfb/exchange: keyword '") + key + "' needs "
+                              + std::to_string(n) + " value(s)";
+            error->all(FLERR, msg.c_str());
+        }
+    };
+    while (i < narg) {
+        const char *key = arg[i];
+        if (!std::strcmp(key, "momentum")) {
+            need(1, key); momentum_ = yesNo(error, arg[i + 1], key); i += 2;
+        } else if (!std::strcmp(key, "heat")) {
+            need(1, key); heat_ = yesNo(error, arg[i + 1], key); i += 2;
+        } else if (!std::strcmp(key, "integrator")) {
+            need(1, key);
+            if (!std::strcmp(arg[i + 1], "exact")) explicit_ = false;
+            else if (!std::strcmp(arg[i + 1], "explicit")) explicit_ = true;
+            else error->all(FLERR, "fix bfb/exchange: keyword 'integrator' takes exact or explicit");
+            i += 2;
+        } else if (!std::strcmp(key, "drag_coefficient")) {
+            need(1, key); dragCoefficient_ = number(error, arg[i + 1], key, true); i += 2;
+        } else if (!std::strcmp(key, "gas_velocity") || !std::strcmp(key, "pressure_force")) {
+            need(3, key);
+            double *target = !std::strcmp(key, "gas_velocity") ? gasVelocity_ : pressureForce_;
+            for (int k = 0; k < 3; ++k) target[k] = number(error, arg[i + 1 + k], key, false);
+            i += 4;
+        } else if (!std::strcmp(key, "gas_temperature")) {
+            need(1, key); gasTemperature_ = number(error, arg[i + 1], key, true); i += 2;
+        } else if (!std::strcmp(key, "hA")) {
+            need(1, key); hA_ = number(error, arg[i + 1], key, true); i += 2;
+        } else if (!std::strcmp(key, "noise")) {
+            need(2, key);
+            noiseVariance_ = number(error, arg[i + 1], key, true);
+            const int seed = std::atoi(arg[i + 2]);
+            if (seed <= 0) error->all(FLERR, "fix bfb/exchange: keyword 'noise' needs a positive integer seed");
+            seed_ = new char[std::strlen(arg[i + 2]) + 1];
+            std::strcpy(seed_, arg[i + 2]);
+            i += 3;
+        } else {
+            std::string msg = std::string("fix bfb/exchange: unknown keyword '") + key
+                              + "'; allowed: momentum heat integrator drag_coefficient gas_velocity "
+                                "pressure_force gas_temperature hA noise";
+            error->all(FLERR, msg.c_str());
+        }
+    }
+    if (!momentum_ && !heat_) error->all(FLERR, "fix bfb/exchange: both momentum and heat are off");
+    if (noiseVariance_ > 0.0 && !momentum_) error->all(FLERR, "fix bfb/exchange: 'noise' needs momentum yes");
+    if (noiseVariance_ > 0.0 && explicit_) error->all(FLERR, "fix bfb/exchange: 'noise' needs integrator exact");
+    if (noiseVariance_ > 0.0) random_ = new RanPark(lmp, seed_, true);
+
+    vector_flag = 1;
+    size_vector = 4;
+    global_freq = 1;
+    extvector = 1;
+    for (double &t : totals_) t = 0.0;
+}
+
+FixBfbExchange::~FixBfbExchange()
+{
+    delete random_;
+    delete[] seed_;
+}
+
+int FixBfbExchange::setmask()
+{
+    int mask = 0;
+    if (momentum_ && !explicit_) mask |= INITIAL_INTEGRATE | FINAL_INTEGRATE;
+    if (momentum_ || heat_) mask |= POST_FORCE;
+    return mask;
+}
+
+FixPropertyAtom *FixBfbExchange::addProperty(const char *name, bool vector, const double *defaults)
+{
+    std::vector<std::string> words = {name, "all", "property/atom", name, vector ? "vector" : "scalar",
+                                      "no", "no", "no"};
+    char buffer[64];
+    for (int k = 0; k < (vector ? 3 : 1); ++k) {
+        std::snprintf(buffer, sizeof buffer, "%.17g", defaults[k]);
+        words.push_back(buffer);
+    }
+    std::vector<char *> argv;
+    for (auto &w : words) argv.push_back(&w[0]);
+    return modify->add_fix_property_atom(static_cast<int>(argv.size()), argv.data(), style);
+}
+
+void FixBfbExchange::post_create()
+{
+    // Created here: Modify::add_fix is not re-entrant from a fix constructor.
+    const double zero[3] = {0.0, 0.0, 0.0};
+    if (momentum_) {
+        fixK_ = addProperty(dragCoefficientName, false, &dragCoefficient_);
+        fixU_ = addProperty(gasVelocityName, true, gasVelocity_);
+        fixFp_ = addProperty(pressureForceName, true, pressureForce_);
+        fixImpulse_ = addProperty(impulseName, true, zero);
+        if (!explicit_) {
+            fixVStart_ = addProperty("bfbStepStartVelocity", true, zero);
+            fixFStart_ = addProperty("bfbStepStartForce", true, zero);
+        }
+    }
+    if (heat_) {
+        fixTg_ = addProperty(gasTemperatureName, false, &gasTemperature_);
+        fixHA_ = addProperty(heatTransferCoefficientName, false, &hA_);
+        fixHeat_ = addProperty(heatName, false, zero);
+    }
+}
+
+double *FixBfbExchange::scalarProperty(FixPropertyAtom *fix) const { return fix->vector_atom; }
+double **FixBfbExchange::vectorProperty(FixPropertyAtom *fix) const { return fix->array_atom; }
+
+void FixBfbExchange::init()
+{
+    // Fixes run in the order they are defined; the exact step corrects nve's step and
+    // the heat flow must see the other fixes' contributions to heatFlux.
+    int me = -1;
+    for (int f = 0; f < modify->nfix; ++f)
+        if (modify->fix[f] == this) me = f;
+    if (momentum_ && !explicit_) {
+        int nve = -1;
+        for (int f = 0; f < modify->nfix; ++f)
+            if (!std::strncmp(modify->fix[f]->style, "nve", 3)) nve = f;
+        if (nve < 0 || nve > me)
+            error->all(FLERR, "fix bfb/exchange: define it after the integrator ('fix ... nve/sphere')");
+    }
+    if (heat_) {
+        for (int f = me + 1; f < modify->nfix; ++f)
+            if (!std::strncmp(modify->fix[f]->style, "heat/gran", 9))
+                error->all(FLERR, "fix bfb/exchange: define it after the heat fixes (heat/gran/...)");
+        fixTemp_ = static_cast<FixPropertyAtom *>(
+            modify->find_fix_property("Temp", "property/atom", "scalar", 0, 0, style, false));
+        fixHeatFlux_ = static_cast<FixPropertyAtom *>(
+            modify->find_fix_property("heatFlux", "property/atom", "scalar", 0, 0, style, false));
+        fixCapacity_ = static_cast<FixPropertyGlobal *>(
+            modify->find_fix_property("thermalCapacity", "property/global", "peratomtype", 0, 0, style, false));
+        if (!fixTemp_ || !fixHeatFlux_)
+            error->all(FLERR, "fix bfb/exchange: 'heat yes' needs a heat fix (e.g. heat/gran/bfb) "
+                              "that defines the per-atom Temp and heatFlux");
+        if (!fixCapacity_)
+            error->all(FLERR, "fix bfb/exchange: 'heat yes' needs 'fix ... property/global thermalCapacity peratomtype ...'");
+    }
+}
+
+void FixBfbExchange::initial_integrate(int)
+{
+    // nve has advanced v by dt/2 f/m and x by dt v; recover the step-start state and
+    // replace the drift by the exact one.
+    const double dt = update->dt;
+    double **x = atom->x, **v = atom->v, **f = atom->f, *rmass = atom->rmass;
+    double *K = scalarProperty(fixK_), **u = vectorProperty(fixU_);
+    double **vStart = vectorProperty(fixVStart_), **fStart = vectorProperty(fixFStart_);
+    const int *mask = atom->mask;
+    for (int i = 0; i < atom->nlocal; ++i) {
+        if (!(mask[i] & groupbit)) continue;
+        const double m = rmass[i];
+        double xStart[3];
+        for (int k = 0; k < 3; ++k) {
+            xStart[k] = x[i][k] - dt * v[i][k];
+            vStart[i][k] = v[i][k] - 0.5 * dt * f[i][k] / m;
+            fStart[i][k] = f[i][k];
+        }
+        bfb_exchange_drift(dt, m, K[i], u[i], vStart[i], fStart[i], xStart, v[i]);
+        for (int k = 0; k < 3; ++k) x[i][k] = xStart[k];
+    }
+}
+
+void FixBfbExchange::post_force(int)
+{
+    totalsValid_ = false;
+    const int *mask = atom->mask;
+    const int nlocal = atom->nlocal;
+    if (momentum_) {
+        double **f = atom->f, **fp = vectorProperty(fixFp_);
+        if (explicit_) {
+            // For comparison only: drag as an ordinary force at the mid-step velocity.
+            double **v = atom->v, *K = scalarProperty(fixK_), **u = vectorProperty(fixU_);
+            double **impulse = vectorProperty(fixImpulse_);
+            const double dt = update->dt;
+            for (int i = 0; i < nlocal; ++i) {
+                if (!(mask[i] & groupbit)) continue;
+                for (int k = 0; k < 3; ++k) {
+                    const double drag = K[i] * (u[i][k] - v[i][k]);
+                    f[i][k] += fp[i][k] + drag;
+                    impulse[i][k] += drag * dt;
+                }
+            }
+        } else {
+            for (int i = 0; i < nlocal; ++i)
+                if (mask[i] & groupbit)
+                    for (int k = 0; k < 3; ++k) f[i][k] += fp[i][k];
+        }
+    }
+    if (heat_) {
+        const double dt = update->dt;
+        double *T = scalarProperty(fixTemp_), *q = scalarProperty(fixHeatFlux_);
+        double *Tg = scalarProperty(fixTg_), *hA = scalarProperty(fixHA_), *heat = scalarProperty(fixHeat_);
+        const int *type = atom->type;
+        double *rmass = atom->rmass;
+        for (int i = 0; i < nlocal; ++i) {
+            if (!(mask[i] & groupbit)) continue;
+            const double capacity = rmass[i] * fixCapacity_->compute_vector(type[i] - 1); // J/K
+            const double flow = bfb_exchange_heat_flow(dt, capacity, hA[i], T[i], Tg[i], q[i]);
+            q[i] += flow;
+            heat[i] += flow * dt;
+        }
+    }
+}
+
+void FixBfbExchange::final_integrate()
+{
+    // nve has added dt/2 f/m; set the exact end-of-step velocity instead.
+    const double dt = update->dt;
+    double **v = atom->v, **f = atom->f, *rmass = atom->rmass;
+    double *K = scalarProperty(fixK_), **u = vectorProperty(fixU_);
+    double **vStart = vectorProperty(fixVStart_), **fStart = vectorProperty(fixFStart_);
+    double **impulse = vectorProperty(fixImpulse_);
+    const int *mask = atom->mask;
+    double noise[3] = {0.0, 0.0, 0.0}, J[3];
+    for (int i = 0; i < atom->nlocal; ++i) {
+        if (!(mask[i] & groupbit)) continue;
+        const double m = rmass[i];
+        if (random_) {
+            const double amplitude = bfb_ou_amplitude(noiseVariance_, K[i] * dt / m);
+            for (int k = 0; k < 3; ++k) noise[k] = amplitude * random_->gaussian();
+        }
+        bfb_exchange_kick(dt, m, K[i], u[i], vStart[i], fStart[i], f[i], noise, v[i], J);
+        for (int k = 0; k < 3; ++k) impulse[i][k] += J[k];
+    }
+}
+
+void FixBfbExchange::resetAccumulators()
+{
+    const int nlocal = atom->nlocal;
+    if (fixImpulse_) {
+        double **impulse = vectorProperty(fixImpulse_);
+        for (int i = 0; i < nlocal; ++i) impulse[i][0] = impulse[i][1] = impulse[i][2] = 0.0;
+    }
+    if (fixHeat_) {
+        double *heat = scalarProperty(fixHeat_);
+        for (int i = 0; i < nlocal; ++i) heat[i] = 0.0;
+    }
+    totalsValid_ = false;
+}
+
+int FixBfbExchange::modify_param(int narg, char **arg)
+{
+    if (narg >= 1 && !std::strcmp(arg[0], "reset")) {
+        resetAccumulators();
+        return 1;
+    }
+    return 0;
+}
+
+double FixBfbExchange::compute_vector(int index)
+{
+    if (!totalsValid_) {
+        double local[4] = {0.0, 0.0, 0.0, 0.0};
+        const int *mask = atom->mask;
+        for (int i = 0; i < atom->nlocal; ++i) {
+            if (!(mask[i] & groupbit)) continue;
+            if (fixImpulse_)
+                for (int k = 0; k < 3; ++k) local[k] += vectorProperty(fixImpulse_)[i][k];
+            if (fixHeat_) local[3] += scalarProperty(fixHeat_)[i];
+        }
+        MPI_Allreduce(local, totals_, 4, MPI_DOUBLE, MPI_SUM, world);
+        totalsValid_ = true;
+    }
+    return totals_[index];
+}

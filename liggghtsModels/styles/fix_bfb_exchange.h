@@ -1,0 +1,80 @@
+/* fix bfb/exchange: Langevin-style gas-particle coupling, integrated exactly per DEM step
+ * (kernels/exchange/bfbExchange.h), stable for any relaxation time against dt.
+ *
+ *   fix ID group bfb/exchange [momentum yes|no] [heat yes|no] [integrator exact|explicit]
+ *       [drag_coefficient K] [gas_velocity ux uy uz] [pressure_force fx fy fz]
+ *       [gas_temperature T] [hA value] [noise <velocity variance, m2/s2> <seed>]
+ *
+ * Per-atom inputs are fix property/atom values that the coupling overwrites every
+ * coupling step (stand-alone runs start them from the constants above, default 0):
+ *   bfbDragCoefficient (K = beta V_p/(1-eps_g), kg/s), bfbGasVelocity (m/s),
+ *   bfbPressureForce (-grad(p) V_p, N; Eq. (9)), bfbGasTemperature (K),
+ *   bfbHeatTransferCoefficient (hA = Nu kappa_g/d A_p, W/K).
+ * Per-atom outputs, accumulated since the last reset (fix_modify ID reset, or
+ * resetAccumulators() from the coupling at each coupling interval):
+ *   bfbExchangeImpulse (N s): what the gas gave the particle; the gas takes back minus it.
+ *   bfbExchangeHeat (J): likewise for heat.
+ * Global vector (thermo: f_ID[1..4]): total impulse x, y, z (N s) and heat (J) since reset.
+ *
+ * Momentum: define it after 'fix nve/sphere'; it turns nve's velocity Verlet step into
+ * the exact exponential step for m dv/dt = K(u - v) + F.  'integrator explicit' adds
+ * K(u - v) as an ordinary force instead: for comparison only (unstable for dt > 2m/K).
+ * Heat: define it after the heat fixes (heat/gran/...); it adds to heatFlux the flow that
+ * makes the explicit temperature update exact for m c dT/dt = hA (T_g - T) + q_other.
+ * What is switched off allocates nothing and costs nothing per step. */
+#ifndef BFB_FIX_BFB_EXCHANGE_H
+#define BFB_FIX_BFB_EXCHANGE_H
+
+#include "fix.h"
+
+namespace LAMMPS_NS {
+
+class FixBfbExchange : public Fix {
+public:
+    // Names of the per-atom properties, shared with the coupling library.
+    static const char *const dragCoefficientName;       // kg/s
+    static const char *const gasVelocityName;           // m/s
+    static const char *const pressureForceName;         // N
+    static const char *const gasTemperatureName;        // K
+    static const char *const heatTransferCoefficientName; // W/K
+    static const char *const impulseName;               // N s
+    static const char *const heatName;                  // J
+
+    FixBfbExchange(class LAMMPS *lmp, int narg, char **arg);
+    ~FixBfbExchange() override;
+    int setmask() override;
+    void post_create() override;
+    void init() override;
+    void initial_integrate(int vflag) override;
+    void post_force(int vflag) override;
+    void final_integrate() override;
+    double compute_vector(int index) override;
+    int modify_param(int narg, char **arg) override;
+
+    // Zeroes the accumulated impulses and heats (the coupling calls it per interval).
+    void resetAccumulators();
+    bool momentumOn() const { return momentum_; }
+    bool heatOn() const { return heat_; }
+
+private:
+    class FixPropertyAtom *addProperty(const char *name, bool vector, const double *defaults);
+    double *scalarProperty(class FixPropertyAtom *fix) const;
+    double **vectorProperty(class FixPropertyAtom *fix) const;
+
+    bool momentum_, heat_, explicit_;
+    double dragCoefficient_, gasVelocity_[3], pressureForce_[3], gasTemperature_, hA_;
+    double noiseVariance_; // m2/s2 per component; 0: no stochastic forcing
+    class RanPark *random_;
+    char *seed_;
+
+    class FixPropertyAtom *fixK_, *fixU_, *fixFp_, *fixTg_, *fixHA_, *fixImpulse_, *fixHeat_;
+    class FixPropertyAtom *fixVStart_, *fixFStart_; // per-atom step-start state (internal)
+    class FixPropertyAtom *fixTemp_, *fixHeatFlux_;
+    class FixPropertyGlobal *fixCapacity_;
+    double totals_[4];
+    bool totalsValid_;
+};
+
+} // namespace LAMMPS_NS
+
+#endif
