@@ -15,3 +15,9 @@ if(BFB_BUILD_FOAM_TESTS)
   bfb_add_test(NAME foam_bedStatistics_postProcess LABEL integration
     COMMAND bash -c "${BFB_FOAM_ENV} exec ${BFB_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/foam/bedStatisticsCase.py")
 endif()
+
+if(BFB_BUILD_FOAM_TESTS)
+  # Verification cases of the coupled solver (tutorials/verification/).
+  bfb_add_test(NAME coupled_single_particle_settling LABEL integration
+    COMMAND bash -c "${BFB_FOAM_ENV} exec ${BFB_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/verification/singleParticleSettling.py")
+endif()

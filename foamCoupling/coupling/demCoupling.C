@@ -1,0 +1,433 @@
+#include "demCoupling.H"
+#include "liggghtsInstance.H"
+#include "fvc.H"
+#include "fvm.H"
+#include "interpolationCellPoint.H"
+#include "zeroGradientFvPatchFields.H"
+
+extern "C"
+{
+#include "bfbVoidage.h"
+#include "bfbExchange.h"
+}
+
+#include <cmath>
+#include <stdexcept>
+
+namespace
+{
+    // The sampled divided model asks where each sample point lies.
+    struct locatorData
+    {
+        const bfb_poly_mesh* mesh;
+    };
+}
+
+
+void Foam::bfb::demCoupling::readSettings()
+{
+    const word voidage = dict_.lookupOrDefault<word>("voidage", "centre");
+    if (voidage == "centre") voidage_ = voidageModel::centre;
+    else if (voidage == "divided") voidage_ = voidageModel::divided;
+    else
+    {
+        FatalIOErrorInFunction(dict_)
+            << "voidage '" << voidage << "' is not a voidage model; allowed: centre divided"
+            << exit(FatalIOError);
+    }
+
+    const word drag = dict_.get<word>("drag");
+    char message[256];
+    if (bfb_drag_model_from_name(drag.c_str(), &drag_, message, sizeof message) != BFB_OK)
+    {
+        FatalIOErrorInFunction(dict_) << "drag: " << message << exit(FatalIOError);
+    }
+
+    const word sampling = dict_.lookupOrDefault<word>("gasVelocityAtParticle", "cell");
+    if (sampling == "cell") sampling_ = velocitySampling::cell;
+    else if (sampling == "interpolated") sampling_ = velocitySampling::interpolated;
+    else
+    {
+        FatalIOErrorInFunction(dict_)
+            << "gasVelocityAtParticle '" << sampling << "'; allowed: cell interpolated"
+            << exit(FatalIOError);
+    }
+
+    const word exchange = dict_.lookupOrDefault<word>("exchange", "implicit");
+    if (exchange == "implicit") implicit_ = true;
+    else if (exchange == "explicit") implicit_ = false;
+    else
+    {
+        FatalIOErrorInFunction(dict_)
+            << "exchange '" << exchange << "'; allowed: implicit explicit"
+            << exit(FatalIOError);
+    }
+
+    const Vector2D<scalar> bounds =
+        dict_.lookupOrDefault<Vector2D<scalar>>("voidfractionBounds", Vector2D<scalar>(0.3, 1.0));
+    epsMin_ = bounds.x();
+    epsMax_ = bounds.y();
+    if (!(epsMin_ > 0 && epsMin_ < epsMax_ && epsMax_ <= 1))
+    {
+        FatalIOErrorInFunction(dict_)
+            << "voidfractionBounds " << bounds << " must satisfy 0 < min < max <= 1"
+            << exit(FatalIOError);
+    }
+}
+
+
+Foam::bfb::demCoupling::demCoupling(const fvMesh& mesh)
+:
+    mesh_(mesh),
+    dict_
+    (
+        IOobject
+        (
+            "couplingProperties", mesh.time().constant(), mesh,
+            IOobject::MUST_READ_IF_MODIFIED, IOobject::NO_WRITE
+        )
+    ),
+    voidage_(voidageModel::centre),
+    drag_(BFB_DRAG_GIDASPOW),
+    sampling_(velocitySampling::cell),
+    implicit_(true),
+    epsMin_(0.3),
+    epsMax_(1.0),
+    nSubSteps_(0),
+    firstRun_(true),
+    voidfraction_
+    (
+        IOobject
+        (
+            "voidfraction", mesh.time().timeName(), mesh,
+            IOobject::NO_READ, IOobject::AUTO_WRITE
+        ),
+        mesh,
+        dimensionedScalar("one", dimless, 1.0),
+        zeroGradientFvPatchScalarField::typeName
+    ),
+    Ksum_
+    (
+        IOobject("Ksum", mesh.time().timeName(), mesh),
+        mesh,
+        dimensionedScalar("zero", dimDensity/dimTime, Zero)
+    ),
+    Sexplicit_
+    (
+        IOobject("Sexplicit", mesh.time().timeName(), mesh),
+        mesh,
+        dimensionedVector("zero", dimForce/dimVolume, Zero)
+    ),
+    uRef_(mesh.nCells(), Zero),
+    carry_(mesh.nCells(), Zero),
+    nClipped_(0),
+    nLost_(0),
+    demSeconds_(0),
+    couplingSeconds_(0),
+    impulseTotal_(Zero),
+    gasMomentumTotal_(Zero)
+{
+    readSettings();
+
+    // LIGGGHTS, in-process, from the case's DEM script
+    const fileName script = dict_.get<fileName>("demInputScript");
+    const fileName log = dict_.lookupOrDefault<fileName>("demLogFile", "log.liggghts");
+    try
+    {
+        dem_.reset(new liggghtsInstance(script, log));
+    }
+    catch (const std::exception& e)
+    {
+        FatalIOErrorInFunction(dict_) << e.what() << exit(FatalIOError);
+    }
+
+    // Coupling interval = CFD step, an integer number of DEM steps
+    const scalar ratio = mesh.time().deltaTValue()/dem_->timeStep();
+    nSubSteps_ = label(std::lround(ratio));
+    if (nSubSteps_ < 1 || mag(ratio - nSubSteps_) > 1e-6*ratio)
+    {
+        FatalIOErrorInFunction(dict_)
+            << "the CFD time step " << mesh.time().deltaTValue()
+            << " s is not an integer multiple of the DEM time step "
+            << dem_->timeStep() << " s (ratio " << ratio << ") set in " << script
+            << exit(FatalIOError);
+    }
+
+    // Face-based mesh arrays for the particle walk (labels are 32-bit: bfbKernels.h)
+    const labelUList& owner = mesh.owner();
+    const labelUList& neighbour = mesh.neighbour();
+    cellFaceOffsets_.resize(mesh.nCells() + 1);
+    cellFaces_.resize(mesh.nFaces() + mesh.nInternalFaces());
+    bfb_poly_mesh_build_cell_faces
+    (
+        mesh.nCells(), mesh.nFaces(), mesh.nInternalFaces(),
+        owner.cdata(), neighbour.cdata(), cellFaceOffsets_.data(), cellFaces_.data()
+    );
+    polyMesh_.n_cells = mesh.nCells();
+    polyMesh_.n_faces = mesh.nFaces();
+    polyMesh_.n_internal_faces = mesh.nInternalFaces();
+    polyMesh_.owner = owner.cdata();
+    polyMesh_.neighbour = neighbour.cdata();
+    polyMesh_.face_centres = mesh.faceCentres().cdata()->v_;
+    polyMesh_.face_areas = mesh.faceAreas().cdata()->v_;
+    polyMesh_.cell_centres = mesh.cellCentres().cdata()->v_;
+    polyMesh_.cell_face_offsets = cellFaceOffsets_.data();
+    polyMesh_.cell_faces = cellFaces_.data();
+
+    // eps_g of the initial bed; ddt(eps rho) needs its old value from the start
+    dem_->positions(x_);
+    dem_->radii(radius_);
+    dem_->ids(id_);
+    locateParticles();
+    computeVoidfraction();
+    voidfraction_.oldTime();
+
+    reportDiagnostics(dict_.lookupOrDefault<scalar>("particleDensity", 1680));
+}
+
+
+Foam::bfb::demCoupling::~demCoupling() = default;
+
+
+void Foam::bfb::demCoupling::locateParticles()
+{
+    const size_t n = id_.size();
+    cell_.resize(n);
+    long maxId = 0;
+    for (long id : id_) maxId = max(maxId, id);
+    if (lastCellById_.size() < size_t(maxId + 1)) lastCellById_.resize(maxId + 1, -1);
+
+    // Walk from the cell each particle was in (it moves a fraction of a cell per
+    // step), not a search over all cells.
+    const double tol = 1e-9*cbrt(gAverage(mesh_.V()));
+    nLost_ = 0;
+    for (size_t i = 0; i < n; ++i)
+    {
+        bfb_locate_info info;
+        const int32_t start = lastCellById_[id_[i]] >= 0 ? lastCellById_[id_[i]] : 0;
+        cell_[i] = bfb_poly_mesh_locate(&polyMesh_, &x_[3*i], start, tol, 1000, &info);
+        lastCellById_[id_[i]] = cell_[i];
+        if (cell_[i] < 0) ++nLost_;
+    }
+}
+
+
+void Foam::bfb::demCoupling::computeVoidfraction()
+{
+    diameter_.resize(radius_.size());
+    for (size_t i = 0; i < radius_.size(); ++i) diameter_[i] = 2*radius_[i];
+
+    scalarField eps(mesh_.nCells());
+    scalarField Vsolid(mesh_.nCells());
+    bfb_voidage_stats stats;
+    int status;
+    if (voidage_ == voidageModel::centre)
+    {
+        status = bfb_voidage_centre
+        (
+            cell_.size(), cell_.data(), diameter_.data(), mesh_.nCells(), mesh_.V().cdata(),
+            epsMin_, epsMax_, eps.data(), Vsolid.data(), &stats
+        );
+    }
+    else
+    {
+        bfb_poly_locator locator{&polyMesh_, 1e-9*cbrt(gAverage(mesh_.V()))};
+        status = bfb_voidage_divided_sampled
+        (
+            cell_.size(), x_.data(), diameter_.data(), cell_.data(), bfb_locate_fn_poly,
+            &locator, mesh_.nCells(), mesh_.V().cdata(), epsMin_, epsMax_,
+            eps.data(), Vsolid.data(), &stats
+        );
+    }
+    if (status != BFB_OK)
+    {
+        FatalErrorInFunction
+            << "voidage: " << bfb_status_string(status) << exit(FatalError);
+    }
+    nClipped_ = returnReduce(label(stats.n_clipped), sumOp<label>());
+    voidfraction_.primitiveFieldRef() = eps;
+    voidfraction_.correctBoundaryConditions();
+}
+
+
+void Foam::bfb::demCoupling::reportDiagnostics(scalar rhoP) const
+{
+    // As CFDEM's checkCouplingInterval: the time scales a user must see at the start.
+    scalar dMin = GREAT, dMax = 0;
+    for (double r : radius_) { dMin = min(dMin, 2*r); dMax = max(dMax, 2*r); }
+    reduce(dMin, minOp<scalar>());
+    reduce(dMax, maxOp<scalar>());
+    const scalar dxMin = cbrt(gMin(mesh_.V()));
+    const scalar dt = mesh_.time().deltaTValue();
+    Info<< nl << "bfbCoupling: LIGGGHTS with " << dem_->nGlobal() << " particles, d = "
+        << dMin << " .. " << dMax << " m" << nl
+        << "    CFD step " << dt << " s = " << nSubSteps_ << " DEM steps of "
+        << dem_->timeStep() << " s" << nl
+        << "    voidage " << (voidage_ == voidageModel::centre ? "centre" : "divided")
+        << ", drag " << bfb_drag_model_name(drag_) << ", exchange "
+        << (implicit_ ? "implicit" : "explicit") << ", eps_g in [" << epsMin_ << ", "
+        << epsMax_ << "], " << nClipped_ << " cells clipped" << nl
+        << "    smallest cell size (cube root of volume) / largest particle: "
+        << dxMin/max(dMax, VSMALL) << nl;
+    if (dMin < GREAT)
+    {
+        const scalar muRef = 3e-5; // Pa s, a typical gas: the estimate only
+        const scalar tauStokes = rhoP*sqr(dMin)/(18*muRef);
+        Info<< "    Stokes response time of the smallest particle ~ " << tauStokes
+            << " s = " << tauStokes/dt << " CFD steps (the exchange is exact for any ratio)"
+            << nl;
+    }
+    Info<< endl;
+}
+
+
+void Foam::bfb::demCoupling::evolve
+(
+    const volVectorField& U,
+    const volScalarField& p,
+    const volScalarField& rho,
+    const volScalarField& mu
+)
+{
+    clockTime timer;
+    const volVectorField gradp(fvc::grad(p));
+    autoPtr<interpolationCellPoint<vector>> Uinterp;
+    if (sampling_ == velocitySampling::interpolated)
+    {
+        Uinterp.reset(new interpolationCellPoint<vector>(U));
+    }
+
+    // Particle state at the start of the interval
+    dem_->positions(x_);
+    dem_->velocities(v_);
+    dem_->radii(radius_);
+    dem_->masses(mass_);
+    dem_->ids(id_);
+    locateParticles();
+
+    const size_t n = id_.size();
+    K_.assign(n, 0.0);
+    uStar_.assign(3*n, 0.0);
+    Fp_.assign(3*n, 0.0);
+    for (size_t i = 0; i < n; ++i)
+    {
+        const label c = cell_[i];
+        if (c < 0) continue; // outside the mesh: no gas force
+        const vector xp(x_[3*i], x_[3*i + 1], x_[3*i + 2]);
+        const vector up =
+            Uinterp.valid() ? Uinterp->interpolate(xp, c) : U[c];
+        const vector vp(v_[3*i], v_[3*i + 1], v_[3*i + 2]);
+        const scalar dp = 2*radius_[i];
+        const scalar Vp = constant::mathematical::pi/6*pow3(dp);
+        bfb_drag_result res;
+        if (bfb_drag(drag_, voidfraction_[c], rho[c], mu[c], dp, mag(up - vp), &res) != BFB_OK)
+        {
+            FatalErrorInFunction
+                << "drag of particle " << id_[i] << " in cell " << c << ": eps_g "
+                << voidfraction_[c] << ", rho " << rho[c] << ", mu " << mu[c]
+                << exit(FatalError);
+        }
+        K_[i] = res.K;
+        for (direction k = 0; k < 3; ++k)
+        {
+            uStar_[3*i + k] = up[k];
+            Fp_[3*i + k] = -gradp[c][k]*Vp;   // Eq. (9), model A
+        }
+    }
+    // LIGGGHTS may reorder its atoms during the run (sorting, migration); their
+    // per-atom properties move with them.  Remember K and the start cell by atom id.
+    std::vector<double> Kbyid(lastCellById_.size(), 0.0);
+    for (size_t i = 0; i < n; ++i) Kbyid[id_[i]] = K_[i];
+
+    dem_->setExchange(K_, uStar_, Fp_);
+    clockTime demTimer;
+    if (firstRun_)
+    {
+        dem_->command("run 0");   // LIGGGHTS's setup, once
+        firstRun_ = false;
+    }
+    dem_->run(nSubSteps_);
+    demSeconds_ = demTimer.elapsedTime();
+
+    // Impulses, in the post-run atom order, with the K and start cell of each atom
+    dem_->impulses(J_);
+    dem_->ids(id_);
+    const size_t nAfter = id_.size();
+    std::vector<int32_t> startCell(nAfter);
+    K_.resize(nAfter);
+    for (size_t i = 0; i < nAfter; ++i)
+    {
+        const long id = id_[i];
+        const bool known = size_t(id) < lastCellById_.size();
+        startCell[i] = known ? lastCellById_[id] : -1;
+        K_[i] = known ? Kbyid[id] : 0.0;
+    }
+
+    uRef_ = U.primitiveField();
+    scalarField A(mesh_.nCells());
+    vectorField B(mesh_.nCells());
+    bfb_exchange_stats stats;
+    bfb_exchange_assemble
+    (
+        nAfter, startCell.data(), K_.data(), J_.data(), mesh_.time().deltaTValue(), mesh_.nCells(),
+        mesh_.V().cdata(), uRef_.cdata()->v_, A.data(), B.data()->v_, &stats
+    );
+    bfb_exchange_apply_carry
+    (
+        mesh_.nCells(), mesh_.V().cdata(), mesh_.time().deltaTValue(), carry_.cdata()->v_,
+        B.data()->v_
+    );
+    if (!implicit_)
+    {
+        B -= A*uRef_;
+        A = 0;
+    }
+    Ksum_.primitiveFieldRef() = A;
+    Sexplicit_.primitiveFieldRef() = B;
+    impulseTotal_ = returnReduce
+    (
+        vector(stats.J_total[0], stats.J_total[1], stats.J_total[2]), sumOp<vector>()
+    );
+
+    // eps_g at the end of the interval
+    dem_->positions(x_);
+    dem_->radii(radius_);
+    locateParticles();
+    computeVoidfraction();
+    couplingSeconds_ = timer.elapsedTime() - demSeconds_;
+
+    Info<< "bfbCoupling: " << nSubSteps_ << " DEM steps in " << demSeconds_
+        << " s, coupling " << couplingSeconds_ << " s; eps_g " << gMin(voidfraction_)
+        << " .. " << gMax(voidfraction_) << ", " << nClipped_ << " cells clipped, "
+        << returnReduce(nLost_, sumOp<label>()) << " particles outside the mesh" << endl;
+}
+
+
+Foam::tmp<Foam::fvVectorMatrix>
+Foam::bfb::demCoupling::momentumSource(volVectorField& U) const
+{
+    return -fvm::Sp(Ksum_, U) + Sexplicit_;
+}
+
+
+void Foam::bfb::demCoupling::correct(const volVectorField& U)
+{
+    const scalar dt = mesh_.time().deltaTValue();
+    double total[3];
+    bfb_exchange_mismatch
+    (
+        mesh_.nCells(), mesh_.V().cdata(), dt, Ksum_.primitiveField().cdata(),
+        U.primitiveField().cdata()->v_, uRef_.cdata()->v_, carry_.data()->v_, total
+    );
+    gasMomentumTotal_ = gSum
+    (
+        (Sexplicit_.primitiveField() - Ksum_.primitiveField()*U.primitiveField())*mesh_.V()
+    )*dt;
+}
+
+
+void Foam::bfb::demCoupling::write() const
+{
+    const fileName restart = "DEM/restart." + mesh_.time().timeName();
+    dem_->command("write_restart " + restart);
+}

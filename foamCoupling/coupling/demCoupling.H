@@ -1,0 +1,161 @@
+/*---------------------------------------------------------------------------*\
+Class
+    Foam::bfb::demCoupling
+
+Description
+    Four-way CFD-DEM coupling of the gas (OpenFOAM) with LIGGGHTS, created in-process,
+    in the Langevin-style (exact relaxation) form:
+
+      - per particle, K = beta V_p/(1 - eps_g) (kg/s) from the selected drag law, the gas
+        velocity at the particle and the pressure-gradient force -grad(p) V_p (Eq. (9))
+        are handed to LIGGGHTS's fix bfb/exchange, which integrates the relaxation
+        exactly over the DEM sub-steps of one CFD step;
+      - the impulses J_i the particles actually received come back, and the gas gets
+        the implicit source -sum_i K_i (u - vbar_i)/V_c, vbar_i = u*_i - J_i/(K_i dt),
+        written as -fvm::Sp(A, U) + B; the linearisation mismatch of each solve is
+        carried into the next step, so that the momentum the gas receives is minus
+        the particle impulses to round-off (foamCoupling/kernels/include/bfbExchange.h);
+      - the gas fraction eps_g (field 'voidfraction') from the particle positions,
+        'centre' (Eq. (5)) or 'divided' (volume split over the cells a sphere overlaps).
+
+    Dictionary constant/couplingProperties:
+    \verbatim
+    demInputScript      "DEM/in.liggghts";  // LIGGGHTS input; defines fix bfb/exchange
+    demLogFile          "log.liggghts";
+    voidage             centre;             // centre | divided
+    voidfractionBounds  (0.3 1);            // eps_min eps_max: clipped, count reported
+    drag                Gidaspow;           // Gidaspow GidaspowBlended WenYu DiFelice Beetstra
+    gasVelocityAtParticle cell;             // cell | interpolated
+    exchange            implicit;           // implicit | explicit (comparison only)
+    particleDensity     1680;               // kg/m3, for the start-of-run diagnostics
+    \endverbatim
+
+SourceFiles
+    demCoupling.C
+\*---------------------------------------------------------------------------*/
+
+#ifndef bfb_demCoupling_H
+#define bfb_demCoupling_H
+
+#include "fvMesh.H"
+#include "IOdictionary.H"
+#include "volFields.H"
+#include "fvMatrices.H"
+#include "autoPtr.H"
+#include "clockTime.H"
+
+#include <memory>
+#include <vector>
+
+extern "C"
+{
+#include "bfbDrag.h"
+#include "bfbLocate.h"
+}
+
+namespace Foam
+{
+namespace bfb
+{
+
+class liggghtsInstance;
+
+class demCoupling
+{
+public:
+
+    enum class voidageModel { centre, divided };
+    enum class velocitySampling { cell, interpolated };
+
+private:
+
+    const fvMesh& mesh_;
+    IOdictionary dict_;
+
+    // Settings
+    voidageModel voidage_;
+    bfb_drag_model drag_;
+    velocitySampling sampling_;
+    bool implicit_;
+    scalar epsMin_, epsMax_;
+    label nSubSteps_;
+
+    // LIGGGHTS
+    std::unique_ptr<liggghtsInstance> dem_;
+    bool firstRun_;
+
+    // Face-based mesh description for the particle walk
+    std::vector<int32_t> cellFaceOffsets_, cellFaces_;
+    bfb_poly_mesh polyMesh_;
+
+    // Per local particle
+    std::vector<double> x_, v_, radius_, mass_, diameter_, K_, uStar_, Fp_, J_;
+    std::vector<long> id_;
+    std::vector<int32_t> cell_;
+    std::vector<int32_t> lastCellById_;
+
+    // Fields
+    volScalarField voidfraction_;
+    volScalarField Ksum_;       // A_c = sum K_i/V_c, kg/(m3 s)
+    volVectorField Sexplicit_;  // B_c, N/m3
+    vectorField uRef_;          // u at which the source was linearised, m/s
+    vectorField carry_;         // pending linearisation mismatch M_c, kg m/s
+
+    // Diagnostics
+    label nClipped_;
+    label nLost_;
+    scalar demSeconds_, couplingSeconds_;
+    vector impulseTotal_;       // sum of J over the last step, N s
+    vector gasMomentumTotal_;   // momentum given to the gas over the last step, N s
+
+
+    // Private Member Functions
+
+        void readSettings();
+        void locateParticles();
+        void computeVoidfraction();
+        void reportDiagnostics(scalar particleDensity) const;
+
+public:
+
+    demCoupling(const fvMesh& mesh);
+    ~demCoupling();
+
+    demCoupling(const demCoupling&) = delete;
+    void operator=(const demCoupling&) = delete;
+
+    //- Gas fraction eps_g
+    volScalarField& voidfraction() { return voidfraction_; }
+
+    //- Number of DEM sub-steps per CFD step
+    label nSubSteps() const { return nSubSteps_; }
+
+    //- Hands the gas state to the particles, advances LIGGGHTS over one CFD step,
+    //  then updates eps_g and the momentum source from the impulses
+    void evolve
+    (
+        const volVectorField& U,
+        const volScalarField& p,
+        const volScalarField& rho,
+        const volScalarField& mu
+    );
+
+    //- -sum_i K_i (U - vbar_i)/V_c, implicit in U (or explicit, for comparison)
+    tmp<fvVectorMatrix> momentumSource(volVectorField& U) const;
+
+    //- After the gas solve: the linearisation mismatch, carried to the next step
+    void correct(const volVectorField& U);
+
+    //- Sum of the particle impulses (N s) and of the momentum the gas received
+    //  over the last step, including the carry; equal and opposite
+    const vector& impulseTotal() const { return impulseTotal_; }
+    const vector& gasMomentumTotal() const { return gasMomentumTotal_; }
+
+    //- Writes the LIGGGHTS restart beside the time directory
+    void write() const;
+};
+
+} // End namespace bfb
+} // End namespace Foam
+
+#endif

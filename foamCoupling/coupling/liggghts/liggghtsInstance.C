@@ -1,0 +1,191 @@
+#include "liggghtsInstance.H"
+
+// LIGGGHTS only: no OpenFOAM header may come into this translation unit.
+#include "atom.h"
+#include "fix_bfb_exchange.h"
+#include "fix_property_atom.h"
+#include "input.h"
+#include "lammps.h"
+#include "modify.h"
+#include "update.h"
+#include "bfbRegisterStyles.h"
+
+#include <mpi.h>
+#include <stdexcept>
+
+namespace
+{
+    LAMMPS_NS::LAMMPS* L(void* p) { return static_cast<LAMMPS_NS::LAMMPS*>(p); }
+
+    LAMMPS_NS::FixPropertyAtom* property(LAMMPS_NS::LAMMPS* lmp, const char* name, const char* kind)
+    {
+        LAMMPS_NS::Fix* f = lmp->modify->find_fix_property(name, "property/atom", kind, 0, 0, "bfbCoupling", false);
+        if (!f)
+        {
+            throw std::runtime_error(std::string("LIGGGHTS has no per-atom property ") + name
+                                     + ": the DEM input script must define 'fix ... bfb/exchange'");
+        }
+        return static_cast<LAMMPS_NS::FixPropertyAtom*>(f);
+    }
+}
+
+
+Foam::bfb::liggghtsInstance::liggghtsInstance
+(
+    const std::string& inputScript,
+    const std::string& logFile
+)
+:
+    lmp_(nullptr),
+    exchange_(nullptr),
+    initialisedMpi_(false)
+{
+    int initialised = 0;
+    MPI_Initialized(&initialised);
+    if (!initialised)
+    {
+        // A serial OpenFOAM run does not start MPI; LIGGGHTS needs it.
+        MPI_Init(nullptr, nullptr);
+        initialisedMpi_ = true;
+    }
+    std::vector<std::string> args = {"liggghts", "-log", logFile, "-screen", "none"};
+    std::vector<char*> argv;
+    for (auto& a : args) argv.push_back(&a[0]);
+    LAMMPS_NS::LAMMPS* lmp = new LAMMPS_NS::LAMMPS(int(argv.size()), argv.data(), MPI_COMM_WORLD);
+    bfbRegisterStyles(lmp);
+    lmp_ = lmp;
+    lmp->input->file(inputScript.c_str());
+
+    LAMMPS_NS::Fix* ex = lmp->modify->find_fix_style("bfb/exchange", 0);
+    if (!ex)
+    {
+        throw std::runtime_error("DEM input script " + inputScript
+                                 + " defines no 'fix ... bfb/exchange': the coupling needs it");
+    }
+    exchange_ = ex;
+}
+
+
+Foam::bfb::liggghtsInstance::~liggghtsInstance()
+{
+    delete L(lmp_);
+    if (initialisedMpi_)
+    {
+        MPI_Finalize();
+    }
+}
+
+
+void Foam::bfb::liggghtsInstance::command(const std::string& line)
+{
+    L(lmp_)->input->one(line.c_str());
+}
+
+
+double Foam::bfb::liggghtsInstance::timeStep() const
+{
+    return L(lmp_)->update->dt;
+}
+
+
+void Foam::bfb::liggghtsInstance::run(long nSteps)
+{
+    static_cast<LAMMPS_NS::FixBfbExchange*>(exchange_)->resetAccumulators();
+    const std::string cmd = "run " + std::to_string(nSteps) + " pre no post no";
+    L(lmp_)->input->one(cmd.c_str());
+}
+
+
+int Foam::bfb::liggghtsInstance::nLocal() const
+{
+    return L(lmp_)->atom->nlocal;
+}
+
+
+long Foam::bfb::liggghtsInstance::nGlobal() const
+{
+    return long(L(lmp_)->atom->natoms);
+}
+
+
+namespace
+{
+    void copy3(double** a, int n, std::vector<double>& out)
+    {
+        out.resize(3*size_t(n));
+        for (int i = 0; i < n; ++i)
+        {
+            for (int k = 0; k < 3; ++k) out[3*i + k] = a[i][k];
+        }
+    }
+}
+
+
+void Foam::bfb::liggghtsInstance::positions(std::vector<double>& xyz) const
+{
+    copy3(L(lmp_)->atom->x, nLocal(), xyz);
+}
+
+
+void Foam::bfb::liggghtsInstance::velocities(std::vector<double>& xyz) const
+{
+    copy3(L(lmp_)->atom->v, nLocal(), xyz);
+}
+
+
+void Foam::bfb::liggghtsInstance::radii(std::vector<double>& r) const
+{
+    const double* radius = L(lmp_)->atom->radius;
+    r.assign(radius, radius + nLocal());
+}
+
+
+void Foam::bfb::liggghtsInstance::masses(std::vector<double>& m) const
+{
+    const double* rmass = L(lmp_)->atom->rmass;
+    m.assign(rmass, rmass + nLocal());
+}
+
+
+void Foam::bfb::liggghtsInstance::ids(std::vector<long>& id) const
+{
+    const int n = nLocal();
+    id.resize(n);
+    for (int i = 0; i < n; ++i) id[i] = long(L(lmp_)->atom->tag[i]);
+}
+
+
+void Foam::bfb::liggghtsInstance::setExchange
+(
+    const std::vector<double>& K,
+    const std::vector<double>& gasVelocity,
+    const std::vector<double>& pressureForce
+)
+{
+    using LAMMPS_NS::FixBfbExchange;
+    LAMMPS_NS::LAMMPS* lmp = L(lmp_);
+    const int n = nLocal();
+    double* k = property(lmp, FixBfbExchange::dragCoefficientName, "scalar")->vector_atom;
+    double** u = property(lmp, FixBfbExchange::gasVelocityName, "vector")->array_atom;
+    double** fp = property(lmp, FixBfbExchange::pressureForceName, "vector")->array_atom;
+    for (int i = 0; i < n; ++i)
+    {
+        k[i] = K[i];
+        for (int c = 0; c < 3; ++c)
+        {
+            u[i][c] = gasVelocity[3*i + c];
+            fp[i][c] = pressureForce[3*i + c];
+        }
+    }
+}
+
+
+void Foam::bfb::liggghtsInstance::impulses(std::vector<double>& J) const
+{
+    copy3
+    (
+        property(L(lmp_), LAMMPS_NS::FixBfbExchange::impulseName, "vector")->array_atom,
+        nLocal(),
+        J
+    );
+}

@@ -1,0 +1,82 @@
+/*---------------------------------------------------------------------------*\
+Class
+    Foam::bfb::liggghtsInstance
+
+Description
+    LIGGGHTS 3.8 (Debian's libliggghts) created in-process on the solver's MPI ranks,
+    with BFBcoupling's styles registered (bfbRegisterStyles) before it reads its input
+    script.  This is the only place where LIGGGHTS headers are included: they define
+    macros (SMALL, MIN, ...) that clash with OpenFOAM's, so this header exposes plain
+    C++ and flat arrays (x, y, z of atom i at 3 i .. 3 i + 2) and no LIGGGHTS types.
+
+    All per-atom data are those of the atoms local to this rank.
+\*---------------------------------------------------------------------------*/
+
+#ifndef bfb_liggghtsInstance_H
+#define bfb_liggghtsInstance_H
+
+#include <string>
+#include <vector>
+
+namespace Foam
+{
+namespace bfb
+{
+
+class liggghtsInstance
+{
+    void* lmp_;            // LAMMPS_NS::LAMMPS*
+    void* exchange_;       // LAMMPS_NS::FixBfbExchange*
+    bool initialisedMpi_;  // we called MPI_Init, so we finalise
+
+public:
+
+    //- Creates LIGGGHTS on MPI_COMM_WORLD (initialising MPI if nobody has), logging
+    //  to logFile, and runs the input script (which must define fix bfb/exchange).
+    liggghtsInstance(const std::string& inputScript, const std::string& logFile);
+
+    ~liggghtsInstance();
+
+    liggghtsInstance(const liggghtsInstance&) = delete;
+    void operator=(const liggghtsInstance&) = delete;
+
+    //- Executes one LIGGGHTS command (e.g. "write_restart DEM/restart.0.1")
+    void command(const std::string& line);
+
+    //- DEM time step, s
+    double timeStep() const;
+
+    //- Advances nSteps DEM steps; the exchange accumulators are reset first
+    void run(long nSteps);
+
+    //- Atoms on this rank
+    int nLocal() const;
+
+    //- Total atoms
+    long nGlobal() const;
+
+    //- Flat copies of per-atom state: positions (m), velocities (m/s)
+    void positions(std::vector<double>& xyz) const;
+    void velocities(std::vector<double>& xyz) const;
+    //- Radii (m), masses (kg), ids
+    void radii(std::vector<double>& r) const;
+    void masses(std::vector<double>& m) const;
+    void ids(std::vector<long>& id) const;
+
+    //- Sets the exchange fix inputs: K (kg/s), gas velocity (m/s) and
+    //  pressure-gradient force (N), one entry per local atom
+    void setExchange
+    (
+        const std::vector<double>& K,
+        const std::vector<double>& gasVelocity,
+        const std::vector<double>& pressureForce
+    );
+
+    //- Impulse (N s) each local atom received from the gas since the last run()
+    void impulses(std::vector<double>& J) const;
+};
+
+} // End namespace bfb
+} // End namespace Foam
+
+#endif

@@ -1,0 +1,85 @@
+#!/usr/bin/python3
+"""Verification case 1: a single particle settling in the paper's feed gas at 673 K.
+
+Runs tutorials/verification/singleParticleSettling with bfbReactingDEMFoam and checks
+the particle against the Gidaspow drag law (dilute branch, NOTES.md) solved here,
+independently of the code under test:
+    m dv/dt = -(m - rho_g V_p) g + K(eps, |v|) (0 - v),
+    K = 3/4 C_d rho_g |v| eps^-1.65 V_p / d,  C_d = 24/Re (1 + 0.15 Re^0.687),
+    Re = eps rho_g d |v| / mu,
+with eps the gas fraction of the particle's cell (1 - V_p/V_c).
+usage: singleParticleSettling.py [--keep DIR]"""
+import argparse
+import math
+import os
+import shutil
+import subprocess
+import sys
+import tempfile
+
+import numpy as np
+from scipy.integrate import solve_ivp
+from scipy.optimize import brentq
+
+CASE = os.path.join(os.environ["BFB_PROJECT_DIR"], "tutorials", "verification", "singleParticleSettling")
+R_GAS, P, T, M = 8.314462618, 101325.0, 673.0, 15.0084e-3   # the case's gas
+MU, D, RHO_P, G = 2.70e-5, 1.25e-4, 1680.0, 9.81
+RHO_G = P * M / (R_GAS * T)
+VP = math.pi / 6 * D**3
+MP = RHO_P * VP
+EPS = 1.0 - VP / (5e-3) ** 3          # one particle in a 5 mm cell
+passes, failures = [0], []
+
+
+def check(ok, what):
+    print(("PASS " if ok else "FAIL ") + what)
+    passes[0] += bool(ok)
+    if not ok:
+        failures.append(what)
+
+
+def K_gidaspow(speed):
+    re = EPS * RHO_G * D * speed / MU
+    cd_re = 24.0 * (1 + 0.15 * re**0.687) if re <= 1000 else 0.44 * re
+    # 3/4 C_d rho |v| eps^-1.65 V_p/d with C_d |v| = (C_d Re) mu/(eps rho d)
+    return 0.75 * cd_re * MU / (EPS * D) * EPS**-1.65 * VP / D
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--keep", default=None)
+    a = ap.parse_args()
+    work = a.keep or tempfile.mkdtemp(prefix="bfb_settling_")
+    case = os.path.join(work, "singleParticleSettling")
+    if os.path.exists(case):
+        shutil.rmtree(case)
+    shutil.copytree(CASE, case)
+    subprocess.run(["./Allclean"], cwd=case, check=True)
+    p = subprocess.run(["./Allrun"], cwd=case)
+    if p.returncode != 0:
+        print(open(os.path.join(case, "log.bfbReactingDEMFoam")).read()[-3000:])
+        raise SystemExit("FAIL: the case did not run")
+    d = np.loadtxt(os.path.join(case, "DEM", "trajectory.txt"))
+    t, vy = d[:, 0], d[:, 2]
+
+    weight = (MP - RHO_G * VP) * G
+    v_t = brentq(lambda s: K_gidaspow(s) * s - weight, 1e-6, 10.0)
+    ode = solve_ivp(lambda tt, v: [(-weight + K_gidaspow(abs(v[0])) * (-v[0])) / MP],
+                    (0, t[-1]), [0.0], t_eval=t, rtol=1e-10, atol=1e-14)
+    v_ode = ode.y[0]
+    err_terminal = abs(-vy[-1] / v_t - 1)
+    check(err_terminal < 0.01, "terminal velocity %.5f m/s vs %.5f m/s from the drag law, error %.2f%% (< 1%%)"
+          % (-vy[-1], v_t, 100 * err_terminal))
+    err_transient = np.max(np.abs(vy - v_ode)) / v_t
+    check(err_transient < 0.01, "transient: max |v - v_ODE| / v_t = %.2f%% over %.2f s (< 1%%)"
+          % (100 * err_transient, t[-1]))
+    tau = MP / K_gidaspow(v_t)
+    check(t[-1] > 4 * tau, "ran %.1f response times (tau = %.4f s)" % (t[-1] / tau, tau))
+    print("%d passed, %d failed" % (passes[0], len(failures)))
+    if not a.keep:
+        shutil.rmtree(work)
+    sys.exit(1 if failures else 0)
+
+
+if __name__ == "__main__":
+    main()
