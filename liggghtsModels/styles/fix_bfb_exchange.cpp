@@ -57,7 +57,8 @@ bool yesNo(Error *error, const char *value, const char *key)
 } // namespace
 
 FixBfbExchange::FixBfbExchange(LAMMPS *lmp, int narg, char **arg)
-    : Fix(lmp, narg, arg), momentum_(true), heat_(false), explicit_(false), dragCoefficient_(0.0),
+    : Fix(lmp, narg, arg), momentum_(true), heat_(false), explicit_(false), fixedParticles_(false),
+      dragCoefficient_(0.0),
       gasTemperature_(0.0), hA_(0.0), noiseVariance_(0.0), random_(nullptr), seed_(nullptr),
       fixK_(nullptr), fixU_(nullptr), fixFp_(nullptr), fixTg_(nullptr), fixHA_(nullptr),
       fixImpulse_(nullptr), fixHeat_(nullptr), fixVStart_(nullptr), fixFStart_(nullptr),
@@ -85,6 +86,12 @@ FixBfbExchange::FixBfbExchange(LAMMPS *lmp, int narg, char **arg)
             else if (!std::strcmp(arg[i + 1], "explicit")) explicit_ = true;
             else error->all(FLERR, "fix bfb/exchange: keyword 'integrator' takes exact or explicit");
             i += 2;
+        } else if (!std::strcmp(key, "particles")) {
+            need(1, key);
+            if (!std::strcmp(arg[i + 1], "moving")) fixedParticles_ = false;
+            else if (!std::strcmp(arg[i + 1], "fixed")) fixedParticles_ = true;
+            else error->all(FLERR, "fix bfb/exchange: keyword 'particles' takes moving or fixed");
+            i += 2;
         } else if (!std::strcmp(key, "drag_coefficient")) {
             need(1, key); dragCoefficient_ = number(error, arg[i + 1], key, true); i += 2;
         } else if (!std::strcmp(key, "gas_velocity") || !std::strcmp(key, "pressure_force")) {
@@ -107,13 +114,15 @@ FixBfbExchange::FixBfbExchange(LAMMPS *lmp, int narg, char **arg)
         } else {
             std::string msg = std::string("fix bfb/exchange: unknown keyword '") + key
                               + "'; allowed: momentum heat integrator drag_coefficient gas_velocity "
-                                "pressure_force gas_temperature hA noise";
+                                "pressure_force gas_temperature hA noise particles";
             error->all(FLERR, msg.c_str());
         }
     }
     if (!momentum_ && !heat_) error->all(FLERR, "fix bfb/exchange: both momentum and heat are off");
     if (noiseVariance_ > 0.0 && !momentum_) error->all(FLERR, "fix bfb/exchange: 'noise' needs momentum yes");
     if (noiseVariance_ > 0.0 && explicit_) error->all(FLERR, "fix bfb/exchange: 'noise' needs integrator exact");
+    if (fixedParticles_ && (explicit_ || noiseVariance_ > 0.0))
+        error->all(FLERR, "fix bfb/exchange: 'particles fixed' takes neither 'integrator explicit' nor 'noise'");
     if (noiseVariance_ > 0.0) random_ = new RanPark(lmp, seed_, true);
 
     vector_flag = 1;
@@ -132,7 +141,8 @@ FixBfbExchange::~FixBfbExchange()
 int FixBfbExchange::setmask()
 {
     int mask = 0;
-    if (momentum_ && !explicit_) mask |= INITIAL_INTEGRATE | FINAL_INTEGRATE;
+    if (momentum_ && fixedParticles_) mask |= END_OF_STEP;
+    else if (momentum_ && !explicit_) mask |= INITIAL_INTEGRATE | FINAL_INTEGRATE;
     if (momentum_ || heat_) mask |= POST_FORCE;
     return mask;
 }
@@ -182,7 +192,7 @@ void FixBfbExchange::init()
     int me = -1;
     for (int f = 0; f < modify->nfix; ++f)
         if (modify->fix[f] == this) me = f;
-    if (momentum_ && !explicit_) {
+    if (momentum_ && !explicit_ && !fixedParticles_) {
         int nve = -1;
         for (int f = 0; f < modify->nfix; ++f)
             if (!std::strncmp(modify->fix[f]->style, "nve", 3)) nve = f;
@@ -235,7 +245,7 @@ void FixBfbExchange::post_force(int)
     totalsValid_ = false;
     const int *mask = atom->mask;
     const int nlocal = atom->nlocal;
-    if (momentum_) {
+    if (momentum_ && !fixedParticles_) {
         double **f = atom->f, **fp = vectorProperty(fixFp_);
         if (explicit_) {
             // For comparison only: drag as an ordinary force at the mid-step velocity.
@@ -292,6 +302,35 @@ void FixBfbExchange::final_integrate()
         bfb_exchange_kick(dt, m, K[i], u[i], vStart[i], fStart[i], f[i], noise, v[i], J);
         for (int k = 0; k < 3; ++k) impulse[i][k] += J[k];
     }
+}
+
+void FixBfbExchange::setup(int)
+{
+    // A held bed is at rest, whatever velocities a restart file brought along.
+    if (!fixedParticles_) return;
+    double **v = atom->v, **omega = atom->omega;
+    const int *mask = atom->mask;
+    for (int i = 0; i < atom->nlocal; ++i) {
+        if (!(mask[i] & groupbit)) continue;
+        for (int k = 0; k < 3; ++k) {
+            v[i][k] = 0.0;
+            if (omega) omega[i][k] = 0.0;
+        }
+    }
+}
+
+void FixBfbExchange::end_of_step()
+{
+    // A held bed: the gas pushes on particles that do not move.
+    const double dt = update->dt;
+    double **v = atom->v, *K = scalarProperty(fixK_), **u = vectorProperty(fixU_);
+    double **impulse = vectorProperty(fixImpulse_);
+    const int *mask = atom->mask;
+    for (int i = 0; i < atom->nlocal; ++i) {
+        if (!(mask[i] & groupbit)) continue;
+        for (int k = 0; k < 3; ++k) impulse[i][k] += K[i] * (u[i][k] - v[i][k]) * dt;
+    }
+    totalsValid_ = false;
 }
 
 void FixBfbExchange::resetAccumulators()

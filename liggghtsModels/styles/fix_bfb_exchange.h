@@ -4,6 +4,7 @@
  *   fix ID group bfb/exchange [momentum yes|no] [heat yes|no] [integrator exact|explicit]
  *       [drag_coefficient K] [gas_velocity ux uy uz] [pressure_force fx fy fz]
  *       [gas_temperature T] [hA value] [noise <velocity variance, m2/s2> <seed>]
+ *       [particles moving|fixed]
  *
  * Per-atom inputs are fix property/atom values that the coupling overwrites every
  * coupling step (stand-alone runs start them from the constants above, default 0):
@@ -19,6 +20,8 @@
  * Momentum: define it after 'fix nve/sphere'; it turns nve's velocity Verlet step into
  * the exact exponential step for m dv/dt = K(u - v) + F.  'integrator explicit' adds
  * K(u - v) as an ordinary force instead: for comparison only (unstable for dt > 2m/K).
+ * 'particles fixed' holds a bed in place (no integrator needed; verification of
+ * packed beds): the particles are set at rest and the impulse is K u dt.
  * Heat: define it after the heat fixes (heat/gran/...); it adds to heatFlux the flow that
  * makes the explicit temperature update exact for m c dT/dt = hA (T_g - T) + q_other.
  * What is switched off allocates nothing and costs nothing per step. */
@@ -48,6 +51,8 @@ public:
     void initial_integrate(int vflag) override;
     void post_force(int vflag) override;
     void final_integrate() override;
+    void end_of_step() override;
+    void setup(int vflag) override;
     double compute_vector(int index) override;
     int modify_param(int narg, char **arg) override;
 
@@ -61,7 +66,7 @@ private:
     double *scalarProperty(class FixPropertyAtom *fix) const;
     double **vectorProperty(class FixPropertyAtom *fix) const;
 
-    bool momentum_, heat_, explicit_;
+    bool momentum_, heat_, explicit_, fixedParticles_;
     double dragCoefficient_, gasVelocity_[3], pressureForce_[3], gasTemperature_, hA_;
     double noiseVariance_; // m2/s2 per component; 0: no stochastic forcing
     class RanPark *random_;

@@ -1,17 +1,24 @@
-// Pressure, Eq. (1) with the momentum interpolation of the eps-weighted flux.
+// Pressure, Eq. (1), with the momentum interpolation of the eps-weighted mass flux.
 {
     const volScalarField rAU("rAU", 1.0/UEqn.A());
     const surfaceScalarField alphaf("alphaf", fvc::interpolate(alpha));
-    const surfaceScalarField alphaRhorAUf
-    (
-        "alphaRhorAUf", alphaf*fvc::interpolate(alpha*rho*rAU)
-    );
+    const surfaceScalarField alphaRhof("alphaRhof", fvc::interpolate(alpha*rho));
+    // (eps rho / A) on faces: turns a face force density into a face mass flux
+    const surfaceScalarField aRf("aRf", fvc::interpolate(alpha*rho*rAU));
     volVectorField HbyA(constrainHbyA(rAU*UEqn.H(), U, p));
 
-    surfaceScalarField phiHbyA
-    (
-        "phiHbyA", fvc::interpolate(alpha*rho)*fvc::flux(HbyA)
-    );
+    // Gravity on the gas, eps rho g, as a face flux; none through faces where U is
+    // fixed (walls, inlets): there the pressure's zero gradient carries no flux either.
+    surfaceScalarField phig("phig", aRf*alphaRhof*(g & mesh.Sf()));
+    forAll(U.boundaryField(), patchi)
+    {
+        if (!U.boundaryField()[patchi].coupled() && U.boundaryField()[patchi].fixesValue())
+        {
+            phig.boundaryFieldRef()[patchi] = 0;
+        }
+    }
+
+    surfaceScalarField phiHbyA("phiHbyA", alphaRhof*fvc::flux(HbyA) + phig);
 
     fvScalarMatrix pDDtEqn
     (
@@ -21,20 +28,20 @@
 
     while (pimple.correctNonOrthogonal())
     {
-        fvScalarMatrix pEqn(pDDtEqn - fvm::laplacian(alphaRhorAUf, p));
+        fvScalarMatrix pEqn(pDDtEqn - fvm::laplacian(alphaf*aRf, p));
         pEqn.solve();
         if (pimple.finalNonOrthogonalIter())
         {
             phi = phiHbyA + pEqn.flux();
+            // Cell velocity from the same face forces as the flux
+            U = HbyA + rAU*fvc::reconstruct((phig + pEqn.flux())/aRf);
+            U.correctBoundaryConditions();
         }
     }
 
     // psiThermo: rho follows p at fixed psi
     rho = thermo.rho();
 
-    U = HbyA - rAU*alpha*fvc::grad(p);
-    U.correctBoundaryConditions();
-
-    const scalar totalMass = fvc::domainIntegrate(alpha*rho).value();
-    Info<< "gas mass in the domain = " << totalMass << " kg" << endl;
+    Info<< "gas mass in the domain = "
+        << fvc::domainIntegrate(alpha*rho).value() << " kg" << endl;
 }

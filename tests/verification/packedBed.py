@@ -1,0 +1,91 @@
+#!/usr/bin/python3
+"""Verification case 2: gas through a packed bed held fixed, below U_mf.
+
+Runs tutorials/verification/packedBed (a random bed settled by LIGGGHTS, periodic
+sideways) at several superficial velocities with bfbReactingDEMFoam, and compares the
+pressure gradient inside the bed with Ergun's equation (Ergun 1952),
+    dP/L = 150 mu U (1-eps)^2/(eps^3 d^2) + 1.75 rho U^2 (1-eps)/(eps^3 d),
+at the bed voidage measured in the run (the gas fraction of the cells between the two
+pressure rows).  usage: packedBed.py [--keep DIR]"""
+import argparse
+import math
+import os
+import re
+import shutil
+import subprocess
+import sys
+import tempfile
+
+import numpy as np
+
+CASE = os.path.join(os.environ["BFB_PROJECT_DIR"], "tutorials", "verification", "packedBed")
+NX, NY, NZ, DY = 2, 16, 2, 0.5e-3
+MU, D = 2.70e-5, 1.25e-4
+RHO_G = 101325.0 * 15.0084e-3 / (8.314462618 * 673.0)
+ROWS = (3, 5)   # pressure rows: centres at 1.75 and 2.75 mm, inside the bed (1 mm .. ~4 mm)
+passes, failures = [0], []
+
+
+def check(ok, what):
+    print(("PASS " if ok else "FAIL ") + what)
+    passes[0] += bool(ok)
+    if not ok:
+        failures.append(what)
+
+
+def read_scalar_field(path):
+    text = open(path).read()
+    m = re.search(r"internalField\s+nonuniform\s+List<scalar>\s*(\d+)\s*\(", text)
+    if m:
+        n = int(m.group(1))
+        return np.array(text[m.end():].split(")")[0].split(), dtype=float)[:n]
+    m = re.search(r"internalField\s+uniform\s+([^;]+);", text)
+    return np.full(NX * NY * NZ, float(m.group(1)))
+
+
+def rows(field):
+    # blockMesh order: x fastest, then y, then z
+    return field.reshape(NZ, NY, NX).mean(axis=(0, 2))
+
+
+def ergun(U, eps):
+    return 150 * MU * U * (1 - eps) ** 2 / (eps**3 * D**2) + 1.75 * RHO_G * U**2 * (1 - eps) / (eps**3 * D)
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--keep", default=None)
+    a = ap.parse_args()
+    work = a.keep or tempfile.mkdtemp(prefix="bfb_packedBed_")
+    case = os.path.join(work, "packedBed")
+    if not os.path.exists(os.path.join(case, "DEM", "restart.settled")):
+        if os.path.exists(case):
+            shutil.rmtree(case)
+        shutil.copytree(CASE, case)
+    for U in (0.001, 0.002, 0.004):
+        p = subprocess.run(["./Allrun", "-U", str(U)], cwd=case)
+        if p.returncode != 0:
+            raise SystemExit("FAIL: the case did not run at U = %g m/s" % U)
+        times = sorted((d for d in os.listdir(case) if re.match(r"^[0-9.]+$", d) and d != "0"), key=float)
+        last, before = times[-1], times[-2]
+        p_last = rows(read_scalar_field(os.path.join(case, last, "p")))
+        p_before = rows(read_scalar_field(os.path.join(case, before, "p")))
+        eps = rows(read_scalar_field(os.path.join(case, last, "voidfraction")))
+        j0, j1 = ROWS
+        dpdl = (p_last[j0] - p_last[j1]) / ((j1 - j0) * DY)
+        dpdl_before = (p_before[j0] - p_before[j1]) / ((j1 - j0) * DY)
+        # voidage of the gas between the two rows' centres
+        eps_bed = (0.5 * eps[j0] + eps[j0 + 1:j1].sum() + 0.5 * eps[j1]) / (j1 - j0)
+        ref = ergun(U, eps_bed)
+        check(abs(dpdl / dpdl_before - 1) < 1e-3, "U=%g: steady (dP/L changed %.1e between t=%s and %s)"
+              % (U, abs(dpdl / dpdl_before - 1), before, last))
+        check(abs(dpdl / ref - 1) < 0.05, "U=%g m/s: dP/L = %.1f Pa/m vs Ergun %.1f Pa/m at eps = %.4f, error %.2f%% (< 5%%)"
+              % (U, dpdl, ref, eps_bed, 100 * (dpdl / ref - 1)))
+    print("%d passed, %d failed" % (passes[0], len(failures)))
+    if not a.keep:
+        shutil.rmtree(work)
+    sys.exit(1 if failures else 0)
+
+
+if __name__ == "__main__":
+    main()
