@@ -11,7 +11,9 @@ extern "C"
 #include "bfbExchange.h"
 }
 
+#include <climits>
 #include <cmath>
+#include <mpi.h>
 #include <stdexcept>
 
 namespace
@@ -95,6 +97,8 @@ Foam::bfb::demCoupling::demCoupling(const fvMesh& mesh)
     epsMax_(1.0),
     nSubSteps_(0),
     firstRun_(true),
+    localOffset_(0),
+    nLocalDem_(0),
     voidfraction_
     (
         IOobject
@@ -175,9 +179,7 @@ Foam::bfb::demCoupling::demCoupling(const fvMesh& mesh)
     polyMesh_.cell_faces = cellFaces_.data();
 
     // eps_g of the initial bed; ddt(eps rho) needs its old value from the start
-    dem_->positions(x_);
-    dem_->radii(radius_);
-    dem_->ids(id_);
+    gatherParticles(false);
     locateParticles();
     computeVoidfraction();
     voidfraction_.oldTime();
@@ -189,6 +191,49 @@ Foam::bfb::demCoupling::demCoupling(const fvMesh& mesh)
 Foam::bfb::demCoupling::~demCoupling() = default;
 
 
+void Foam::bfb::demCoupling::gatherParticles(bool withImpulses)
+{
+    // Every rank gets every particle (id, x, v, r and, after a run, J): the
+    // gather-based exchange.  It costs O(N) memory and traffic per rank per step,
+    // which is fine for 1e5 particles on a few ranks; beyond that the exchange must
+    // become point-to-point between overlapping LIGGGHTS and OpenFOAM subdomains.
+    std::vector<double> x, v, r, J;
+    std::vector<long> id;
+    dem_->positions(x);
+    dem_->velocities(v);
+    dem_->radii(r);
+    dem_->ids(id);
+    if (withImpulses) dem_->impulses(J);
+    const int nLocal = int(id.size());
+
+    int nRanks = 1, me = 0;
+    MPI_Comm_size(MPI_COMM_WORLD, &nRanks);
+    MPI_Comm_rank(MPI_COMM_WORLD, &me);
+    std::vector<int> counts(nRanks), displs(nRanks, 0);
+    MPI_Allgather(&nLocal, 1, MPI_INT, counts.data(), 1, MPI_INT, MPI_COMM_WORLD);
+    for (int q = 1; q < nRanks; ++q) displs[q] = displs[q - 1] + counts[q - 1];
+    const int nTotal = displs[nRanks - 1] + counts[nRanks - 1];
+    localOffset_ = displs[me];
+    nLocalDem_ = nLocal;
+
+    auto gather = [&](const std::vector<double>& local, std::vector<double>& all, int width)
+    {
+        std::vector<int> c(nRanks), d(nRanks);
+        for (int q = 0; q < nRanks; ++q) { c[q] = width*counts[q]; d[q] = width*displs[q]; }
+        all.resize(size_t(width)*nTotal);
+        MPI_Allgatherv(local.data(), width*nLocal, MPI_DOUBLE, all.data(), c.data(), d.data(),
+                       MPI_DOUBLE, MPI_COMM_WORLD);
+    };
+    gather(x, x_, 3);
+    gather(v, v_, 3);
+    gather(r, radius_, 1);
+    if (withImpulses) gather(J, J_, 3);
+    id_.resize(nTotal);
+    MPI_Allgatherv(id.data(), nLocal, MPI_LONG, id_.data(), counts.data(), displs.data(),
+                   MPI_LONG, MPI_COMM_WORLD);
+}
+
+
 void Foam::bfb::demCoupling::locateParticles()
 {
     const size_t n = id_.size();
@@ -198,17 +243,40 @@ void Foam::bfb::demCoupling::locateParticles()
     if (lastCellById_.size() < size_t(maxId + 1)) lastCellById_.resize(maxId + 1, -1);
 
     // Walk from the cell each particle was in (it moves a fraction of a cell per
-    // step), not a search over all cells.
+    // step), not a search over all cells; a particle new to this rank is first
+    // tested against the subdomain's bounding box, then found with the octree.
     const double tol = 1e-9*cbrt(gAverage(mesh_.V()));
+    boundBox bb(mesh_.bounds());
+    bb.inflate(1e-9);
+    int me = 0;
+    MPI_Comm_rank(MPI_COMM_WORLD, &me);
+    std::vector<int> owner(n);
+    for (size_t i = 0; i < n; ++i)
+    {
+        const point xp(x_[3*i], x_[3*i + 1], x_[3*i + 2]);
+        int32_t& last = lastCellById_[id_[i]];
+        if (last >= 0)
+        {
+            bfb_locate_info info;
+            cell_[i] = bfb_poly_mesh_locate(&polyMesh_, &x_[3*i], last, tol, 1000, &info);
+        }
+        else
+        {
+            cell_[i] = bb.contains(xp) ? mesh_.findCell(xp) : -1;
+        }
+        owner[i] = cell_[i] >= 0 ? me : INT_MAX;
+    }
+    // A particle on a processor face may be found on two ranks: the lower one owns it.
+    MPI_Allreduce(MPI_IN_PLACE, owner.data(), int(n), MPI_INT, MPI_MIN, MPI_COMM_WORLD);
     nLost_ = 0;
     for (size_t i = 0; i < n; ++i)
     {
-        bfb_locate_info info;
-        const int32_t start = lastCellById_[id_[i]] >= 0 ? lastCellById_[id_[i]] : 0;
-        cell_[i] = bfb_poly_mesh_locate(&polyMesh_, &x_[3*i], start, tol, 1000, &info);
+        if (owner[i] != me) cell_[i] = -1;
+        if (owner[i] == INT_MAX) ++nLost_;
         lastCellById_[id_[i]] = cell_[i];
-        if (cell_[i] < 0) ++nLost_;
     }
+    // Every rank counted the same lost particles; report them once.
+    if (me != 0) nLost_ = 0;
 }
 
 
@@ -297,14 +365,12 @@ void Foam::bfb::demCoupling::evolve
         Uinterp.reset(new interpolationCellPoint<vector>(U));
     }
 
-    // Particle state at the start of the interval
-    dem_->positions(x_);
-    dem_->velocities(v_);
-    dem_->radii(radius_);
-    dem_->masses(mass_);
-    dem_->ids(id_);
+    // Particle state at the start of the interval: all particles, on every rank
+    gatherParticles(false);
     locateParticles();
 
+    // Gas forces for the particles in this rank's cells; zero for the others,
+    // so that a sum over ranks gives every particle its values.
     const size_t n = id_.size();
     K_.assign(n, 0.0);
     uStar_.assign(3*n, 0.0);
@@ -312,7 +378,7 @@ void Foam::bfb::demCoupling::evolve
     for (size_t i = 0; i < n; ++i)
     {
         const label c = cell_[i];
-        if (c < 0) continue; // outside the mesh: no gas force
+        if (c < 0) continue; // another rank's, or outside the mesh: no gas force
         const vector xp(x_[3*i], x_[3*i + 1], x_[3*i + 2]);
         const vector up =
             Uinterp.valid() ? Uinterp->interpolate(xp, c) : U[c];
@@ -334,12 +400,24 @@ void Foam::bfb::demCoupling::evolve
             Fp_[3*i + k] = -gradp[c][k]*Vp;   // Eq. (9), model A
         }
     }
-    // LIGGGHTS may reorder its atoms during the run (sorting, migration); their
-    // per-atom properties move with them.  Remember K and the start cell by atom id.
+    MPI_Allreduce(MPI_IN_PLACE, K_.data(), int(n), MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
+    MPI_Allreduce(MPI_IN_PLACE, uStar_.data(), int(3*n), MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
+    MPI_Allreduce(MPI_IN_PLACE, Fp_.data(), int(3*n), MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
+
+    // LIGGGHTS may reorder and migrate its atoms during the run; their per-atom
+    // properties move with them.  Remember K and the start cell by atom id.
     std::vector<double> Kbyid(lastCellById_.size(), 0.0);
     for (size_t i = 0; i < n; ++i) Kbyid[id_[i]] = K_[i];
+    const std::vector<int32_t> startCellById(lastCellById_);
 
-    dem_->setExchange(K_, uStar_, Fp_);
+    // This rank's LIGGGHTS atoms are its slice of the gathered arrays
+    {
+        const size_t o = localOffset_, m = nLocalDem_;
+        const std::vector<double> K(K_.begin() + o, K_.begin() + o + m);
+        const std::vector<double> u(uStar_.begin() + 3*o, uStar_.begin() + 3*(o + m));
+        const std::vector<double> f(Fp_.begin() + 3*o, Fp_.begin() + 3*(o + m));
+        dem_->setExchange(K, u, f);
+    }
     clockTime demTimer;
     if (firstRun_)
     {
@@ -349,17 +427,16 @@ void Foam::bfb::demCoupling::evolve
     dem_->run(nSubSteps_);
     demSeconds_ = demTimer.elapsedTime();
 
-    // Impulses, in the post-run atom order, with the K and start cell of each atom
-    dem_->impulses(J_);
-    dem_->ids(id_);
+    // Impulses and end positions of all particles, with each one's K and start cell
+    gatherParticles(true);
     const size_t nAfter = id_.size();
     std::vector<int32_t> startCell(nAfter);
     K_.resize(nAfter);
     for (size_t i = 0; i < nAfter; ++i)
     {
         const long id = id_[i];
-        const bool known = size_t(id) < lastCellById_.size();
-        startCell[i] = known ? lastCellById_[id] : -1;
+        const bool known = size_t(id) < startCellById.size();
+        startCell[i] = known ? startCellById[id] : -1;
         K_[i] = known ? Kbyid[id] : 0.0;
     }
 
@@ -390,8 +467,6 @@ void Foam::bfb::demCoupling::evolve
     );
 
     // eps_g at the end of the interval
-    dem_->positions(x_);
-    dem_->radii(radius_);
     locateParticles();
     computeVoidfraction();
     couplingSeconds_ = timer.elapsedTime() - demSeconds_;

@@ -88,11 +88,12 @@ private:
     std::vector<int32_t> cellFaceOffsets_, cellFaces_;
     bfb_poly_mesh polyMesh_;
 
-    // Per local particle
-    std::vector<double> x_, v_, radius_, mass_, diameter_, K_, uStar_, Fp_, J_;
+    // Per particle, all ranks' particles (the gather-based exchange)
+    std::vector<double> x_, v_, radius_, diameter_, K_, uStar_, Fp_, J_;
     std::vector<long> id_;
     std::vector<int32_t> cell_;
     std::vector<int32_t> lastCellById_;
+    size_t localOffset_, nLocalDem_;   // this rank's LIGGGHTS atoms in those arrays
 
     // Fields
     volScalarField voidfraction_;
@@ -112,6 +113,7 @@ private:
     // Private Member Functions
 
         void readSettings();
+        void gatherParticles(bool withImpulses);
         void locateParticles();
         void computeVoidfraction();
         void reportDiagnostics(scalar particleDensity) const;
