@@ -58,10 +58,8 @@ def main():
     a = ap.parse_args()
     work = a.keep or tempfile.mkdtemp(prefix="bfb_packedBed_")
     case = os.path.join(work, "packedBed")
-    if not os.path.exists(os.path.join(case, "DEM", "restart.settled")):
-        if os.path.exists(case):
-            shutil.rmtree(case)
-        shutil.copytree(CASE, case)
+    # A kept case keeps its settled bed (DEM/restart.settled); the rest is refreshed.
+    shutil.copytree(CASE, case, dirs_exist_ok=True)
     for U in (0.001, 0.002, 0.004):
         p = subprocess.run(["./Allrun", "-U", str(U)], cwd=case)
         if p.returncode != 0:
@@ -81,6 +79,24 @@ def main():
               % (U, abs(dpdl / dpdl_before - 1), before, last))
         check(abs(dpdl / ref - 1) < 0.05, "U=%g m/s: dP/L = %.1f Pa/m vs Ergun %.1f Pa/m at eps = %.4f, error %.2f%% (< 5%%)"
               % (U, dpdl, ref, eps_bed, 100 * (dpdl / ref - 1)))
+        if U == 0.002:
+            serial_dp, serial_eps = p_last[j0] - p_last[j1], eps
+
+    # The same bed on 2 ranks (gas decomposed across the bed, LIGGGHTS on the same
+    # ranks): the pressure drop equals the serial one.
+    env = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
+    with open(os.path.join(case, "system", "decomposeParDict"), "w") as f:
+        f.write("FoamFile { version 2.0; format ascii; class dictionary; object decomposeParDict; }\n"
+                "numberOfSubdomains 2;\nmethod simple;\ncoeffs { n (1 2 1); }\n")
+    subprocess.run(["./Allrun", "-U", "0.002", "-np", "2"], cwd=case, env=env, check=True)
+    last = sorted((d for d in os.listdir(case) if re.match(r"^[0-9.]+$", d) and d != "0"), key=float)[-1]
+    p_par = rows(read_scalar_field(os.path.join(case, last, "p")))
+    eps_par = rows(read_scalar_field(os.path.join(case, last, "voidfraction")))
+    j0, j1 = ROWS
+    rel = abs((p_par[j0] - p_par[j1]) / serial_dp - 1)
+    check(rel < 1e-6 and np.max(np.abs(eps_par - serial_eps)) < 1e-12,
+          "2 ranks: bed pressure drop equals the serial one, relative difference %.1e (< 1e-6)" % rel)
+
     print("%d passed, %d failed" % (passes[0], len(failures)))
     if not a.keep:
         shutil.rmtree(work)
