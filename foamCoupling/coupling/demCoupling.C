@@ -65,6 +65,13 @@ void Foam::bfb::demCoupling::readSettings()
             << exit(FatalIOError);
     }
 
+    // Carrying each solve's linearisation mismatch into the next step makes the
+    // running momentum exchange exact, but for stiff drag (K dt/(eps rho V) >> 1, any
+    // dense bed) it turns the implicit drag into a weakly damped oscillation with
+    // |lambda| ~ 1 - 1/(2a), a = K dt/(eps rho V): so it is off by default.  Without it
+    // the source equals -sum J/(V dt) at the velocity the particles saw, to round-off.
+    carryMismatch_ = dict_.lookupOrDefault<bool>("carryMismatch", false);
+
     const Vector2D<scalar> bounds =
         dict_.lookupOrDefault<Vector2D<scalar>>("voidfractionBounds", Vector2D<scalar>(0.3, 1.0));
     epsMin_ = bounds.x();
@@ -93,10 +100,10 @@ Foam::bfb::demCoupling::demCoupling(const fvMesh& mesh)
     drag_(BFB_DRAG_GIDASPOW),
     sampling_(velocitySampling::cell),
     implicit_(true),
+    carryMismatch_(false),
     epsMin_(0.3),
     epsMax_(1.0),
     nSubSteps_(0),
-    firstRun_(true),
     localOffset_(0),
     nLocalDem_(0),
     voidfraction_
@@ -123,22 +130,65 @@ Foam::bfb::demCoupling::demCoupling(const fvMesh& mesh)
         dimensionedVector("zero", dimForce/dimVolume, Zero)
     ),
     uRef_(mesh.nCells(), Zero),
-    carry_(mesh.nCells(), Zero),
     nClipped_(0),
     nLost_(0),
     demSeconds_(0),
     couplingSeconds_(0),
     impulseTotal_(Zero),
-    gasMomentumTotal_(Zero)
+    gasMomentumTotal_(Zero),
+    gasMomentumAtRef_(Zero)
 {
     readSettings();
+    if (carryMismatch_)
+    {
+        IOobject io
+        (
+            "exchangeCarry", mesh.time().timeName(), mesh,
+            IOobject::MUST_READ, IOobject::AUTO_WRITE
+        );
+        if (io.typeHeaderOk<volVectorField>(true))
+        {
+            carry_.reset(new volVectorField(io, mesh));
+        }
+        else
+        {
+            io.readOpt() = IOobject::NO_READ;
+            carry_.reset
+            (
+                new volVectorField(io, mesh, dimensionedVector("zero", dimMass*dimVelocity, Zero))
+            );
+        }
+    }
 
-    // LIGGGHTS, in-process, from the case's DEM script
+    // LIGGGHTS, in-process, from the case's DEM script.  The script reads its
+    // particles from ${demRestart}: the initial bed at the first start, else the
+    // restart written with the time directory the run starts from.
     const fileName script = dict_.get<fileName>("demInputScript");
     const fileName log = dict_.lookupOrDefault<fileName>("demLogFile", "log.liggghts");
+    const Time& time = mesh.time();
+    fileName restart = "DEM/restart." + time.timeName();
+    if (time.timeIndex() == 0 && time.value() == time.startTime().value() && !isFile(restart))
+    {
+        restart = dict_.lookupOrDefault<fileName>("demInitialRestart", "DEM/restart.settled");
+    }
+    if (!isFile(restart))
+    {
+        FatalIOErrorInFunction(dict_)
+            << "no LIGGGHTS restart " << restart << " to start from at time "
+            << time.timeName() << " (demInitialRestart, or DEM/restart.<time> written with "
+            << "each time directory)" << exit(FatalIOError);
+    }
+    Info<< "bfbCoupling: LIGGGHTS reads " << script << " with demRestart = " << restart << endl;
     try
     {
-        dem_.reset(new liggghtsInstance(script, log));
+        dem_.reset
+        (
+            new liggghtsInstance
+            (
+                script, log,
+                {{"demRestart", restart}, {"startTime", time.timeName()}}
+            )
+        );
     }
     catch (const std::exception& e)
     {
@@ -179,6 +229,10 @@ Foam::bfb::demCoupling::demCoupling(const fvMesh& mesh)
     polyMesh_.cell_faces = cellFaces_.data();
 
     // eps_g of the initial bed; ddt(eps rho) needs its old value from the start
+    // LIGGGHTS's setup, once: it re-initialises per-atom properties, so it must come
+    // before the coupling first sets them (runs after it skip the setup).
+    dem_->command("run 0");
+
     gatherParticles(false);
     locateParticles();
     computeVoidfraction();
@@ -419,11 +473,6 @@ void Foam::bfb::demCoupling::evolve
         dem_->setExchange(K, u, f);
     }
     clockTime demTimer;
-    if (firstRun_)
-    {
-        dem_->command("run 0");   // LIGGGHTS's setup, once
-        firstRun_ = false;
-    }
     dem_->run(nSubSteps_);
     demSeconds_ = demTimer.elapsedTime();
 
@@ -449,11 +498,14 @@ void Foam::bfb::demCoupling::evolve
         nAfter, startCell.data(), K_.data(), J_.data(), mesh_.time().deltaTValue(), mesh_.nCells(),
         mesh_.V().cdata(), uRef_.cdata()->v_, A.data(), B.data()->v_, &stats
     );
-    bfb_exchange_apply_carry
-    (
-        mesh_.nCells(), mesh_.V().cdata(), mesh_.time().deltaTValue(), carry_.cdata()->v_,
-        B.data()->v_
-    );
+    if (carry_.valid())
+    {
+        bfb_exchange_apply_carry
+        (
+            mesh_.nCells(), mesh_.V().cdata(), mesh_.time().deltaTValue(),
+            carry_->primitiveField().cdata()->v_, B.data()->v_
+        );
+    }
     if (!implicit_)
     {
         B -= A*uRef_;
@@ -474,7 +526,8 @@ void Foam::bfb::demCoupling::evolve
     Info<< "bfbCoupling: " << nSubSteps_ << " DEM steps in " << demSeconds_
         << " s, coupling " << couplingSeconds_ << " s; eps_g " << gMin(voidfraction_)
         << " .. " << gMax(voidfraction_) << ", " << nClipped_ << " cells clipped, "
-        << returnReduce(nLost_, sumOp<label>()) << " particles outside the mesh" << endl;
+        << returnReduce(nLost_, sumOp<label>()) << " particles outside the mesh; "
+        << "gas-particle impulse " << impulseTotal_ << " N s" << endl;
 }
 
 
@@ -488,16 +541,21 @@ Foam::bfb::demCoupling::momentumSource(volVectorField& U) const
 void Foam::bfb::demCoupling::correct(const volVectorField& U)
 {
     const scalar dt = mesh_.time().deltaTValue();
-    double total[3];
-    bfb_exchange_mismatch
-    (
-        mesh_.nCells(), mesh_.V().cdata(), dt, Ksum_.primitiveField().cdata(),
-        U.primitiveField().cdata()->v_, uRef_.cdata()->v_, carry_.data()->v_, total
-    );
-    gasMomentumTotal_ = gSum
-    (
-        (Sexplicit_.primitiveField() - Ksum_.primitiveField()*U.primitiveField())*mesh_.V()
-    )*dt;
+    if (carry_.valid())
+    {
+        double total[3];
+        bfb_exchange_mismatch
+        (
+            mesh_.nCells(), mesh_.V().cdata(), dt, Ksum_.primitiveField().cdata(),
+            U.primitiveField().cdata()->v_, uRef_.cdata()->v_,
+            carry_->primitiveFieldRef().data()->v_, total
+        );
+    }
+    // What the gas received at its new velocity, and at the velocity the particles saw
+    const scalarField& A = Ksum_.primitiveField();
+    const vectorField& B = Sexplicit_.primitiveField();
+    gasMomentumTotal_ = gSum((B - A*U.primitiveField())*mesh_.V())*dt;
+    gasMomentumAtRef_ = gSum((B - A*uRef_)*mesh_.V())*dt;
 }
 
 

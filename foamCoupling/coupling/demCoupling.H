@@ -12,21 +12,25 @@ Description
         exactly over the DEM sub-steps of one CFD step;
       - the impulses J_i the particles actually received come back, and the gas gets
         the implicit source -sum_i K_i (u - vbar_i)/V_c, vbar_i = u*_i - J_i/(K_i dt),
-        written as -fvm::Sp(A, U) + B; the linearisation mismatch of each solve is
-        carried into the next step, so that the momentum the gas receives is minus
-        the particle impulses to round-off (foamCoupling/kernels/include/bfbExchange.h);
+        written as -fvm::Sp(A, U) + B, so that the momentum the gas receives is minus
+        the particle impulses to round-off at the velocity the particles saw
+        (foamCoupling/kernels/include/bfbExchange.h);
       - the gas fraction eps_g (field 'voidfraction') from the particle positions,
         'centre' (Eq. (5)) or 'divided' (volume split over the cells a sphere overlaps).
 
     Dictionary constant/couplingProperties:
     \verbatim
     demInputScript      "DEM/in.liggghts";  // LIGGGHTS input; defines fix bfb/exchange
+    demInitialRestart   "DEM/restart.settled"; // the bed at the first start (default)
     demLogFile          "log.liggghts";
     voidage             centre;             // centre | divided
     voidfractionBounds  (0.3 1);            // eps_min eps_max: clipped, count reported
     drag                Gidaspow;           // Gidaspow GidaspowBlended WenYu DiFelice Beetstra
     gasVelocityAtParticle cell;             // cell | interpolated
     exchange            implicit;           // implicit | explicit (comparison only)
+    carryMismatch       no;                 // carry each solve's linearisation mismatch
+                                            // to the next step (exact running total;
+                                            // oscillates for stiff drag: see readSettings)
     particleDensity     1680;               // kg/m3, for the start-of-run diagnostics
     \endverbatim
 
@@ -77,12 +81,12 @@ private:
     bfb_drag_model drag_;
     velocitySampling sampling_;
     bool implicit_;
+    bool carryMismatch_;
     scalar epsMin_, epsMax_;
     label nSubSteps_;
 
     // LIGGGHTS
     std::unique_ptr<liggghtsInstance> dem_;
-    bool firstRun_;
 
     // Face-based mesh description for the particle walk
     std::vector<int32_t> cellFaceOffsets_, cellFaces_;
@@ -100,7 +104,7 @@ private:
     volScalarField Ksum_;       // A_c = sum K_i/V_c, kg/(m3 s)
     volVectorField Sexplicit_;  // B_c, N/m3
     vectorField uRef_;          // u at which the source was linearised, m/s
-    vectorField carry_;         // pending linearisation mismatch M_c, kg m/s
+    autoPtr<volVectorField> carry_; // pending linearisation mismatch M_c, kg m/s (carryMismatch only)
 
     // Diagnostics
     label nClipped_;
@@ -108,6 +112,7 @@ private:
     scalar demSeconds_, couplingSeconds_;
     vector impulseTotal_;       // sum of J over the last step, N s
     vector gasMomentumTotal_;   // momentum given to the gas over the last step, N s
+    vector gasMomentumAtRef_;   // the same at the gas velocity the particles saw, N s
 
 
     // Private Member Functions
@@ -148,12 +153,15 @@ public:
     //- After the gas solve: the linearisation mismatch, carried to the next step
     void correct(const volVectorField& U);
 
-    //- Sum of the particle impulses (N s) and of the momentum the gas received
-    //  over the last step, including the carry; equal and opposite
+    //- Sum of the particle impulses (N s) over the last step, the momentum the gas
+    //  received at its new velocity, and at the velocity the particles saw (which
+    //  is minus the impulses to round-off)
     const vector& impulseTotal() const { return impulseTotal_; }
     const vector& gasMomentumTotal() const { return gasMomentumTotal_; }
+    const vector& gasMomentumAtReference() const { return gasMomentumAtRef_; }
 
-    //- Writes the LIGGGHTS restart beside the time directory
+    //- Writes the LIGGGHTS restart DEM/restart.<time> for a restart from this time;
+    //  the DEM script reads it as ${demRestart}
     void write() const;
 };
 

@@ -97,6 +97,21 @@ def main():
     check(rel < 1e-6 and np.max(np.abs(eps_par - serial_eps)) < 1e-12,
           "2 ranks: bed pressure drop equals the serial one, relative difference %.1e (< 1e-6)" % rel)
 
+    # Restart: stop at a write time, restart from it; the same pressure drop.
+    subprocess.run(["./Allrun", "-U", "0.002"], cwd=case, check=True)
+    dp_whole = rows(read_scalar_field(os.path.join(case, last, "p")))
+    dp_whole = dp_whole[j0] - dp_whole[j1]
+    shutil.rmtree(os.path.join(case, last))
+    cd = os.path.join(case, "system", "controlDict")
+    text = open(cd).read()
+    open(cd, "w").write(text.replace("startFrom       startTime;", "startFrom       latestTime;"))
+    p = subprocess.run("bfbReactingDEMFoam > log.restart 2>&1", cwd=case, shell=True)
+    open(cd, "w").write(text)
+    p_restart = rows(read_scalar_field(os.path.join(case, last, "p")))
+    rel = abs((p_restart[j0] - p_restart[j1]) / dp_whole - 1)
+    check(p.returncode == 0 and rel < 1e-10,
+          "restart from a write time: bed pressure drop as uninterrupted, relative difference %.1e (< 1e-10)" % rel)
+
     print("%d passed, %d failed" % (passes[0], len(failures)))
     if not a.keep:
         shutil.rmtree(work)

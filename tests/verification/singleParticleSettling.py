@@ -75,6 +75,23 @@ def main():
           % (100 * err_transient, t[-1]))
     tau = MP / K_gidaspow(v_t)
     check(t[-1] > 4 * tau, "ran %.1f response times (tau = %.4f s)" % (t[-1] / tau, tau))
+    # Restart from the write time 0.2 s: the particle continues as if never stopped
+    # (fields are written with 17 digits: doubles round-trip exactly).
+    v_whole = vy[-1]
+    cd = os.path.join(case, "system", "controlDict")
+    text = open(cd).read()
+    for d in os.listdir(case):
+        if d in ("0.3", "0.4"):
+            shutil.rmtree(os.path.join(case, d))
+    open(cd, "w").write(text.replace("startFrom       startTime;", "startFrom       latestTime;"))
+    subprocess.run("rm -f DEM/trajectory.txt && bfbReactingDEMFoam > log.restart 2>&1", cwd=case, shell=True, check=True)
+    open(cd, "w").write(text)
+    d2 = np.loadtxt(os.path.join(case, "DEM", "trajectory.txt"))
+    rel = abs(d2[-1, 2] / v_whole - 1)
+    # LIGGGHTS counts its time from the restart: the rows are the second half's.
+    check(len(d2) == len(t) // 2 and rel < 1e-6,
+          "restart from 0.2 s: velocity at %.2f s as uninterrupted, relative difference %.1e (< 1e-6)"
+          % (t[-1], rel))
     print("%d passed, %d failed" % (passes[0], len(failures)))
     if not a.keep:
         shutil.rmtree(work)

@@ -33,7 +33,8 @@ namespace
 Foam::bfb::liggghtsInstance::liggghtsInstance
 (
     const std::string& inputScript,
-    const std::string& logFile
+    const std::string& logFile,
+    const std::vector<std::pair<std::string, std::string>>& variables
 )
 :
     lmp_(nullptr),
@@ -49,6 +50,12 @@ Foam::bfb::liggghtsInstance::liggghtsInstance
         initialisedMpi_ = true;
     }
     std::vector<std::string> args = {"liggghts", "-log", logFile, "-screen", "none"};
+    for (const auto& v : variables)
+    {
+        args.push_back("-var");
+        args.push_back(v.first);
+        args.push_back(v.second);
+    }
     std::vector<char*> argv;
     for (auto& a : args) argv.push_back(&a[0]);
     LAMMPS_NS::LAMMPS* lmp = new LAMMPS_NS::LAMMPS(int(argv.size()), argv.data(), MPI_COMM_WORLD);

@@ -16,6 +16,7 @@ Description
 #define bfb_liggghtsInstance_H
 
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace Foam
@@ -32,8 +33,14 @@ class liggghtsInstance
 public:
 
     //- Creates LIGGGHTS on MPI_COMM_WORLD (initialising MPI if nobody has), logging
-    //  to logFile, and runs the input script (which must define fix bfb/exchange).
-    liggghtsInstance(const std::string& inputScript, const std::string& logFile);
+    //  to logFile, defines the index-style variables (name, value) as '-var' does,
+    //  and runs the input script (which must define fix bfb/exchange).
+    liggghtsInstance
+    (
+        const std::string& inputScript,
+        const std::string& logFile,
+        const std::vector<std::pair<std::string, std::string>>& variables
+    );
 
     ~liggghtsInstance();
 
