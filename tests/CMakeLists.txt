@@ -25,3 +25,7 @@ if(BFB_BUILD_FOAM_TESTS)
   bfb_add_test(NAME coupled_packed_bed_ergun LABEL integration TIMEOUT 1200
     COMMAND bash -c "${BFB_FOAM_ENV} exec ${BFB_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/verification/packedBed.py")
 endif()
+if(BFB_BUILD_FOAM_TESTS)
+  bfb_add_test(NAME coupled_stiff_drag LABEL integration
+    COMMAND bash -c "${BFB_FOAM_ENV} exec ${BFB_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/verification/singleParticleSettling.py --stiff")
+endif()

@@ -50,6 +50,8 @@ int main(int argc, char *argv[])
         ++runTime;
         Info<< "Time = " << runTime.timeName() << nl << endl;
 
+        const scalar gasMassOld = fvc::domainIntegrate(coupling.voidfraction()*rho).value();
+
         // Particles first: they see the gas of the last step; eps_g and the
         // momentum source then hold for this step's gas solve.
         coupling.evolve(U, p, rho, mu);
@@ -66,6 +68,28 @@ int main(int argc, char *argv[])
         coupling.correct(U);
 
         rho = thermo.rho();
+
+        // Gas mass balance of the step: accumulation + net outflow = 0
+        {
+            const scalar gasMass = fvc::domainIntegrate(alpha*rho).value();
+            scalar outflow = 0;
+            forAll(phi.boundaryField(), patchi)
+            {
+                if (!phi.boundaryField()[patchi].coupled())
+                {
+                    outflow += sum(phi.boundaryField()[patchi]);
+                }
+            }
+            reduce(outflow, sumOp<scalar>());
+            const scalar dt = runTime.deltaTValue();
+            Info<< "gas mass balance: accumulation " << gasMass - gasMassOld
+                << " kg, net outflow " << outflow*dt << " kg, imbalance/mass "
+                << (gasMass - gasMassOld + outflow*dt)/gasMass << nl
+                << "momentum exchange: particles received " << coupling.impulseTotal()
+                << " N s, gas received " << coupling.gasMomentumAtReference()
+                << " N s at the velocity the particles saw ("
+                << coupling.gasMomentumTotal() << " N s at its new velocity)" << endl;
+        }
 
         runTime.write();
         if (runTime.writeTime())
