@@ -19,17 +19,11 @@ import numpy as np
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 INPUTS = os.path.join(HERE, "inputs")
+sys.path.insert(0, os.path.join(HERE, "..", "..", "tests", "python"))
+from bfbtest import check, finish  # noqa: E402
 RADIUS, DENSITY, KN = 0.0625e-3, 1680.0, 1000.0
 MASS = 4.0 / 3.0 * math.pi * RADIUS**3 * DENSITY
-failures = []
-passes = [0]
 
-
-def check(ok, what):
-    print(("PASS " if ok else "FAIL ") + what)
-    passes[0] += ok
-    if not ok:
-        failures.append(what)
 
 
 def collision_time(k, m_eff, e):
@@ -204,8 +198,7 @@ def main():
     a.workdir = a.workdir or tempfile.mkdtemp(prefix="bfb_collisions_")
     os.makedirs(a.workdir, exist_ok=True)
     {"headon": headon, "wall": wall, "oblique": oblique, "guard": guard, "plain": plain, "mpi": mpi}[a.check](a)
-    print("%d passed, %d failed" % (passes[0], len(failures)))
-    sys.exit(1 if failures else 0)
+    finish()
 
 
 if __name__ == "__main__":

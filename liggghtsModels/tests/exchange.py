@@ -17,18 +17,13 @@ import numpy as np
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 INPUTS = os.path.join(HERE, "inputs")
+sys.path.insert(0, os.path.join(HERE, "..", "..", "tests", "python"))
+from bfbtest import check, finish  # noqa: E402
 MASS = 4.0 / 3.0 * math.pi * 0.0625e-3**3 * 1680.0  # kg, the paper's particle
 U_GAS = np.array([0.1, 0.2, -0.05])                   # m/s, in in.exchangeMomentum
 V0 = np.array([1.0, -1.0, 0.5])
 TAU = 1e-4                                            # s, the relaxation time tested
-passes, failures = [0], []
 
-
-def check(ok, what):
-    print(("PASS " if ok else "FAIL ") + what)
-    passes[0] += bool(ok)
-    if not ok:
-        failures.append(what)
 
 
 def run(a, infile, variables, expect_ok=True, text=None):
@@ -170,8 +165,7 @@ def main():
     os.makedirs(a.workdir, exist_ok=True)
     {"momentum": momentum, "gravity": gravity, "explicit": explicit, "heat": heat, "noise": noise,
      "errors": errors}[a.check](a)
-    print("%d passed, %d failed" % (passes[0], len(failures)))
-    sys.exit(1 if failures else 0)
+    finish()
 
 
 if __name__ == "__main__":

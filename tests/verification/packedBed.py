@@ -18,38 +18,15 @@ import tempfile
 
 import numpy as np
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "python"))
+from bfbtest import CATALYST, FEED_GAS, check, ergun_gradient, finish, read_scalar_field  # noqa: E402
+
 CASE = os.path.join(os.environ["BFB_PROJECT_DIR"], "tutorials", "verification", "packedBed")
 NX, NY, NZ, DY = 2, 16, 2, 0.5e-3
-MU, D = 2.70e-5, 1.25e-4
-RHO_G = 101325.0 * 15.0084e-3 / (8.314462618 * 673.0)
 ROWS = (3, 5)   # pressure rows: centres at 1.75 and 2.75 mm, inside the bed (1 mm .. ~4 mm)
-passes, failures = [0], []
-
-
-def check(ok, what):
-    print(("PASS " if ok else "FAIL ") + what)
-    passes[0] += bool(ok)
-    if not ok:
-        failures.append(what)
-
-
-def read_scalar_field(path):
-    text = open(path).read()
-    m = re.search(r"internalField\s+nonuniform\s+List<scalar>\s*(\d+)\s*\(", text)
-    if m:
-        n = int(m.group(1))
-        return np.array(text[m.end():].split(")")[0].split(), dtype=float)[:n]
-    m = re.search(r"internalField\s+uniform\s+([^;]+);", text)
-    return np.full(NX * NY * NZ, float(m.group(1)))
-
-
 def rows(field):
     # blockMesh order: x fastest, then y, then z
     return field.reshape(NZ, NY, NX).mean(axis=(0, 2))
-
-
-def ergun(U, eps):
-    return 150 * MU * U * (1 - eps) ** 2 / (eps**3 * D**2) + 1.75 * RHO_G * U**2 * (1 - eps) / (eps**3 * D)
 
 
 def main():
@@ -66,7 +43,7 @@ def main():
             raise SystemExit("FAIL: the case did not run at U = %g m/s" % U)
         times = sorted((d for d in os.listdir(case) if re.match(r"^[0-9.]+$", d) and d != "0"), key=float)
         last, before = times[-1], times[-2]
-        p_last = rows(read_scalar_field(os.path.join(case, last, "p")))
+        p_last = rows(read_scalar_field(os.path.join(case, last, "p"), NX * NY * NZ))
         p_before = rows(read_scalar_field(os.path.join(case, before, "p")))
         eps = rows(read_scalar_field(os.path.join(case, last, "voidfraction")))
         j0, j1 = ROWS
@@ -74,7 +51,7 @@ def main():
         dpdl_before = (p_before[j0] - p_before[j1]) / ((j1 - j0) * DY)
         # voidage of the gas between the two rows' centres
         eps_bed = (0.5 * eps[j0] + eps[j0 + 1:j1].sum() + 0.5 * eps[j1]) / (j1 - j0)
-        ref = ergun(U, eps_bed)
+        ref = ergun_gradient(U, eps_bed)
         check(abs(dpdl / dpdl_before - 1) < 1e-3, "U=%g: steady (dP/L changed %.1e between t=%s and %s)"
               % (U, abs(dpdl / dpdl_before - 1), before, last))
         check(abs(dpdl / ref - 1) < 0.05, "U=%g m/s: dP/L = %.1f Pa/m vs Ergun %.1f Pa/m at eps = %.4f, error %.2f%% (< 5%%)"
@@ -90,7 +67,7 @@ def main():
                 "numberOfSubdomains 2;\nmethod simple;\ncoeffs { n (1 2 1); }\n")
     subprocess.run(["./Allrun", "-U", "0.002", "-np", "2"], cwd=case, env=env, check=True)
     last = sorted((d for d in os.listdir(case) if re.match(r"^[0-9.]+$", d) and d != "0"), key=float)[-1]
-    p_par = rows(read_scalar_field(os.path.join(case, last, "p")))
+    p_par = rows(read_scalar_field(os.path.join(case, last, "p"), NX * NY * NZ))
     eps_par = rows(read_scalar_field(os.path.join(case, last, "voidfraction")))
     j0, j1 = ROWS
     rel = abs((p_par[j0] - p_par[j1]) / serial_dp - 1)
@@ -99,7 +76,7 @@ def main():
 
     # Restart: stop at a write time, restart from it; the same pressure drop.
     subprocess.run(["./Allrun", "-U", "0.002"], cwd=case, check=True)
-    dp_whole = rows(read_scalar_field(os.path.join(case, last, "p")))
+    dp_whole = rows(read_scalar_field(os.path.join(case, last, "p"), NX * NY * NZ))
     dp_whole = dp_whole[j0] - dp_whole[j1]
     shutil.rmtree(os.path.join(case, last))
     cd = os.path.join(case, "system", "controlDict")
@@ -107,15 +84,14 @@ def main():
     open(cd, "w").write(text.replace("startFrom       startTime;", "startFrom       latestTime;"))
     p = subprocess.run("bfbReactingDEMFoam > log.restart 2>&1", cwd=case, shell=True)
     open(cd, "w").write(text)
-    p_restart = rows(read_scalar_field(os.path.join(case, last, "p")))
+    p_restart = rows(read_scalar_field(os.path.join(case, last, "p"), NX * NY * NZ))
     rel = abs((p_restart[j0] - p_restart[j1]) / dp_whole - 1)
     check(p.returncode == 0 and rel < 1e-10,
           "restart from a write time: bed pressure drop as uninterrupted, relative difference %.1e (< 1e-10)" % rel)
 
-    print("%d passed, %d failed" % (passes[0], len(failures)))
     if not a.keep:
         shutil.rmtree(work)
-    sys.exit(1 if failures else 0)
+    finish()
 
 
 if __name__ == "__main__":

@@ -26,24 +26,16 @@ import numpy as np
 from scipy.integrate import solve_ivp
 from scipy.optimize import brentq
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "python"))
+from bfbtest import CATALYST, FEED_GAS, check, ergun_gradient, finish, read_scalar_field  # noqa: E402
+
 CASE = os.path.join(os.environ["BFB_PROJECT_DIR"], "tutorials", "verification", "singleParticleSettling")
-R_GAS, P, T, M = 8.314462618, 101325.0, 673.0, 15.0084e-3   # the case's gas
-MU, RHO_P, G = 2.70e-5, 1680.0, 9.81
-D = 1.25e-4
-RHO_G = P * M / (R_GAS * T)
+MU, RHO_P, G = FEED_GAS.mu, CATALYST.rho, 9.81
+D = CATALYST.d
+RHO_G = FEED_GAS.rho
 VP = math.pi / 6 * D**3
 MP = RHO_P * VP
 EPS = 1.0 - VP / (5e-3) ** 3          # one particle in a 5 mm cell
-passes, failures = [0], []
-
-
-def check(ok, what):
-    print(("PASS " if ok else "FAIL ") + what)
-    passes[0] += bool(ok)
-    if not ok:
-        failures.append(what)
-
-
 def K_gidaspow(speed):
     re = EPS * RHO_G * D * speed / MU
     cd_re = 24.0 * (1 + 0.15 * re**0.687) if re <= 1000 else 0.44 * re
@@ -97,8 +89,7 @@ def stiff(a):
     blew_up = rc != 0 or len(d) == 0 or not np.all(np.isfinite(d)) or np.max(np.abs(d[:, 2])) > 100 * v_t
     check(blew_up, "stiff, explicit drag force at dt = 100 tau: blows up (max |v| = %.3g m/s, %d steps, exit %d)"
           % (np.max(np.abs(d[:, 2])) if len(d) else float("nan"), len(d), rc))
-    print("%d passed, %d failed" % (passes[0], len(failures)))
-    sys.exit(1 if failures else 0)
+    finish()
 
 
 def main():
@@ -166,10 +157,9 @@ def main():
     check(len(d2) == len(t) // 2 and rel < 1e-6,
           "restart from 0.2 s: velocity at %.2f s as uninterrupted, relative difference %.1e (< 1e-6)"
           % (t[-1], rel))
-    print("%d passed, %d failed" % (passes[0], len(failures)))
     if not a.keep:
         shutil.rmtree(work)
-    sys.exit(1 if failures else 0)
+    finish()
 
 
 if __name__ == "__main__":

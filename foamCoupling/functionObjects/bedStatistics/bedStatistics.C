@@ -45,6 +45,9 @@ Foam::functionObjects::bedStatistics::bedStatistics
     direction_(0, 1, 0),
     threshold_(0.8),
     nBins_(100),
+    rangeGiven_(false),
+    rangeMin_(0),
+    rangeMax_(0),
     minValue_(0),
     maxValue_(0),
     meanValue_(0),
@@ -96,6 +99,20 @@ bool Foam::functionObjects::bedStatistics::read(const dictionary& dict)
             << exit(FatalIOError);
     }
 
+    rangeGiven_ = dict.found("heightRange");
+    if (rangeGiven_)
+    {
+        const Vector2D<scalar> range = dict.get<Vector2D<scalar>>("heightRange");
+        rangeMin_ = range.x();
+        rangeMax_ = range.y();
+        if (!(rangeMax_ > rangeMin_))
+        {
+            FatalIOErrorInFunction(dict)
+                << "heightRange " << range << " must be (min max) with max > min"
+                << exit(FatalIOError);
+        }
+    }
+
     return true;
 }
 
@@ -133,8 +150,8 @@ bool Foam::functionObjects::bedStatistics::execute()
 
     // Global height range from the mesh points, so that bins agree across ranks.
     const scalarField pointHeight(mesh_.points() & direction_);
-    const scalar hMin = returnReduce(gMin(pointHeight), minOp<scalar>());
-    const scalar hMax = returnReduce(gMax(pointHeight), maxOp<scalar>());
+    const scalar hMin = rangeGiven_ ? rangeMin_ : returnReduce(gMin(pointHeight), minOp<scalar>());
+    const scalar hMax = rangeGiven_ ? rangeMax_ : returnReduce(gMax(pointHeight), maxOp<scalar>());
 
     scalarList binVolume(nBins_, Zero);
     scalarList binGasVolume(nBins_, Zero);

@@ -20,6 +20,8 @@ Usage
         direction       (0 1 0);        // upwards (default: minus gravity if set, else y)
         threshold       0.8;            // bed surface (default 0.8; 0 < threshold < 1)
         nBins           180;            // height sections (default 100)
+        heightRange     (0.001 0.09);   // m, the sections' span (default: the mesh's);
+                                        // start it at the distributor or the bed floor
         writeControl    timeStep;
     }
     \endverbatim
@@ -58,6 +60,8 @@ class bedStatistics
         vector direction_;
         scalar threshold_;
         label nBins_;
+        bool rangeGiven_;
+        scalar rangeMin_, rangeMax_;  // m
 
         // Last computed values
         scalar minValue_, maxValue_, meanValue_, bedHeight_;

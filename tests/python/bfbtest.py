@@ -1,0 +1,65 @@
+"""Shared helpers of BFBcoupling's Python test drivers (run by Debian's /usr/bin/python3).
+
+    from bfbtest import check, finish, read_scalar_field, FEED_GAS
+Each driver reports 'PASS ...'/'FAIL ...' lines and ends with the plain
+'N passed, N failed' line that CI reads."""
+import math
+import re
+import sys
+
+import numpy as np
+
+_passed, _failed = [0], []
+
+
+def check(ok, what):
+    """Records one check and prints it."""
+    print(("PASS " if ok else "FAIL ") + what)
+    if ok:
+        _passed[0] += 1
+    else:
+        _failed.append(what)
+    return bool(ok)
+
+
+def finish():
+    """Prints the closing line and exits non-zero if any check failed."""
+    print("%d passed, %d failed" % (_passed[0], len(_failed)))
+    sys.exit(1 if _failed else 0)
+
+
+def read_scalar_field(path, n_cells=None):
+    """internalField of an ASCII OpenFOAM volScalarField, as an array (uniform values
+    need n_cells)."""
+    text = open(path).read()
+    m = re.search(r"internalField\s+nonuniform\s+List<scalar>\s*(\d+)\s*\(", text)
+    if m:
+        n = int(m.group(1))
+        return np.array(text[m.end():].split(")")[0].split(), dtype=float)[:n]
+    m = re.search(r"internalField\s+uniform\s+([^;]+);", text)
+    if m is None or n_cells is None:
+        raise ValueError("%s: no internalField list" % path)
+    return np.full(n_cells, float(m.group(1)))
+
+
+class FEED_GAS:
+    """The verification cases' gas: the paper's feed CO:H2:Ar = 0.2:0.6:0.2 at 673 K and
+    1 atm as one ideal gas (constant/thermophysicalProperties of those cases)."""
+    T = 673.0                     # K
+    p = 101325.0                  # Pa
+    M = 15.0084e-3                # kg/mol
+    mu = 2.70e-5                  # Pa s
+    rho = p * M / (8.314462618 * T)   # kg/m3
+
+
+class CATALYST:
+    """The paper's particle (Table 2)."""
+    d = 1.25e-4                   # m
+    rho = 1680.0                  # kg/m3
+    volume = math.pi / 6 * d**3   # m3
+    mass = rho * volume           # kg
+
+
+def ergun_gradient(U, eps, d=CATALYST.d, mu=FEED_GAS.mu, rho=FEED_GAS.rho):
+    """Ergun (1952): pressure gradient (Pa/m) of a packed bed at superficial velocity U."""
+    return 150 * mu * U * (1 - eps) ** 2 / (eps**3 * d**2) + 1.75 * rho * U**2 * (1 - eps) / (eps**3 * d)
