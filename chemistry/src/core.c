@@ -123,6 +123,7 @@ void bfbchem_p_range(double *pmin_Pa, double *pmax_Pa) {
 }
 
 int bfbchem_check_Tp(bfbchem_t *chem, double T_K, double p_Pa) {
+  if (!chem) return BFBCHEM_EARG;
   double pmin, pmax;
   bfbchem_p_range(&pmin, &pmax);
   if (!isfinite(T_K) || T_K < chem->Tmin || T_K > chem->Tmax)

@@ -357,7 +357,7 @@ int bfbchem_equilibrate_HP(bfbchem_t *c, double T0, double p_Pa, const double X0
   fb = mix_h(c, b, n) - h0;
   if (fa > 0.0 || fb < 0.0)
     return bfb_fail(c, BFBCHEM_ERANGE, "adiabatic equilibrium temperature outside [%g, %g] K", c->Tmin, c->Tmax);
-  int side = 0;
+  int side = 0, conv = 0;
   double T = T0;
   for (int it = 0; it < 200; ++it) {
     T = (a * fb - b * fa) / (fb - fa);
@@ -365,7 +365,10 @@ int bfbchem_equilibrate_HP(bfbchem_t *c, double T0, double p_Pa, const double X0
     if ((rc = equil_extents(c, T, p_Pa, X0, xi))) return rc;
     amounts(X0, xi, n);
     double f = mix_h(c, T, n) - h0;
-    if (fabs(f) < 1e-10 * (fabs(h0) + 1e3) || b - a < 1e-10 * T) break;
+    if (fabs(f) < 1e-10 * (fabs(h0) + 1e3) || b - a < 1e-10 * T) {
+      conv = 1;
+      break;
+    }
     if (f > 0.0) {
       b = T;
       fb = f;
@@ -378,6 +381,8 @@ int bfbchem_equilibrate_HP(bfbchem_t *c, double T0, double p_Pa, const double X0
       side = 1;
     }
   }
+  if (!conv) /* review: 200 iterations without convergence used to return success */
+    return bfb_fail(c, BFBCHEM_ECONV, "adiabatic equilibrium: no convergence in T (last %g K, bracket [%g, %g] K)", T, a, b);
   *Teq = T;
   to_fractions(n, Xeq);
   return BFBCHEM_SUCCESS;

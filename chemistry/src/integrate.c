@@ -260,7 +260,7 @@ static int rosenbrock(bfbchem_t *c, ode_t *o, double *y, double tend, bfbchem_st
       h *= 0.25;
       st->rejected++;
       last_rejected = 1;
-      if (h < 1e-16 * tend) return bfb_fail(c, BFBCHEM_ECONV, "Rosenbrock: singular iteration matrix");
+      if (!(t + h > t)) return bfb_fail(c, BFBCHEM_ECONV, "Rosenbrock: singular iteration matrix");
       continue;
     }
     /* the pivots' reciprocals, so that the 6 solves of a step multiply instead of divide */
@@ -316,7 +316,10 @@ static int rosenbrock(bfbchem_t *c, ode_t *o, double *y, double tend, bfbchem_st
       }
       h *= fac;
       last_rejected = 1;
-      if (h < 1e-16 * tend)
+      /* underflow relative to t, not to tend: the p_H2 -> 0 face with CH4 + H2O present at
+       * high p and catalyst loading has an initial transient ~1e-22 s long (the regularised
+       * reverse rate of Eq. (16) is ~1e13 mol/(s kg_cat)), which must be resolved from t = 0 */
+      if (!(t + h > t))
         return bfb_fail(c, BFBCHEM_ECONV, "Rosenbrock: step size underflow at t = %g s", t);
     }
   }
@@ -612,6 +615,8 @@ int bfbchem_cell_advance(bfbchem_t *c, double *T_K, double p_Pa, double Y[BFBCHE
   /* No catalyst: nothing to do -- decided before any other work so that the (many)
    * catalyst-free cells of the freeboard cost one comparison. */
   if (!(cat_kg_m3 > 0.0)) {
+    if (isnan(cat_kg_m3)) /* a NaN loading is an error, not a catalyst-free cell (review) */
+      return bfb_fail(c, BFBCHEM_EARG, "cell_advance: catalyst loading is NaN");
     st->skipped = 1;
     return BFBCHEM_SUCCESS;
   }

@@ -19,6 +19,22 @@ static void rstrip(char *s) {
   while (n > 0 && (s[n - 1] == '\n' || s[n - 1] == '\r' || isspace((unsigned char)s[n - 1]))) s[--n] = '\0';
 }
 
+/* fgets that does not split a line longer than the buffer silently into two (which made
+ * the rest of the line parse as a new one, with wrong line numbers in later errors).
+ * 1: a line was read, 0: end of file, -1: the line is too long. */
+static int get_line(char *buf, int size, FILE *f) {
+  if (!fgets(buf, size, f)) return 0;
+  size_t n = strlen(buf);
+  if (n + 1 == (size_t)size && buf[n - 1] != '\n') {
+    int ch = getc(f);
+    if (ch == EOF) return 1; /* the last line, without a newline, exactly fills the buffer */
+    ungetc(ch, f);
+    return -1;
+  }
+  return 1;
+}
+#define TOO_LONG_MSG "%s:%d: line longer than %d characters"
+
 /* Copy columns [a, b) (0-based) of a fixed-format line, blank-padded when short. */
 static void cols(const char *line, size_t a, size_t b, char *out) {
   size_t n = strlen(line), j = 0;
@@ -55,8 +71,12 @@ int bfb_read_therm(bfbchem_t *c, const char *path) {
   int lineno = 0, found[BFBCHEM_NSP] = {0};
   int in_thermo = 0, ranges_line = 0;
   int rc = BFBCHEM_SUCCESS;
-  while (fgets(line, sizeof line, f)) {
+  for (int gl; (gl = get_line(line, (int)sizeof line, f)) != 0;) {
     ++lineno;
+    if (gl < 0) {
+      rc = bfb_fail(c, BFBCHEM_EPARSE, TOO_LONG_MSG, path, lineno, LINE_MAX_CHARS - 2);
+      goto done;
+    }
     rstrip(line);
     if (line[0] == '!' || line[0] == '\0') continue;
     if (!in_thermo) {
@@ -120,11 +140,16 @@ int bfb_read_therm(bfbchem_t *c, const char *path) {
     }
     double a[15];
     for (int l = 0; l < 3; ++l) {
-      if (!fgets(line, sizeof line, f)) {
+      int glr = get_line(line, (int)sizeof line, f);
+      if (glr == 0) {
         rc = bfb_fail(c, BFBCHEM_EPARSE, "%s:%d: species %s: record ends early", path, lineno, name);
         goto done;
       }
       ++lineno;
+      if (glr < 0) {
+        rc = bfb_fail(c, BFBCHEM_EPARSE, TOO_LONG_MSG, path, lineno, LINE_MAX_CHARS - 2);
+        goto done;
+      }
       rstrip(line);
       if (strlen(line) < 80 || line[79] != '2' + l) {
         rc = bfb_fail(c, BFBCHEM_EPARSE, "%s:%d: species %s: expected record line %d (in column 80)", path, lineno, name, l + 2);
@@ -185,8 +210,12 @@ int bfb_read_tran(bfbchem_t *c, const char *path) {
   if (!f) return bfb_fail(c, BFBCHEM_EIO, "%s: cannot open transport file: %s", path, strerror(errno));
   char line[LINE_MAX_CHARS];
   int lineno = 0, found[BFBCHEM_NSP] = {0}, rc = BFBCHEM_SUCCESS;
-  while (fgets(line, sizeof line, f)) {
+  for (int gl; (gl = get_line(line, (int)sizeof line, f)) != 0;) {
     ++lineno;
+    if (gl < 0) {
+      rc = bfb_fail(c, BFBCHEM_EPARSE, TOO_LONG_MSG, path, lineno, LINE_MAX_CHARS - 2);
+      goto done;
+    }
     char *bang = strchr(line, '!');
     if (bang) *bang = '\0';
     rstrip(line);
@@ -266,8 +295,12 @@ int bfb_read_mech(bfbchem_t *c, const char *path) {
   char line[LINE_MAX_CHARS];
   int lineno = 0, rc = BFBCHEM_SUCCESS;
   int have_mf[MF_N] = {0}, have_Tref = 0, have_eq = 0, have_peps = 0;
-  while (fgets(line, sizeof line, f)) {
+  for (int gl; (gl = get_line(line, (int)sizeof line, f)) != 0;) {
     ++lineno;
+    if (gl < 0) {
+      rc = bfb_fail(c, BFBCHEM_EPARSE, TOO_LONG_MSG, path, lineno, LINE_MAX_CHARS - 2);
+      goto done;
+    }
     char *hash = strchr(line, '#');
     if (hash) *hash = '\0';
     rstrip(line);

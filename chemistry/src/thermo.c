@@ -64,6 +64,7 @@ int bfbchem_species_thermo(bfbchem_t *chem, int k, double T_K, double *cp_J_molK
 }
 
 int bfbchem_reaction_enthalpy(bfbchem_t *chem, double T_K, double dH_J_mol[BFBCHEM_NRX]) {
+  if (!chem || !dH_J_mol) return BFBCHEM_EARG;
   int rc = bfbchem_check_Tp(chem, T_K, BFB_PATM_PA);
   if (rc) return rc;
   for (int r = 0; r < BFBCHEM_NRX; ++r) dH_J_mol[r] = 0.0;

@@ -32,12 +32,15 @@ import sys
 d = dict((l.split()[0], float(l.split()[1])) for l in open(sys.argv[1]))
 assert abs(sum(d[k] for k in ("CO", "H2", "CH4", "H2O", "CO2", "Ar")) - 1) < 1e-9, d
 assert 0.25 < d["CH4"] < 0.30 and d["CO"] < 0.01, d
+# independent element-potential solution of the same therm.dat data (review, scipy)
+ref = {"CO": 0.00154366, "H2": 0.13758153, "CH4": 0.27536451, "H2O": 0.24212687, "CO2": 0.03323764, "Ar": 0.31014580}
+assert all(abs(d[k] - ref[k]) < 2e-8 for k in ref), (d, ref)
 PYEOF
 }
 ok "$BIN" rates -T 673 -p 101325 -X $FEED && {
   cat "$tmp/out"
   r=$(val r_METH); w=$(val omega_H2)
-  "$PY" -c "import sys; r=float('$r'); w=float('$w'); assert r > 0.1 and abs(w + 3*r) < 1e-9*r" || { echo "FAIL: rates"; fail=1; }
+  "$PY" -c "import sys; r=float('$r'); w=float('$w'); assert r > 0.1 and abs(w + 3*r) < 1e-9*r and abs(r/0.66788190 - 1) < 1e-6" || { echo "FAIL: rates"; fail=1; }
 }
 ok "$BIN" pfr -T 673 -p 101325 -X $FEED --W-over-F 50 && {
   cat "$tmp/out"

@@ -44,6 +44,19 @@ int main(void) {
     for (int k = 0; k < 6; ++k) printf(" %s=%.5f", bfbchem_species_name(k), X[k]);
     printf("\n");
   }
+  /* independent reference (review): element-potential solution of the same GRI-Mech 3.0
+   * polynomials (therm.dat parsed separately) with scipy, 1 atm, mole fractions to 1e-8 */
+  static const double ref_atm[3][6] = {
+      {0.00032171, 0.08719400, 0.29686845, 0.27531124, 0.02155721, 0.31874738},
+      {0.00154366, 0.13758153, 0.27536451, 0.24212687, 0.03323764, 0.31014580},
+      {0.00582800, 0.19911716, 0.24793952, 0.20253123, 0.04540829, 0.29917581}};
+  for (int it = 0; it < 3; ++it) {
+    double Xr[6];
+    CHECK_RC(bfbchem_equilibrate_TP(c, Ts[it], 101325.0, feed, Xr));
+    for (int k = 0; k < 6; ++k)
+      CHECK(fabs(Xr[k] - ref_atm[it][k]) < 2e-8, "T=%g %s: %.9f vs independent %.8f", Ts[it],
+            bfbchem_species_name(k), Xr[k], ref_atm[it][k]);
+  }
   /* minimum: perturbing along R1, R2 raises the Gibbs energy */
   double X[6];
   CHECK_RC(bfbchem_equilibrate_TP(c, 673.0, 101325.0, feed, X));

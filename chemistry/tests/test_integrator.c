@@ -89,7 +89,8 @@ int main(void) {
         ch = fmax(ch, fabs(Yref[k] - Y0[k]));
       }
       printf("%s rtol %.0e: relative error of the step's change %.2e, %ld steps\n", b ? "CVODE     " : "Rosenbrock", rt, e / ch, st.steps);
-      CHECK(e / ch < 200.0 * rt, "error follows tolerance: %g at rtol %g", e / ch, rt);
+      /* observed: Rosenbrock ~0.1 rtol, CVODE up to 1.4 rtol (review: was 200 rtol) */
+      CHECK(e / ch < 10.0 * rt, "error follows tolerance: %g at rtol %g", e / ch, rt);
       CHECK(e <= prev * 1.5 + 1e-15, "error decreases with rtol");
       prev = e;
     }
@@ -118,6 +119,7 @@ int main(void) {
   CHECK(tskip < 0.02 * tcell, "skipped cells cost < 2%% of a reacting cell");
   /* argument errors */
   CHECK(bfbchem_cell_advance(c, &Ts, P, Ys, 1.0, -1.0, 0, &st) == BFBCHEM_EARG, "negative dt");
+  CHECK(bfbchem_cell_advance(c, &Ts, P, Ys, NAN, 1e-5, 0, &st) == BFBCHEM_EARG, "NaN catalyst is not a skip");
   double Ybad[6] = {0.5, 0.6, 0, 0, 0, 0};
   CHECK(bfbchem_cell_advance(c, &Ts, P, Ybad, 1.0, 1.0, 0, &st) == BFBCHEM_ECOMP, "bad Y");
   CHECK(bfbchem_set_tolerances(c, 0.0, 1e-12) == BFBCHEM_EARG, "rtol > 0");

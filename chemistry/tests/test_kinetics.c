@@ -47,6 +47,16 @@ static void check_jac(const char *label, double T, double p, const double X[6]) 
       CHECK(e < 1e-6, "%s: dr%d/dX_%s analytic %.10g fd %.10g", label, j, bfbchem_species_name(k), J[j * 6 + k], Jfd[j][k]);
     }
   }
+  /* dr/dT against central differences (review: the T column was computed but not checked) */
+  for (int j = 0; j < 2; ++j) {
+    double rTp[2], rTm[2], hT = 1e-2;
+    bfbchem_rates(C, T + hT, p, X, rTp, NULL);
+    bfbchem_rates(C, T - hT, p, X, rTm, NULL);
+    double fd = (rTp[j] - rTm[j]) / (2 * hT);
+    double e = fabs(fd - JT[j]) / fmax(fabs(JT[j]), 1e-300);
+    if (e > worst) worst = e;
+    CHECK(e < 1e-6, "%s: dr%d/dT analytic %.10g fd %.10g", label, j, JT[j], fd);
+  }
   /* the species source Jacobian is nu times the rate Jacobian */
   double w[6], dw[36], dwT[6];
   CHECK_RC(bfbchem_source(C, T, p, X, w, dw, dwT));
@@ -64,6 +74,11 @@ int main(void) {
   CHECK_RC(bfbchem_rates(C, 673.0, P, feed, r, rf));
   printf("inlet rates at 673 K, 1 atm: r_METH = %.6g, r_WGS = %.6g mol/(s kg_cat)\n", r[0], r[1]);
   CHECK(r[0] > 0.1 && r[0] < 10.0 && r[1] == 0.0, "inlet rates");
+  /* Eq. (16) at the feed evaluated by hand (review, Python): k_METH(673 K) = 6.1059564,
+   * K_C(673 K) = 0.45101820 (T_ref = 598 K), p_CO = 0.20265, p_H2 = 0.60795 bar, DEN = 1 +
+   * K_C p_CO^0.5: r_METH = 0.66788190 mol/(s kg_cat) without the p_eps regularisation, which
+   * changes it by ~1e-7 relative at the feed (README, "The p -> 0 limit"). */
+  CHECK(rel_diff(r[0], 0.66788190) < 1e-6, "inlet r_METH %.8g vs Eq. (16) by hand 0.66788190", r[0]);
   /* Jacobian */
   const double mid[6] = {0.12, 0.35, 0.08, 0.06, 0.02, 0.37};
   double eq[6];

@@ -98,6 +98,16 @@ int main(void) {
   snprintf(dup, sizeof dup, "%sK_C 1.0 0.0\n", mech_variant(0, NULL));
   expect_mech_error("duplicate keyword", dup, BFBCHEM_EPARSE, "'K_C' given twice", NULL);
 
+  /* a line longer than the reader's buffer is an error at that line, not split silently
+   * into two lines (review) */
+  {
+    static char longl[700];
+    memset(longl, 'x', 600);
+    longl[0] = '#';
+    longl[600] = '\0';
+    snprintf(line, sizeof line, ":%d:", lt);
+    expect_mech_error("too long a line", mech_variant(lt, longl), BFBCHEM_EPARSE, line, "longer than");
+  }
   /* therm.dat: a corrupted coefficient and a missing species */
   FILE *f = fopen(BFBCHEM_TEST_DATA_DIR "/therm.dat", "r");
   static char therm[16384], therm2[16384];

@@ -29,6 +29,20 @@ static void run(bfbchem_t *c, const char *label, double T0, double p, const doub
   CHECK(ok, "%s: positive and finite", label);
   CHECK(fabs(s - 1.0) < 1e-13, "%s: sum Y = 1 + %g", label, s - 1.0);
   CHECK(st.element_err < 1e-12, "%s: element error %g", label, st.element_err);
+  /* elements recomputed here, not taken from the library's own st.element_err (review):
+   * moles of C, H, O, Ar per kg of gas, before and after */
+  {
+    static const int el[6][4] = {{1, 0, 1, 0}, {0, 2, 0, 0}, {1, 4, 0, 0}, {0, 2, 1, 0}, {1, 0, 2, 0}, {0, 0, 0, 1}};
+    double e0[4] = {0}, e1[4] = {0}, ee = 0.0;
+    for (int k = 0; k < 6; ++k)
+      for (int e = 0; e < 4; ++e) {
+        e0[e] += Y0[k] / bfbchem_molar_mass(c, k) * el[k][e];
+        e1[e] += Y[k] / bfbchem_molar_mass(c, k) * el[k][e];
+      }
+    for (int e = 0; e < 4; ++e)
+      if (e0[e] > 0.0) ee = fmax(ee, fabs(e1[e] - e0[e]) / e0[e]); else ee = fmax(ee, e1[e]);
+    CHECK(ee < 1e-12, "%s: element moles change by %g (independent check)", label, ee);
+  }
   if (st.element_err > worst_elem) worst_elem = st.element_err;
   total_steps += st.steps;
   ++ncases;
@@ -73,6 +87,12 @@ int main(void) {
     run(c, "argon + 1e-6 feed, 10 s", 673, 101325, earlyfeed, rho_cat, 10.0, 0);
     run(c, "pure H2, 1e-2 s", 673, 101325, h2, rho_cat, 1e-2, 0);
     run(c, "pure CO, 1e-2 s", 673, 101325, co, rho_cat, 1e-2, 0);
+    /* the p_H2 = 0 (and p_CO = 0) face with CH4 + H2O present: the regularised reverse rate
+     * of Eq. (16) is ~1e13 mol/(s kg_cat) there, a transient of ~1e-22 s (review: Rosenbrock
+     * used to give up at t = 0 with "step size underflow" when h < 1e-16 dt) */
+    const double noh2[6] = {0, 0, 0.2, 0.4, 0.2, 0.2};
+    run(c, "p_H2 = p_CO = 0, CH4+H2O, 850 K 30 bar, 10 s", 850, 3e6, noh2, rho_cat, 10.0, 0);
+    run(c, "p_H2 = p_CO = 0, adiabatic, x1e4, 10 s", 850, 3e6, noh2, rho_cat * 1e4, 10.0, 1);
     double Xeq[6], Xn[6];
     for (double T = 500.0; T <= 900.0; T += 100.0)
       for (int ip = 0; ip < 2; ++ip) {
