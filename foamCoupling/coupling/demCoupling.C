@@ -130,6 +130,7 @@ Foam::bfb::demCoupling::demCoupling(const fvMesh& mesh)
         dimensionedVector("zero", dimForce/dimVolume, Zero)
     ),
     uRef_(mesh.nCells(), Zero),
+    Vsolid_(mesh.nCells(), Zero),
     nClipped_(0),
     nLost_(0),
     demSeconds_(0),
@@ -367,6 +368,7 @@ void Foam::bfb::demCoupling::computeVoidfraction()
             << "voidage: " << bfb_status_string(status) << exit(FatalError);
     }
     nClipped_ = returnReduce(label(stats.n_clipped), sumOp<label>());
+    Vsolid_ = Vsolid;
     voidfraction_.primitiveFieldRef() = eps;
     voidfraction_.correctBoundaryConditions();
 }
@@ -412,7 +414,20 @@ void Foam::bfb::demCoupling::evolve
 )
 {
     clockTime timer;
-    const volVectorField gradp(fvc::grad(p));
+    // The solids' share of the pressure force, from the same face pressure gradients
+    // as the gas's -eps grad(p) (which pEqn.H applies through face fluxes with eps on
+    // the faces): gas and particles together then feel -grad(p) exactly, and a
+    // fluidized bed's weight equals its pressure drop.  Cell-centred gradients for the
+    // particles would not add up with the gas's face-weighted force at the bed's
+    // bottom and top.  Each cell's share goes to its particles by volume.
+    const volVectorField solidsPressureForce
+    (
+        "solidsPressureForce",
+        fvc::reconstruct
+        (
+            fvc::interpolate(1 - voidfraction_)*fvc::snGrad(p)*mesh_.magSf()
+        )
+    );
     autoPtr<interpolationCellPoint<vector>> Uinterp;
     if (sampling_ == velocitySampling::interpolated)
     {
@@ -448,10 +463,15 @@ void Foam::bfb::demCoupling::evolve
                 << exit(FatalError);
         }
         K_[i] = res.K;
+        // Eq. (9), model A: -grad(p) V_p, as the cell's solids share
+        const vector Fp =
+            Vsolid_[c] > 0
+          ? -solidsPressureForce[c]*mesh_.V()[c]*Vp/Vsolid_[c]
+          : vector(Zero);
         for (direction k = 0; k < 3; ++k)
         {
             uStar_[3*i + k] = up[k];
-            Fp_[3*i + k] = -gradp[c][k]*Vp;   // Eq. (9), model A
+            Fp_[3*i + k] = Fp[k];
         }
     }
     MPI_Allreduce(MPI_IN_PLACE, K_.data(), int(n), MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);

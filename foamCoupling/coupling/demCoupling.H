@@ -104,6 +104,7 @@ private:
     volScalarField Ksum_;       // A_c = sum K_i/V_c, kg/(m3 s)
     volVectorField Sexplicit_;  // B_c, N/m3
     vectorField uRef_;          // u at which the source was linearised, m/s
+    scalarField Vsolid_;        // particle volume per cell, m3 (the voidage's)
     autoPtr<volVectorField> carry_; // pending linearisation mismatch M_c, kg m/s (carryMismatch only)
 
     // Diagnostics
