@@ -29,3 +29,8 @@ if(BFB_BUILD_FOAM_TESTS)
   bfb_add_test(NAME coupled_stiff_drag LABEL integration
     COMMAND bash -c "${BFB_FOAM_ENV} exec ${BFB_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/verification/singleParticleSettling.py --stiff")
 endif()
+if(BFB_BUILD_FOAM_TESTS)
+  # About 7 minutes: not in the default set (see the status in the script).
+  bfb_add_test(NAME coupled_fluidization_curve LABEL long
+    COMMAND bash -c "${BFB_FOAM_ENV} exec ${BFB_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/verification/fluidizationCurve.py")
+endif()

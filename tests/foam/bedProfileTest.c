@@ -22,11 +22,12 @@ int main(void)
     BFB_CHECK(bfb_bed_expansion_height(10, 0.0, 0.01, bin_v, bin_g, 0.8, NULL, &height) == BFB_BED_NOT_REACHED);
     BFB_CHECK(height == 0.01);
 
-    /* empty sections are skipped; out-of-range cells go to the end sections */
+    /* out-of-range cells are left out (a gas layer under the range); empty sections
+     * are skipped */
     double b2v[4] = {0}, b2g[4] = {0};
-    double h2[2] = {-1.0, 5.0}, v2[2] = {1.0, 1.0}, e2[2] = {0.4, 1.0};
-    BFB_CHECK(bfb_bed_profile_accumulate(2, h2, v2, e2, 0.0, 4.0, 4, b2v, b2g) == BFB_BED_OK);
-    BFB_CHECK(b2v[0] == 1.0 && b2v[3] == 1.0 && b2v[1] == 0.0);
+    double h2[4] = {-1.0, 0.5, 3.5, 5.0}, v2[4] = {1.0, 1.0, 1.0, 1.0}, e2[4] = {1.0, 0.4, 1.0, 1.0};
+    BFB_CHECK(bfb_bed_profile_accumulate(4, h2, v2, e2, 0.0, 4.0, 4, b2v, b2g) == BFB_BED_OK);
+    BFB_CHECK(b2v[0] == 1.0 && b2v[3] == 1.0 && b2v[1] == 0.0 && b2g[0] == 0.4);
     BFB_CHECK(bfb_bed_expansion_height(4, 0.0, 4.0, b2v, b2g, 0.8, NULL, &height) == BFB_BED_OK);
     BFB_CHECK_CLOSE(height, 0.5 + 3.0 * 0.4 / 0.6, 1e-12);
 

@@ -11,9 +11,9 @@ int bfb_bed_profile_accumulate(size_t n_cells, const double *height, const doubl
     const double bins_per_metre = n_bins / (height_max - height_min);
     for (size_t i = 0; i < n_cells; ++i) {
         if (!isfinite(height[i]) || !isfinite(gas_fraction[i])) return BFB_BED_BAD_INPUT;
+        if (height[i] < height_min || height[i] > height_max) continue;
         long bin = (long)floor((height[i] - height_min) * bins_per_metre);
-        if (bin < 0) bin = 0;
-        if (bin >= n_bins) bin = n_bins - 1;
+        if (bin >= n_bins) bin = n_bins - 1; /* a centre exactly on height_max */
         bin_volume[bin] += volume[i];
         bin_gas_volume[bin] += volume[i] * gas_fraction[i];
     }

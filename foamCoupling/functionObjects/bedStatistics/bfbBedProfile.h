@@ -21,7 +21,8 @@ enum bfb_bed_status {
 
 /* Adds each cell's volume (m^3) and gas volume (m^3) to the height bin holding its
  * centre. height (m) is the cell centre along the upward direction; bins split
- * [height_min, height_max] evenly; cells outside it go to the end bins. */
+ * [height_min, height_max] evenly; cells outside it are left out (a gas layer
+ * below a distributor must not dilute the lowest section). */
 int bfb_bed_profile_accumulate(size_t n_cells, const double *height, const double *volume,
                                const double *gas_fraction, double height_min,
                                double height_max, int n_bins, double *bin_volume,

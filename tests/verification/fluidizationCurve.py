@@ -1,0 +1,92 @@
+#!/usr/bin/python3
+"""Verification case 3: the fluidization curve.
+
+Runs tutorials/verification/fluidizationCurve (the LIGGGHTS-settled bed of packedBed,
+periodic sideways, fluidized by a slow ramp of the superficial velocity U to about
+2 U_mf) and checks:
+  - above U_mf the bed pressure drop equals the bed weight per area (less buoyancy)
+    within 3%;
+  - the measured U_mf (the fixed-bed line, through the origin, meets the plateau) is
+    within 15% of Ergun's prediction at the simulated eps_mf (the bed's gas fraction
+    just below U_mf); the Wen-Yu correlation is printed beside it.
+usage: fluidizationCurve.py [--case DIR]  (DIR: an already run case, to re-check)
+
+Status (LABEL long, not yet passing): in this 1 x 1 mm periodic column the bed starts
+to move at 86% of its weight per area and the plateau lies 6.6% below it; U_mf comes
+out 24% above Ergun's.  The rows of the bed differ in eps_g by +-0.015, and the local
+U_mf ~ eps^3/(1 - eps) differs by 30% between them: the densest rows (at the top)
+lift first.  A wider bed (more particles across) is the next thing to try."""
+import argparse
+import math
+import os
+import re
+import shutil
+import subprocess
+import sys
+import tempfile
+
+import numpy as np
+from scipy.optimize import brentq
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "python"))
+from bfbtest import CATALYST, FEED_GAS, check, ergun_gradient, finish, read_scalar_field  # noqa: E402
+
+CASE = os.path.join(os.environ["BFB_PROJECT_DIR"], "tutorials", "verification", "fluidizationCurve")
+MU, D, RHO_P, G = FEED_GAS.mu, CATALYST.d, CATALYST.rho, 9.81
+RHO_G = FEED_GAS.rho
+AREA = 1e-6                     # m2, 1 x 1 mm
+Y_PROBES = (0.00025, 0.00775)   # m
+U_MAX, T_RAMP = 0.0125, 0.1     # 0/U: U = U_MAX t/T_RAMP
+NX, NY, NZ = 2, 16, 2
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--case", default=None)
+    a = ap.parse_args()
+    work = None
+    case = a.case
+    if case is None:
+        work = tempfile.mkdtemp(prefix="bfb_fluidization_")
+        case = os.path.join(work, "fluidizationCurve")
+        shutil.copytree(CASE, case)
+        subprocess.run(["./Allclean"], cwd=case, check=True)
+        if subprocess.run(["./Allrun"], cwd=case).returncode != 0:
+            raise SystemExit("FAIL: the case did not run")
+    log = open(os.path.join(case, "log.bfbReactingDEMFoam")).read()
+    n_particles = int(re.search(r"LIGGGHTS with (\d+) particles", log).group(1))
+    weight = n_particles * RHO_P * math.pi / 6 * D**3 * G * (1 - RHO_G / RHO_P) / AREA  # Pa
+
+    probes = np.loadtxt(os.path.join(case, "postProcessing", "probes", "0", "p"))
+    t = probes[:, 0]
+    dp = probes[:, 1] - probes[:, 2] - RHO_G * G * (Y_PROBES[1] - Y_PROBES[0])
+    U = U_MAX * np.minimum(t, T_RAMP) / T_RAMP
+
+    # eps_mf: the bed's gas fraction at the last write below U_mf (rows inside the bed)
+    u_wy = None
+    ar = D**3 * RHO_G * (RHO_P - RHO_G) * G / MU**2
+    u_wy = (math.sqrt(33.7**2 + 0.0408 * ar) - 33.7) * MU / (RHO_G * D)
+    times = sorted((d for d in os.listdir(case) if re.match(r"^[0-9.]+$", d) and d != "0"), key=float)
+    below = [d for d in times if U_MAX * float(d) / T_RAMP < 0.8 * u_wy]
+    eps = read_scalar_field(os.path.join(case, below[-1], "voidfraction")).reshape(NZ, NY, NX).mean(axis=(0, 2))
+    eps_mf = eps[3:6].mean()    # rows 1.5 .. 3 mm: inside the bed (1 mm .. ~3 mm)
+
+    # Fixed-bed line through the origin, from U < 0.5 U_mf(Wen-Yu), and the plateau
+    fixed = (U > 0.05 * u_wy) & (U < 0.5 * u_wy)
+    slope = np.sum(dp[fixed] * U[fixed]) / np.sum(U[fixed] ** 2)
+    plateau = U > 1.5 * u_wy
+    dp_plateau = np.mean(dp[plateau])
+    check(plateau.sum() > 10 and abs(dp_plateau / weight - 1) < 0.03,
+          "plateau: dP = %.3f Pa vs bed weight per area %.3f Pa (%d particles), error %.2f%% (< 3%%)"
+          % (dp_plateau, weight, n_particles, 100 * (dp_plateau / weight - 1)))
+    u_mf = weight / slope
+    # Ergun at eps_mf: the bed's own dP/L, (1 - eps)(rho_p - rho_g) g, at U_mf
+    u_ergun = brentq(lambda u: ergun_gradient(u, eps_mf) - (1 - eps_mf) * (RHO_P - RHO_G) * G, 1e-8, 1.0)
+    check(abs(u_mf / u_ergun - 1) < 0.15,
+          "U_mf = %.3e m/s measured vs %.3e m/s from Ergun at eps_mf = %.3f, error %.1f%% (< 15%%); "
+          "Wen-Yu: %.3e m/s" % (u_mf, u_ergun, eps_mf, 100 * (u_mf / u_ergun - 1), u_wy))
+    if work:
+        shutil.rmtree(work)
+    finish()
+
+
+if __name__ == "__main__":
+    main()
