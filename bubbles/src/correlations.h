@@ -1,0 +1,25 @@
+/* Bubble-size and minimum-fluidisation correlations (SI units throughout).
+ * Sources: /work/shared/reference/NOTES.md, section "Correlations". */
+#ifndef BFB_CORRELATIONS_H
+#define BFB_CORRELATIONS_H
+
+/* Wen & Yu (1966): Re_mf = sqrt(33.7^2 + 0.0408 Ar) - 33.7,
+ * Ar = d^3 rho_g (rho_p - rho_g) g / mu^2; U_mf = Re_mf mu / (rho_g d). */
+double bfb_wen_yu_umf(double dp, double rho_p, double rho_g, double mu_g, double g);
+
+/* Horio & Nonaka (1987): dD/dz = (0.3/Dt)(D_bM - D - gamma_M sqrt(Dt D)),
+ * gamma_M = 0.0256 sqrt(Dt/g)/U_mf, D_bM = 2.59 g^-0.2 [A (U-U_mf)]^0.4,
+ * D_b0 = 3.77 (U-U_mf)^2/g. Integrated in closed form (see .c) and solved for D
+ * at height z. A: bed cross-section (m^2), Dt: bed diameter (m). NaN if U <= U_mf. */
+double bfb_horio_nonaka(double z, double U, double Umf, double A, double Dt, double g);
+/* The same growth law integrated numerically (RK4), for verification. */
+double bfb_horio_nonaka_ode(double z, double U, double Umf, double A, double Dt, double g, int steps);
+
+/* Darton et al. (1977): D_b = 0.54 (U-U_mf)^0.4 (h + 4 sqrt(A0))^0.8 g^-0.2;
+ * A0: distributor catchment area per orifice (m^2, 0 for a porous plate). */
+double bfb_darton(double h, double U, double Umf, double A0, double g);
+
+/* Davidson-Harrison single-bubble rise velocity 0.711 sqrt(g d_b). */
+double bfb_rise_velocity(double db, double g);
+
+#endif

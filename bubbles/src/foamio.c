@@ -1,0 +1,741 @@
+/* OpenFOAM file-format reader; see foamio.h.
+ * Format references: OpenFOAM's ISstream/UIListStream (token rules), UList::writeEntry
+ * (ASCII "N(...)", uniform "N{v}", binary "N(" raw bytes ")"), faceCompactList
+ * (two lists: offsets then flat point labels) and IOobject::writeHeader. */
+#define _POSIX_C_SOURCE 200809L
+#include "foamio.h"
+
+#include <errno.h>
+#include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <zlib.h>
+
+/* Upper bound on a list size that is not checked against the file size
+ * (uniform lists "N{v}"): far above any mesh this tool will see, and small
+ * enough that a corrupt size cannot exhaust memory. */
+#define FOAM_MAX_UNIFORM 400000000L
+
+static void set_path(foam_stream *s, const char *name)
+{
+    snprintf(s->path, sizeof s->path, "%s", name);
+}
+
+static void init_stream(foam_stream *s)
+{
+    memset(s, 0, sizeof *s);
+    s->line = 1;
+    s->label_bytes = 4;
+    s->scalar_bytes = 8;
+}
+
+int foam_file_exists(const char *path)
+{
+    struct stat st;
+    char gz[600];
+    if (stat(path, &st) == 0 && S_ISREG(st.st_mode)) return 1;
+    snprintf(gz, sizeof gz, "%s.gz", path);
+    return stat(gz, &st) == 0 && S_ISREG(st.st_mode);
+}
+
+int foam_open(foam_stream *s, const char *path)
+{
+    char gzname[600];
+    const char *use = path;
+    struct stat st;
+    init_stream(s);
+    if (stat(path, &st) != 0) {
+        snprintf(gzname, sizeof gzname, "%s.gz", path);
+        if (stat(gzname, &st) != 0) {
+            set_path(s, path);
+            snprintf(s->err, sizeof s->err, "%s: cannot open (nor %s.gz): %s", path, path, strerror(errno));
+            return -1;
+        }
+        use = gzname;
+    }
+    set_path(s, use);
+    gzFile f = gzopen(use, "rb");
+    if (!f) {
+        snprintf(s->err, sizeof s->err, "%s: cannot open: %s", use, strerror(errno));
+        return -1;
+    }
+    gzbuffer(f, 1 << 17);
+    size_t cap = (size_t)st.st_size + 1024, len = 0;
+    unsigned char *buf = malloc(cap + 1);
+    if (!buf) { gzclose(f); snprintf(s->err, sizeof s->err, "%s: out of memory", use); return -1; }
+    for (;;) {
+        if (cap - len < (1u << 16)) {
+            size_t ncap = cap * 2;
+            unsigned char *nb = realloc(buf, ncap + 1);
+            if (!nb) { free(buf); gzclose(f); snprintf(s->err, sizeof s->err, "%s: out of memory", use); return -1; }
+            buf = nb; cap = ncap;
+        }
+        size_t want = cap - len;
+        if (want > (1u << 30)) want = 1u << 30;
+        int got = gzread(f, buf + len, (unsigned)want);
+        if (got < 0) {
+            int ez; const char *m = gzerror(f, &ez);
+            snprintf(s->err, sizeof s->err, "%s: read error after %zu bytes: %s (corrupt or truncated gzip?)", use, len, m);
+            free(buf); gzclose(f); return -1;
+        }
+        if (got == 0) break;
+        len += (size_t)got;
+    }
+    /* zlib reports a truncated gzip stream only through gzerror/gzclose. */
+    int ez = 0; const char *m = gzerror(f, &ez);
+    if (ez != Z_OK && ez != Z_BUF_ERROR) {
+        snprintf(s->err, sizeof s->err, "%s: gzip error after %zu bytes: %s", use, len, m);
+        free(buf); gzclose(f); return -1;
+    }
+    if (ez == Z_BUF_ERROR) {
+        snprintf(s->err, sizeof s->err, "%s: truncated gzip stream after %zu bytes", use, len);
+        free(buf); gzclose(f); return -1;
+    }
+    gzclose(f);
+    buf[len] = 0;
+    s->buf = buf; s->len = len;
+    return 0;
+}
+
+int foam_open_mem(foam_stream *s, const char *name, const void *data, size_t len)
+{
+    init_stream(s);
+    set_path(s, name);
+    s->buf = malloc(len + 1);
+    if (!s->buf) { snprintf(s->err, sizeof s->err, "%s: out of memory", name); return -1; }
+    if (len) memcpy(s->buf, data, len);
+    s->buf[len] = 0;
+    s->len = len;
+    return 0;
+}
+
+void foam_close(foam_stream *s)
+{
+    free(s->buf);
+    s->buf = NULL;
+}
+
+int foam_failf(foam_stream *s, const char *fmt, ...)
+{
+    char msg[FOAM_ERRLEN];
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(msg, sizeof msg, fmt, ap);
+    va_end(ap);
+    snprintf(s->err, sizeof s->err, "%s:%d (byte %zu): %s", s->path, s->line, s->pos, msg);
+    return -1;
+}
+
+static void describe(const foam_token *t, char *d, size_t n)
+{
+    switch (t->type) {
+    case FT_EOF: snprintf(d, n, "end of file"); break;
+    case FT_PUNCT: snprintf(d, n, "'%c'", t->punct); break;
+    case FT_STRING: snprintf(d, n, "string \"%.60s\"", t->text); break;
+    default: snprintf(d, n, "'%.60s'", t->text); break;
+    }
+}
+
+int foam_fail(foam_stream *s, const foam_token *t, const char *expected)
+{
+    char d[128];
+    describe(t, d, sizeof d);
+    snprintf(s->err, sizeof s->err, "%s:%d (byte %zu): expected %s, found %s",
+             s->path, t->line, t->offset, expected, d);
+    return -1;
+}
+
+/* Skip whitespace and C/C++ comments. */
+static int skip_space(foam_stream *s)
+{
+    while (s->pos < s->len) {
+        unsigned char c = s->buf[s->pos];
+        if (c == '\n') { s->line++; s->pos++; }
+        else if (c == ' ' || c == '\t' || c == '\r' || c == '\f' || c == '\v') s->pos++;
+        else if (c == '/' && s->pos + 1 < s->len && s->buf[s->pos + 1] == '/') {
+            while (s->pos < s->len && s->buf[s->pos] != '\n') s->pos++;
+        } else if (c == '/' && s->pos + 1 < s->len && s->buf[s->pos + 1] == '*') {
+            size_t start = s->pos; int l0 = s->line;
+            s->pos += 2;
+            for (;;) {
+                if (s->pos + 1 >= s->len) {
+                    s->pos = start; s->line = l0;
+                    return foam_failf(s, "unterminated /* comment");
+                }
+                if (s->buf[s->pos] == '*' && s->buf[s->pos + 1] == '/') { s->pos += 2; break; }
+                if (s->buf[s->pos] == '\n') s->line++;
+                s->pos++;
+            }
+        } else break;
+    }
+    return 0;
+}
+
+static int is_punct(unsigned char c)
+{
+    return c == '(' || c == ')' || c == '{' || c == '}' || c == '[' || c == ']' || c == ';' || c == ',';
+}
+
+int foam_next(foam_stream *s, foam_token *t)
+{
+    if (skip_space(s) < 0) return -1;
+    t->offset = s->pos;
+    t->line = s->line;
+    t->text[0] = 0;
+    t->is_int = 0;
+    if (s->pos >= s->len) { t->type = FT_EOF; return 0; }
+    unsigned char c = s->buf[s->pos];
+    if (is_punct(c)) {
+        t->type = FT_PUNCT; t->punct = (char)c; t->text[0] = (char)c; t->text[1] = 0;
+        s->pos++;
+        return 0;
+    }
+    if (c == '"') {
+        size_t k = 0;
+        s->pos++;
+        while (s->pos < s->len && s->buf[s->pos] != '"') {
+            if (s->buf[s->pos] == '\\' && s->pos + 1 < s->len) s->pos++;
+            if (s->buf[s->pos] == '\n') s->line++;
+            if (k + 1 < sizeof t->text) t->text[k++] = (char)s->buf[s->pos];
+            s->pos++;
+        }
+        if (s->pos >= s->len) { s->pos = t->offset; s->line = t->line; return foam_failf(s, "unterminated string"); }
+        s->pos++;
+        t->text[k] = 0;
+        t->type = FT_STRING;
+        return 0;
+    }
+    size_t start = s->pos;
+    while (s->pos < s->len) {
+        unsigned char d = s->buf[s->pos];
+        if (d <= ' ' || is_punct(d) || d == '"') break;
+        if (d == '/' && s->pos + 1 < s->len && (s->buf[s->pos + 1] == '/' || s->buf[s->pos + 1] == '*')) break;
+        s->pos++;
+    }
+    size_t n = s->pos - start;
+    if (n == 0) { /* a control character or byte that cannot start a token */
+        return foam_failf(s, "unexpected byte 0x%02x", c);
+    }
+    if (n >= sizeof t->text) {
+        s->pos = start;
+        return foam_failf(s, "token longer than %zu characters (binary data in an ASCII file?)", sizeof t->text - 1);
+    }
+    memcpy(t->text, s->buf + start, n);
+    t->text[n] = 0;
+    t->type = FT_WORD;
+    const char *p = (const char *)s->buf + start;
+    unsigned char f = (unsigned char)p[0];
+    /* Fast path for plain integers (labels, sizes): most tokens of a mesh. */
+    {
+        size_t i = (f == '-' || f == '+') ? 1 : 0;
+        if (n > i && n - i < 19) {
+            long long v = 0;
+            size_t j = i;
+            while (j < n && p[j] >= '0' && p[j] <= '9') v = v * 10 + (p[j++] - '0');
+            if (j == n) {
+                t->type = FT_NUMBER;
+                t->is_int = 1;
+                t->ival = f == '-' ? -v : v;
+                t->num = (double)t->ival;
+                return 0;
+            }
+        }
+    }
+    if ((f >= '0' && f <= '9') || f == '-' || f == '+' || f == '.' ||
+        !strcmp(t->text, "nan") || !strcmp(t->text, "inf") || !strcmp(t->text, "-nan")) {
+        /* strtod straight on the buffer: it is NUL-terminated, so strtod stops
+         * inside it, and the number must end exactly at the token end. */
+        char *end;
+        double v = strtod(p, &end);
+        if (end == p + n) {
+            t->type = FT_NUMBER;
+            t->num = v;
+        }
+    }
+    return 0;
+}
+
+int foam_peek(foam_stream *s, foam_token *t)
+{
+    size_t p = s->pos; int l = s->line;
+    int r = foam_next(s, t);
+    s->pos = p; s->line = l;
+    return r;
+}
+
+int foam_expect(foam_stream *s, char p)
+{
+    foam_token t;
+    if (foam_next(s, &t) < 0) return -1;
+    if (t.type != FT_PUNCT || t.punct != p) {
+        char e[8]; snprintf(e, sizeof e, "'%c'", p);
+        return foam_fail(s, &t, e);
+    }
+    return 0;
+}
+
+int foam_expect_eof(foam_stream *s)
+{
+    foam_token t;
+    if (foam_next(s, &t) < 0) return -1;
+    if (t.type != FT_EOF) return foam_fail(s, &t, "end of file after the data");
+    return 0;
+}
+
+/* Skip a balanced group whose opening punctuation has been read. */
+static int skip_group(foam_stream *s, char open);
+
+/* List<T> element sizes in binary streams. */
+static int binary_elem_size(const foam_stream *s, const char *type)
+{
+    const char *lt = strchr(type, '<');
+    if (!lt) return 0;
+    lt++;
+    int sc = s->scalar_bytes;
+    if (!strncmp(lt, "scalar>", 7)) return sc;
+    if (!strncmp(lt, "vector>", 7)) return 3 * sc;
+    if (!strncmp(lt, "sphericalTensor>", 16)) return sc;
+    if (!strncmp(lt, "symmTensor>", 11)) return 6 * sc;
+    if (!strncmp(lt, "tensor>", 7)) return 9 * sc;
+    if (!strncmp(lt, "label>", 6)) return s->label_bytes;
+    if (!strncmp(lt, "bool>", 5)) return 1;
+    return -1;
+}
+
+static int skip_binary_list(foam_stream *s, const char *type)
+{
+    int es = binary_elem_size(s, type);
+    foam_token t;
+    if (es < 0) return foam_failf(s, "cannot skip binary %s: unknown element type", type);
+    if (foam_next(s, &t) < 0) return -1;
+    if (t.type != FT_NUMBER || !t.is_int || t.ival < 0) return foam_fail(s, &t, "a list size");
+    long long n = t.ival;
+    if (foam_next(s, &t) < 0) return -1;
+    if (t.type == FT_PUNCT && t.punct == '(') {
+        if (n > 0) {
+            if ((unsigned long long)n > (s->len - s->pos) / (unsigned)es)
+                return foam_failf(s, "binary %s of %lld elements needs %lld bytes, only %zu left (truncated?)",
+                                  type, n, n * es, s->len - s->pos);
+            s->pos += (size_t)n * (size_t)es;
+        }
+        return foam_expect(s, ')');
+    }
+    if (t.type == FT_PUNCT && t.punct == '{') {
+        if ((size_t)es > s->len - s->pos) return foam_failf(s, "truncated uniform binary list");
+        s->pos += (size_t)es;
+        return foam_expect(s, '}');
+    }
+    return foam_fail(s, &t, "'(' or '{' after the list size");
+}
+
+static int skip_group(foam_stream *s, char open)
+{
+    char close = open == '(' ? ')' : open == '{' ? '}' : ']';
+    foam_token t;
+    int depth = 0;
+    for (;;) {
+        if (foam_next(s, &t) < 0) return -1;
+        if (t.type == FT_EOF) {
+            char e[40]; snprintf(e, sizeof e, "'%c' to close the group", close);
+            return foam_fail(s, &t, e);
+        }
+        if (t.type == FT_WORD && s->binary && !strncmp(t.text, "List<", 5)) {
+            if (skip_binary_list(s, t.text) < 0) return -1;
+            continue;
+        }
+        if (t.type != FT_PUNCT) continue;
+        if (t.punct == '(' || t.punct == '{' || t.punct == '[') {
+            if (++depth > 64) return foam_failf(s, "nesting deeper than 64");
+            if (skip_group(s, t.punct) < 0) return -1;
+            depth--;
+        } else if (t.punct == ')' || t.punct == '}' || t.punct == ']') {
+            if (t.punct != close) {
+                char e[40]; snprintf(e, sizeof e, "'%c'", close);
+                return foam_fail(s, &t, e);
+            }
+            return 0;
+        }
+    }
+}
+
+int foam_skip_value(foam_stream *s)
+{
+    foam_token t;
+    if (foam_next(s, &t) < 0) return -1;
+    if (t.type == FT_PUNCT && t.punct == '{') return skip_group(s, '{');
+    for (;;) {
+        if (t.type == FT_EOF) return foam_fail(s, &t, "';' to end the entry");
+        if (t.type == FT_PUNCT) {
+            if (t.punct == ';') return 0;
+            if (t.punct == '(' || t.punct == '{' || t.punct == '[') {
+                if (skip_group(s, t.punct) < 0) return -1;
+            } else if (t.punct == ')' || t.punct == '}' || t.punct == ']') {
+                return foam_fail(s, &t, "';' to end the entry");
+            }
+        } else if (t.type == FT_WORD && s->binary && !strncmp(t.text, "List<", 5)) {
+            if (skip_binary_list(s, t.text) < 0) return -1;
+        }
+        if (foam_next(s, &t) < 0) return -1;
+    }
+}
+
+int foam_read_header(foam_stream *s, const char *want_class)
+{
+    foam_token t;
+    if (foam_next(s, &t) < 0) return -1;
+    if (t.type != FT_WORD || strcmp(t.text, "FoamFile")) return foam_fail(s, &t, "the 'FoamFile' header");
+    if (foam_expect(s, '{') < 0) return -1;
+    int have_format = 0;
+    for (;;) {
+        if (foam_next(s, &t) < 0) return -1;
+        if (t.type == FT_PUNCT && t.punct == '}') break;
+        if (t.type != FT_WORD) return foam_fail(s, &t, "a FoamFile keyword or '}'");
+        char key[64];
+        snprintf(key, sizeof key, "%s", t.text);
+        foam_token v;
+        if (foam_next(s, &v) < 0) return -1;
+        if (v.type != FT_WORD && v.type != FT_STRING && v.type != FT_NUMBER) return foam_fail(s, &v, "a FoamFile entry value");
+        if (!strcmp(key, "format")) {
+            if (!strcmp(v.text, "ascii")) s->binary = 0;
+            else if (!strcmp(v.text, "binary")) s->binary = 1;
+            else return foam_fail(s, &v, "format ascii or binary");
+            have_format = 1;
+        } else if (!strcmp(key, "class")) {
+            snprintf(s->cls, sizeof s->cls, "%s", v.text);
+        } else if (!strcmp(key, "object")) {
+            snprintf(s->object, sizeof s->object, "%s", v.text);
+        } else if (!strcmp(key, "note")) {
+            snprintf(s->note, sizeof s->note, "%s", v.text);
+        } else if (!strcmp(key, "arch")) {
+            /* e.g. "LSB;label=32;scalar=64" */
+            const char *p;
+            if (strstr(v.text, "MSB")) return foam_fail(s, &v, "a little-endian (LSB) arch");
+            if ((p = strstr(v.text, "label="))) {
+                int b = atoi(p + 6);
+                if (b != 32 && b != 64) return foam_fail(s, &v, "label=32 or label=64");
+                s->label_bytes = b / 8;
+            }
+            if ((p = strstr(v.text, "scalar="))) {
+                int b = atoi(p + 7);
+                if (b != 32 && b != 64) return foam_fail(s, &v, "scalar=32 or scalar=64");
+                s->scalar_bytes = b / 8;
+            }
+        }
+        /* The rest of the entry (normally just ';'). */
+        if (foam_next(s, &t) < 0) return -1;
+        while (!(t.type == FT_PUNCT && t.punct == ';')) {
+            if (t.type == FT_EOF || (t.type == FT_PUNCT && (t.punct == '}' || t.punct == '{')))
+                return foam_fail(s, &t, "';' after the FoamFile entry");
+            if (foam_next(s, &t) < 0) return -1;
+        }
+    }
+    if (!have_format) s->binary = 0;
+    if (want_class) {
+        int ok = 0;
+        const char *p = want_class;
+        while (*p) {
+            const char *e = strchr(p, '|');
+            size_t n = e ? (size_t)(e - p) : strlen(p);
+            if (strlen(s->cls) == n && !strncmp(s->cls, p, n)) ok = 1;
+            if (!e) break;
+            p = e + 1;
+        }
+        if (!ok) return foam_failf(s, "FoamFile class is '%s', expected %s", s->cls, want_class);
+    }
+    return 0;
+}
+
+/* Read a scalar from binary data at pos. */
+static double get_scalar(const foam_stream *s, const unsigned char *p)
+{
+    if (s->scalar_bytes == 8) { double d; memcpy(&d, p, 8); return d; }
+    float f; memcpy(&f, p, 4); return f;
+}
+
+static int get_label(foam_stream *s, const unsigned char *p, int32_t *out)
+{
+    if (s->label_bytes == 4) { int32_t v; memcpy(&v, p, 4); *out = v; return 0; }
+    int64_t v; memcpy(&v, p, 8);
+    if (v < INT32_MIN || v > INT32_MAX) return foam_failf(s, "label %lld does not fit 32 bits", (long long)v);
+    *out = (int32_t)v;
+    return 0;
+}
+
+static int read_number(foam_stream *s, double *v, const char *what)
+{
+    foam_token t;
+    if (foam_next(s, &t) < 0) return -1;
+    if (t.type != FT_NUMBER) return foam_fail(s, &t, what);
+    if (!isfinite(t.num)) {
+        snprintf(s->err, sizeof s->err, "%s:%d (byte %zu): non-finite value '%s' (%s)", s->path, t.line, t.offset, t.text, what);
+        return -1;
+    }
+    *v = t.num;
+    return 0;
+}
+
+static int read_int(foam_stream *s, int32_t *v, const char *what)
+{
+    foam_token t;
+    if (foam_next(s, &t) < 0) return -1;
+    if (t.type != FT_NUMBER || !t.is_int || t.ival < INT32_MIN || t.ival > INT32_MAX) return foam_fail(s, &t, what);
+    *v = (int32_t)t.ival;
+    return 0;
+}
+
+/* Generic list reader for ncomp scalars (kind 's') or labels (kind 'l'). */
+static int read_list(foam_stream *s, long expected, int ncomp, char kind, void **out, long *nout)
+{
+    foam_token t;
+    *out = NULL;
+    if (foam_next(s, &t) < 0) return -1;
+    long n = -1;
+    if (t.type == FT_NUMBER && t.is_int) {
+        if (t.ival < 0) return foam_fail(s, &t, "a non-negative list size");
+        if (expected >= 0 && t.ival != expected) {
+            snprintf(s->err, sizeof s->err, "%s:%d (byte %zu): list has %lld entries, expected %ld (does the file match the mesh?)",
+                     s->path, t.line, t.offset, t.ival, expected);
+            return -1;
+        }
+        if (t.ival > FOAM_MAX_UNIFORM) return foam_fail(s, &t, "a list size below 4e8");
+        n = (long)t.ival;
+        if (foam_next(s, &t) < 0) return -1;
+    }
+    if (t.type != FT_PUNCT || (t.punct != '(' && !(t.punct == '{' && n >= 0)))
+        return foam_fail(s, &t, n >= 0 ? "'(' or '{' after the list size" : "a list size or '('");
+    size_t esz = kind == 's' ? sizeof(double) : sizeof(int32_t);
+    const char *what = kind == 's' ? "a number" : "an integer label";
+    if (t.punct == '{') {                                   /* uniform list N{v} */
+        void *a = malloc((size_t)(n ? n : 1) * ncomp * esz);
+        if (!a) return foam_failf(s, "out of memory for %ld entries", n);
+        double v[3] = {0, 0, 0}; int32_t lv = 0;
+        if (s->binary) {
+            size_t need = (size_t)ncomp * (kind == 's' ? (size_t)s->scalar_bytes : (size_t)s->label_bytes);
+            if (need > s->len - s->pos) { free(a); return foam_failf(s, "truncated uniform binary list"); }
+            if (kind == 's') for (int k = 0; k < ncomp; k++) v[k] = get_scalar(s, s->buf + s->pos + (size_t)k * s->scalar_bytes);
+            else if (get_label(s, s->buf + s->pos, &lv) < 0) { free(a); return -1; }
+            s->pos += need;
+        } else if (kind == 's') {
+            if (ncomp == 3 && foam_expect(s, '(') < 0) { free(a); return -1; }
+            for (int k = 0; k < ncomp; k++) if (read_number(s, &v[k], what) < 0) { free(a); return -1; }
+            if (ncomp == 3 && foam_expect(s, ')') < 0) { free(a); return -1; }
+        } else if (read_int(s, &lv, what) < 0) { free(a); return -1; }
+        if (kind == 's') {
+            for (int k = 0; k < ncomp; k++)
+                if (!isfinite(v[k])) { free(a); return foam_failf(s, "non-finite uniform value"); }
+            double *d = a;
+            for (long i = 0; i < n; i++) for (int k = 0; k < ncomp; k++) d[i * ncomp + k] = v[k];
+        } else {
+            int32_t *d = a;
+            for (long i = 0; i < n; i++) d[i] = lv;
+        }
+        if (foam_expect(s, '}') < 0) { free(a); return -1; }
+        *out = a; *nout = n;
+        return 0;
+    }
+    if (s->binary) {
+        if (n < 0) return foam_failf(s, "binary list without a size");
+        size_t es = kind == 's' ? (size_t)s->scalar_bytes * ncomp : (size_t)s->label_bytes;
+        if ((size_t)n > (s->len - s->pos) / es)
+            return foam_failf(s, "binary list of %ld entries needs %zu bytes, only %zu left (truncated file?)",
+                              n, (size_t)n * es, s->len - s->pos);
+        void *a = malloc((size_t)(n ? n : 1) * ncomp * esz);
+        if (!a) return foam_failf(s, "out of memory for %ld entries", n);
+        const unsigned char *p = s->buf + s->pos;
+        if (kind == 's') {
+            double *d = a;
+            if (s->scalar_bytes == 8) memcpy(d, p, (size_t)n * ncomp * 8);
+            else for (long i = 0; i < n * ncomp; i++) d[i] = get_scalar(s, p + (size_t)i * 4);
+            for (long i = 0; i < n * ncomp; i++)
+                if (!isfinite(d[i])) {
+                    size_t at = s->pos + (size_t)i * s->scalar_bytes;
+                    snprintf(s->err, sizeof s->err, "%s: byte %zu: non-finite value in binary list (entry %ld)", s->path, at, i / ncomp);
+                    free(a); return -1;
+                }
+        } else {
+            int32_t *d = a;
+            if (s->label_bytes == 4) memcpy(d, p, (size_t)n * 4);
+            else for (long i = 0; i < n; i++) if (get_label(s, p + (size_t)i * 8, &d[i]) < 0) { free(a); return -1; }
+        }
+        for (size_t i = 0; i < (size_t)n * es; i++) if (p[i] == '\n') s->line++;
+        s->pos += (size_t)n * es;
+        if (foam_expect(s, ')') < 0) { free(a); return -1; }
+        *out = a; *nout = n;
+        return 0;
+    }
+    /* ASCII. With a size, every entry needs at least two bytes ("v "), which bounds a corrupt size. */
+    if (n >= 0 && (size_t)n > s->len - s->pos + 1)
+        return foam_failf(s, "list of %ld entries cannot fit in the %zu bytes left (truncated file?)", n, s->len - s->pos);
+    long cap = n >= 0 ? (n ? n : 1) : 1024, cnt = 0;
+    void *a = malloc((size_t)cap * ncomp * esz);
+    if (!a) return foam_failf(s, "out of memory");
+    for (;;) {
+        if (n >= 0 && cnt == n) break;
+        if (n < 0) {
+            foam_token p;
+            if (foam_peek(s, &p) < 0) { free(a); return -1; }
+            if (p.type == FT_PUNCT && p.punct == ')') break;
+            if (cnt == cap) {
+                void *na = realloc(a, (size_t)cap * 2 * ncomp * esz);
+                if (!na) { free(a); return foam_failf(s, "out of memory"); }
+                a = na; cap *= 2;
+            }
+        }
+        if (kind == 's') {
+            double *d = (double *)a + (size_t)cnt * ncomp;
+            if (ncomp == 3 && foam_expect(s, '(') < 0) { free(a); return -1; }
+            for (int k = 0; k < ncomp; k++) if (read_number(s, &d[k], what) < 0) {
+                if (n >= 0) {
+                    char tmp[FOAM_ERRLEN];
+                    snprintf(tmp, sizeof tmp, "%s (entry %ld of %ld)", s->err, cnt, n);
+                    memcpy(s->err, tmp, sizeof tmp);
+                }
+                free(a); return -1;
+            }
+            if (ncomp == 3 && foam_expect(s, ')') < 0) { free(a); return -1; }
+        } else {
+            if (read_int(s, (int32_t *)a + cnt, what) < 0) { free(a); return -1; }
+        }
+        cnt++;
+    }
+    if (foam_expect(s, ')') < 0) { free(a); return -1; }
+    if (expected >= 0 && cnt != expected) {
+        free(a);
+        return foam_failf(s, "list has %ld entries, expected %ld (does the file match the mesh?)", cnt, expected);
+    }
+    *out = a; *nout = cnt;
+    return 0;
+}
+
+int foam_read_scalar_list(foam_stream *s, long expected, double **out, long *n)
+{
+    return read_list(s, expected, 1, 's', (void **)out, n);
+}
+
+int foam_read_vector_list(foam_stream *s, long expected, double **out, long *n)
+{
+    return read_list(s, expected, 3, 's', (void **)out, n);
+}
+
+int foam_read_label_list(foam_stream *s, long expected, int32_t **out, long *n)
+{
+    return read_list(s, expected, 1, 'l', (void **)out, n);
+}
+
+int foam_read_faces(foam_stream *s, int32_t **offsets, int32_t **pts, long *nfaces)
+{
+    *offsets = NULL; *pts = NULL;
+    if (!strcmp(s->cls, "faceCompactList")) {
+        int32_t *off = NULL, *p = NULL; long no = 0, np = 0;
+        if (foam_read_label_list(s, -1, &off, &no) < 0) return -1;
+        if (no < 1) { free(off); return foam_failf(s, "faceCompactList offsets must have at least one entry"); }
+        if (foam_read_label_list(s, -1, &p, &np) < 0) { free(off); return -1; }
+        if (off[0] != 0) { free(off); free(p); return foam_failf(s, "faceCompactList offsets must start at 0"); }
+        for (long i = 0; i + 1 < no; i++)
+            if (off[i + 1] - off[i] < 3) {
+                free(off); free(p);
+                return foam_failf(s, "face %ld has fewer than 3 points (offsets %d, %d)", i, off[i], off[i + 1]);
+            }
+        if (off[no - 1] != np) {
+            long last = off[no - 1];
+            free(off); free(p);
+            return foam_failf(s, "faceCompactList offsets end at %ld but there are %ld point labels", last, np);
+        }
+        *offsets = off; *pts = p; *nfaces = no - 1;
+        return 0;
+    }
+    if (strcmp(s->cls, "faceList")) return foam_failf(s, "faces: class '%s', expected faceList or faceCompactList", s->cls);
+    if (s->binary) return foam_failf(s, "binary faceList is not supported (OpenFOAM writes binary faces as faceCompactList)");
+    foam_token t;
+    if (foam_next(s, &t) < 0) return -1;
+    if (t.type != FT_NUMBER || !t.is_int || t.ival < 0) return foam_fail(s, &t, "the number of faces");
+    long n = (long)t.ival;
+    if ((size_t)n > s->len - s->pos) return foam_failf(s, "%ld faces cannot fit in the %zu bytes left", n, s->len - s->pos);
+    if (foam_expect(s, '(') < 0) return -1;
+    int32_t *off = malloc(sizeof(int32_t) * (size_t)(n + 1));
+    size_t cap = (size_t)(n ? n : 1) * 4, np = 0;
+    int32_t *p = malloc(sizeof(int32_t) * cap);
+    if (!off || !p) { free(off); free(p); return foam_failf(s, "out of memory"); }
+    off[0] = 0;
+    for (long i = 0; i < n; i++) {
+        int32_t k = 0;
+        if (read_int(s, &k, "the face size") < 0) goto fail;
+        if (k < 3) { foam_failf(s, "face %ld has %d points, expected at least 3", i, k); goto fail; }
+        if ((size_t)k > s->len - s->pos) { foam_failf(s, "face %ld of %d points is truncated", i, k); goto fail; }
+        if (foam_expect(s, '(') < 0) goto fail;
+        if (np + (size_t)k > cap) {
+            while (np + (size_t)k > cap) cap *= 2;
+            int32_t *q = realloc(p, sizeof(int32_t) * cap);
+            if (!q) { foam_failf(s, "out of memory"); goto fail; }
+            p = q;
+        }
+        for (int j = 0; j < k; j++) if (read_int(s, &p[np++], "a point label") < 0) goto fail;
+        if (foam_expect(s, ')') < 0) goto fail;
+        if (np > INT32_MAX) { foam_failf(s, "too many face points"); goto fail; }
+        off[i + 1] = (int32_t)np;
+    }
+    if (foam_expect(s, ')') < 0) goto fail;
+    *offsets = off; *pts = p; *nfaces = n;
+    return 0;
+fail:
+    free(off); free(p);
+    return -1;
+}
+
+int foam_read_field_stream(foam_stream *s, int ncomp, long n, double **out)
+{
+    *out = NULL;
+    if (foam_read_header(s, ncomp == 1 ? "volScalarField" : "volVectorField") < 0) return -1;
+    foam_token t;
+    double *vals = NULL;
+    for (;;) {
+        if (foam_next(s, &t) < 0) goto fail;
+        if (t.type == FT_EOF) break;
+        if (t.type != FT_WORD) { foam_fail(s, &t, "a keyword"); goto fail; }
+        if (strcmp(t.text, "internalField")) {
+            if (foam_skip_value(s) < 0) goto fail;
+            continue;
+        }
+        if (vals) { foam_fail(s, &t, "a single internalField"); goto fail; }
+        if (foam_next(s, &t) < 0) goto fail;
+        if (t.type == FT_WORD && !strcmp(t.text, "uniform")) {
+            double v[3] = {0, 0, 0};
+            if (ncomp == 3 && foam_expect(s, '(') < 0) goto fail;
+            for (int k = 0; k < ncomp; k++) if (read_number(s, &v[k], "the uniform value") < 0) goto fail;
+            if (ncomp == 3 && foam_expect(s, ')') < 0) goto fail;
+            vals = malloc(sizeof(double) * (size_t)(n ? n : 1) * ncomp);
+            if (!vals) { foam_failf(s, "out of memory"); goto fail; }
+            for (long i = 0; i < n; i++) for (int k = 0; k < ncomp; k++) vals[i * ncomp + k] = v[k];
+        } else if (t.type == FT_WORD && !strcmp(t.text, "nonuniform")) {
+            if (foam_next(s, &t) < 0) goto fail;
+            const char *want = ncomp == 1 ? "List<scalar>" : "List<vector>";
+            if (t.type != FT_WORD || strcmp(t.text, want)) { foam_fail(s, &t, want); goto fail; }
+            long got;
+            if (read_list(s, n, ncomp, 's', (void **)&vals, &got) < 0) goto fail;
+        } else {
+            foam_fail(s, &t, "'uniform' or 'nonuniform'");
+            goto fail;
+        }
+        if (foam_expect(s, ';') < 0) goto fail;
+    }
+    if (!vals) { foam_failf(s, "no internalField entry"); goto fail; }
+    *out = vals;
+    return 0;
+fail:
+    free(vals);
+    return -1;
+}
+
+int foam_read_field(const char *path, int ncomp, long n, double **out, char *err, size_t errlen)
+{
+    foam_stream s;
+    *out = NULL;
+    if (foam_open(&s, path) < 0) { snprintf(err, errlen, "%s", s.err); return -1; }
+    int r = foam_read_field_stream(&s, ncomp, n, out);
+    if (r < 0) snprintf(err, errlen, "%s", s.err);
+    foam_close(&s);
+    return r;
+}

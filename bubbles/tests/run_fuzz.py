@@ -1,0 +1,21 @@
+"""Run the libFuzzer target: seconds = 0 replays the seed corpus once (a quick
+regression check); seconds > 0 fuzzes for that long from the seeds, keeping
+the grown corpus in workdir. A crash, sanitizer report or leak fails the test."""
+import os
+import shutil
+import subprocess
+import sys
+
+fuzzer, seeds, work, seconds = sys.argv[1], sys.argv[2], sys.argv[3], int(sys.argv[4])
+os.makedirs(work, exist_ok=True)
+files = sorted(os.path.join(seeds, f) for f in os.listdir(seeds))
+if seconds == 0:
+    r = subprocess.run([fuzzer] + files, cwd=work)
+    sys.exit(r.returncode)
+corpus = os.path.join(work, "corpus")
+os.makedirs(corpus, exist_ok=True)
+for f in files:
+    shutil.copy(f, corpus)
+r = subprocess.run([fuzzer, "-max_total_time=%d" % seconds, "-timeout=20", "-rss_limit_mb=4096",
+                    "-max_len=65536", "-print_final_stats=1", corpus], cwd=work)
+sys.exit(r.returncode)
