@@ -11,6 +11,7 @@ extern "C"
 #include "bfbExchange.h"
 }
 
+#include <chrono>
 #include <climits>
 #include <cmath>
 #include <mpi.h>
@@ -18,11 +19,13 @@ extern "C"
 
 namespace
 {
-    // The sampled divided model asks where each sample point lies.
-    struct locatorData
+    double now()
     {
-        const bfb_poly_mesh* mesh;
-    };
+        return std::chrono::duration<double>
+        (
+            std::chrono::steady_clock::now().time_since_epoch()
+        ).count();
+    }
 }
 
 
@@ -133,8 +136,8 @@ Foam::bfb::demCoupling::demCoupling(const fvMesh& mesh)
     Vsolid_(mesh.nCells(), Zero),
     nClipped_(0),
     nLost_(0),
-    demSeconds_(0),
-    couplingSeconds_(0),
+    nSteps_(0),
+    loopStart_(0),
     impulseTotal_(Zero),
     gasMomentumTotal_(Zero),
     gasMomentumAtRef_(Zero)
@@ -413,7 +416,9 @@ void Foam::bfb::demCoupling::evolve
     const volScalarField& mu
 )
 {
-    clockTime timer;
+    step_ = phaseTimes();
+    double t0 = now();
+    if (nSteps_ == 0) loopStart_ = t0;
     // The solids' share of the pressure force, from the same face pressure gradients
     // as the gas's -eps grad(p) (which pEqn.H applies through face fluxes with eps on
     // the faces): gas and particles together then feel -grad(p) exactly, and a
@@ -436,7 +441,11 @@ void Foam::bfb::demCoupling::evolve
 
     // Particle state at the start of the interval: all particles, on every rank
     gatherParticles(false);
+    double t1 = now();
+    step_.gather += t1 - t0;
     locateParticles();
+    t0 = now();
+    step_.locate += t0 - t1;
 
     // Gas forces for the particles in this rank's cells; zero for the others,
     // so that a sum over ranks gives every particle its values.
@@ -492,12 +501,16 @@ void Foam::bfb::demCoupling::evolve
         const std::vector<double> f(Fp_.begin() + 3*o, Fp_.begin() + 3*(o + m));
         dem_->setExchange(K, u, f);
     }
-    clockTime demTimer;
+    t1 = now();
+    step_.drag += t1 - t0;
     dem_->run(nSubSteps_);
-    demSeconds_ = demTimer.elapsedTime();
+    t0 = now();
+    step_.dem += t0 - t1;
 
     // Impulses and end positions of all particles, with each one's K and start cell
     gatherParticles(true);
+    t1 = now();
+    step_.gather += t1 - t0;
     const size_t nAfter = id_.size();
     std::vector<int32_t> startCell(nAfter);
     K_.resize(nAfter);
@@ -538,13 +551,26 @@ void Foam::bfb::demCoupling::evolve
         vector(stats.J_total[0], stats.J_total[1], stats.J_total[2]), sumOp<vector>()
     );
 
+    t0 = now();
+    step_.exchange += t0 - t1;
+
     // eps_g at the end of the interval
     locateParticles();
+    t1 = now();
+    step_.locate += t1 - t0;
     computeVoidfraction();
-    couplingSeconds_ = timer.elapsedTime() - demSeconds_;
+    step_.voidage += now() - t1;
 
-    Info<< "bfbCoupling: " << nSubSteps_ << " DEM steps in " << demSeconds_
-        << " s, coupling " << couplingSeconds_ << " s; eps_g " << gMin(voidfraction_)
+    run_.gather += step_.gather;
+    run_.locate += step_.locate;
+    run_.drag += step_.drag;
+    run_.dem += step_.dem;
+    run_.exchange += step_.exchange;
+    run_.voidage += step_.voidage;
+    ++nSteps_;
+
+    Info<< "bfbCoupling: " << nSubSteps_ << " DEM steps in " << step_.dem
+        << " s, coupling " << step_.total() - step_.dem << " s; eps_g " << gMin(voidfraction_)
         << " .. " << gMax(voidfraction_) << ", " << nClipped_ << " cells clipped, "
         << returnReduce(nLost_, sumOp<label>()) << " particles outside the mesh; "
         << "gas-particle impulse " << impulseTotal_ << " N s" << endl;
@@ -576,6 +602,28 @@ void Foam::bfb::demCoupling::correct(const volVectorField& U)
     const vectorField& B = Sexplicit_.primitiveField();
     gasMomentumTotal_ = gSum((B - A*U.primitiveField())*mesh_.V())*dt;
     gasMomentumAtRef_ = gSum((B - A*uRef_)*mesh_.V())*dt;
+}
+
+
+void Foam::bfb::demCoupling::reportTiming() const
+{
+    // The time loop's wall time, from the first coupling step to now
+    const double totalSeconds = nSteps_ ? now() - loopStart_ : 0.0;
+    const auto line = [&](const char* what, double s)
+    {
+        Info<< "    " << what << ": " << s << " s (" << 100*s/max(totalSeconds, VSMALL)
+            << "%)" << nl;
+    };
+    Info<< nl << "bfbCoupling: wall time over " << nSteps_ << " coupling steps, of "
+        << totalSeconds << " s in all" << nl;
+    line("DEM (LIGGGHTS)       ", run_.dem);
+    line("CFD solve and rest   ", totalSeconds - run_.total());
+    line("particle gather (MPI)", run_.gather);
+    line("locate               ", run_.locate);
+    line("voidage              ", run_.voidage);
+    line("drag and hand-over   ", run_.drag);
+    line("exchange assembly    ", run_.exchange);
+    Info<< endl;
 }
 
 

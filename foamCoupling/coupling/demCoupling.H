@@ -46,7 +46,6 @@ SourceFiles
 #include "volFields.H"
 #include "fvMatrices.H"
 #include "autoPtr.H"
-#include "clockTime.H"
 
 #include <memory>
 #include <vector>
@@ -110,7 +109,15 @@ private:
     // Diagnostics
     label nClipped_;
     label nLost_;
-    scalar demSeconds_, couplingSeconds_;
+    // Wall time per phase, s: this step's and the run's totals
+    struct phaseTimes
+    {
+        double gather = 0, locate = 0, drag = 0, dem = 0, exchange = 0, voidage = 0;
+        double total() const { return gather + locate + drag + dem + exchange + voidage; }
+    };
+    phaseTimes step_, run_;
+    label nSteps_;
+    double loopStart_;          // wall clock at the first evolve(), s
     vector impulseTotal_;       // sum of J over the last step, N s
     vector gasMomentumTotal_;   // momentum given to the gas over the last step, N s
     vector gasMomentumAtRef_;   // the same at the gas velocity the particles saw, N s
@@ -160,6 +167,9 @@ public:
     const vector& impulseTotal() const { return impulseTotal_; }
     const vector& gasMomentumTotal() const { return gasMomentumTotal_; }
     const vector& gasMomentumAtReference() const { return gasMomentumAtRef_; }
+
+    //- Wall-time breakdown of the coupling over the run so far (log)
+    void reportTiming() const;
 
     //- Writes the LIGGGHTS restart DEM/restart.<time> for a restart from this time;
     //  the DEM script reads it as ${demRestart}

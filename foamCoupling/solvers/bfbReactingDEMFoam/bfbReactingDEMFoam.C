@@ -99,6 +99,7 @@ int main(int argc, char *argv[])
         runTime.printExecutionTime(Info);
     }
 
+    coupling.reportTiming();
     Info<< "End\n" << endl;
     return 0;
 }
