@@ -1,0 +1,111 @@
+#!/usr/bin/python3
+"""Coupling overhead: bfbReactingDEMFoam against LIGGGHTS alone, side by side.
+
+The paper's mesh (30 x 180 x 1 cells) and a bed of 52800 catalyst spheres (0.125 mm)
+with gas at half U_mf (the bed stays packed, so both runs see the same contacts),
+10 CFD steps of 1e-5 s = 2000 DEM steps of 5e-8 s.  Reference: liggghtsBFB on the same
+particles, the same DEM steps and fix bfb/exchange fed constant values, run in one
+'run' and, like the coupled solver drives it, in 'run 200 pre no post no' chunks.
+Each is run --repeats times, alternately; medians are reported, with the coupled run's
+breakdown (from its log).  Writes benchmarks/results/coupling_overhead.md.
+usage: run.py [--repeats N] [--steps N]"""
+import argparse
+import os
+import re
+import shutil
+import statistics
+import subprocess
+import tempfile
+import time
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+RESULTS = os.path.join(HERE, "..", "results")
+PHASES = ["DEM (LIGGGHTS)", "CFD solve and rest", "particle gather (MPI)", "locate", "voidage",
+          "drag and hand-over", "exchange assembly"]
+
+
+def timed(cmd, cwd):
+    t0 = time.perf_counter()
+    subprocess.run(cmd, cwd=cwd, shell=True, check=True)
+    return time.perf_counter() - t0
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--repeats", type=int, default=3)
+    ap.add_argument("--steps", type=int, default=10, help="CFD steps")
+    a = ap.parse_args()
+    work = tempfile.mkdtemp(prefix="bfb_overhead_")
+    case = os.path.join(work, "case")
+    shutil.copytree(os.path.join(HERE, "case"), case)
+    cd = os.path.join(case, "system", "controlDict")
+    text = open(cd).read().replace("endTime         1e-4;", "endTime         %g;" % (a.steps * 1e-5))
+    open(cd, "w").write(text)
+    subprocess.run("liggghtsBFB -in DEM/in.init -log log.init > /dev/null && blockMesh > log.blockMesh",
+                   cwd=case, shell=True, check=True)
+    dem_steps = a.steps * 200
+    coupled, alone, chunked, breakdowns = [], [], [], []
+    for r in range(a.repeats):
+        # The time loop only (setup excluded), as the coupling reports it; LIGGGHTS's
+        # own 'Loop time' likewise.
+        subprocess.run("rm -rf [1-9]* 0.0* && bfbReactingDEMFoam > log.coupled.%d 2>&1" % r, cwd=case,
+                       shell=True, check=True)
+        log = open(os.path.join(case, "log.coupled.%d" % r)).read()
+        coupled.append(float(re.search(r"coupling steps, of ([0-9.e+-]+) s in all", log).group(1)))
+        breakdowns.append({p: float(re.search(re.escape(p) + r"\s*: ([0-9.e+-]+) s", log).group(1))
+                           for p in PHASES})
+        for chunk, store in ((dem_steps, alone), (200, chunked)):
+            subprocess.run("liggghtsBFB -in DEM/in.alone -var demRestart DEM/restart.settled -var steps %d "
+                           "-var chunk %d -log log.alone.%d > /dev/null" % (dem_steps, chunk, r),
+                           cwd=case, shell=True, check=True)
+            log = open(os.path.join(case, "log.alone.%d" % r)).read()
+            store.append(sum(float(x) for x in re.findall(r"Loop time of ([0-9.e+-]+) on", log)))
+    n = int(re.search(r"LIGGGHTS with (\d+) particles", open(os.path.join(case, "log.coupled.0")).read()).group(1))
+    c, l, lc = statistics.median(coupled), statistics.median(alone), statistics.median(chunked)
+    med = {p: statistics.median(b[p] for b in breakdowns) for p in PHASES}
+    rate = n * dem_steps / l
+    lines = [
+        "# Coupling overhead (benchmarks/coupling_overhead/run.py)",
+        "",
+        "%d particles, mesh 30 x 180 x 1, %d CFD steps = %d DEM steps; medians of %d runs each, "
+        "alternating; %d core(s); %s" % (n, a.steps, dem_steps, a.repeats, 1, time.strftime("%Y-%m-%d")),
+        "",
+        "| run | wall time of the time loop (s) |",
+        "|---|---|",
+        "| LIGGGHTS alone (liggghtsBFB, exchange fix fed constants) | %.3f |" % l,
+        "| LIGGGHTS alone, in the coupled run's chunks of 200 steps | %.3f |" % lc,
+        "| coupled (bfbReactingDEMFoam) | %.3f |" % c,
+        "| **ratio coupled / LIGGGHTS alone** | **%.3f** (target <= 1.25) |" % (c / l),
+        "| ratio coupled / LIGGGHTS alone in chunks | %.3f |" % (c / lc),
+        "",
+        "Breakdown of the coupled run (median per phase):",
+        "",
+        "| phase | s | share |",
+        "|---|---|---|",
+    ]
+    for p in PHASES:
+        lines.append("| %s | %.3f | %.1f%% |" % (p, med[p], 100 * med[p] / c))
+    sim_seconds = a.steps * 1e-5
+    per_sim_second = c / sim_seconds
+    lines += [
+        "",
+        "LIGGGHTS alone: %.3g particle-steps per second." % rate,
+        "Cost per simulated second, coupled: %.3g s on one core (%.1f days); the paper: 7 days on 16 "
+        "cores for 15 s, i.e. %.3g core-s per simulated second." % (per_sim_second, per_sim_second / 86400,
+                                                                     7 * 86400 * 16 / 15),
+        "",
+        "All runs (s): coupled %s; alone %s; alone in chunks %s" % (
+            ["%.3f" % x for x in coupled], ["%.3f" % x for x in alone], ["%.3f" % x for x in chunked]),
+    ]
+    report = "\n".join(lines) + "\n"
+    print(report)
+    os.makedirs(RESULTS, exist_ok=True)
+    out = os.path.join(RESULTS, "coupling_overhead.md")
+    with open(out + ".tmp", "w") as f:
+        f.write(report)
+    os.replace(out + ".tmp", out)
+    shutil.rmtree(work)
+
+
+if __name__ == "__main__":
+    main()
