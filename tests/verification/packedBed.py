@@ -59,6 +59,22 @@ def main():
         if U == 0.002:
             serial_dp, serial_eps = p_last[j0] - p_last[j1], eps
 
+    # The 'divided' voidage model (particle volume split over the cells it overlaps)
+    cp = os.path.join(case, "constant", "couplingProperties")
+    props = open(cp).read()
+    open(cp, "w").write(props.replace("voidage         centre;", "voidage         divided;"))
+    subprocess.run(["./Allrun", "-U", "0.002"], cwd=case, check=True)
+    open(cp, "w").write(props)
+    last = sorted((d for d in os.listdir(case) if re.match(r"^[0-9.]+$", d) and d != "0"), key=float)[-1]
+    p_div = rows(read_scalar_field(os.path.join(case, last, "p"), NX * NY * NZ))
+    eps_div = rows(read_scalar_field(os.path.join(case, last, "voidfraction")))
+    j0, j1 = ROWS
+    dpdl = (p_div[j0] - p_div[j1]) / ((j1 - j0) * DY)
+    eps_bed = (0.5 * eps_div[j0] + eps_div[j0 + 1:j1].sum() + 0.5 * eps_div[j1]) / (j1 - j0)
+    ref = ergun_gradient(0.002, eps_bed)
+    check(abs(dpdl / ref - 1) < 0.05, "voidage divided, U=0.002 m/s: dP/L = %.1f Pa/m vs Ergun %.1f Pa/m at "
+          "eps = %.4f, error %.2f%% (< 5%%)" % (dpdl, ref, eps_bed, 100 * (dpdl / ref - 1)))
+
     # The same bed on 2 ranks (gas decomposed across the bed, LIGGGHTS on the same
     # ranks): the pressure drop equals the serial one.
     env = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
