@@ -241,8 +241,6 @@ Foam::bfb::demCoupling::demCoupling(const fvMesh& mesh)
     locateParticles();
     computeVoidfraction();
     voidfraction_.oldTime();
-
-    reportDiagnostics(dict_.lookupOrDefault<scalar>("particleDensity", 1680));
 }
 
 
@@ -377,32 +375,42 @@ void Foam::bfb::demCoupling::computeVoidfraction()
 }
 
 
-void Foam::bfb::demCoupling::reportDiagnostics(scalar rhoP) const
+void Foam::bfb::demCoupling::reportDiagnostics(const volScalarField& mu) const
 {
-    // As CFDEM's checkCouplingInterval: the time scales a user must see at the start.
-    scalar dMin = GREAT, dMax = 0;
-    for (double r : radius_) { dMin = min(dMin, 2*r); dMax = max(dMax, 2*r); }
-    reduce(dMin, minOp<scalar>());
-    reduce(dMax, maxOp<scalar>());
+    // As CFDEM's checkCouplingInterval: the time and length scales a user must see.
+    const scalar rhoP = dict_.lookupOrDefault<scalar>("particleDensity", 1680);
+    scalar dMin = GREAT, dMax = 0, vMax = 0;
+    for (size_t i = 0; i < radius_.size(); ++i)
+    {
+        dMin = min(dMin, 2*radius_[i]);
+        dMax = max(dMax, 2*radius_[i]);
+        vMax = max(vMax, mag(vector(v_[3*i], v_[3*i + 1], v_[3*i + 2])));
+    }
     const scalar dxMin = cbrt(gMin(mesh_.V()));
     const scalar dt = mesh_.time().deltaTValue();
+    const scalar dtDem = dem_->timeStep();
     Info<< nl << "bfbCoupling: LIGGGHTS with " << dem_->nGlobal() << " particles, d = "
         << dMin << " .. " << dMax << " m" << nl
-        << "    CFD step " << dt << " s = " << nSubSteps_ << " DEM steps of "
-        << dem_->timeStep() << " s" << nl
+        << "    CFD step " << dt << " s = " << nSubSteps_ << " DEM steps of " << dtDem << " s"
+        << nl
         << "    voidage " << (voidage_ == voidageModel::centre ? "centre" : "divided")
         << ", drag " << bfb_drag_model_name(drag_) << ", exchange "
         << (implicit_ ? "implicit" : "explicit") << ", eps_g in [" << epsMin_ << ", "
         << epsMax_ << "], " << nClipped_ << " cells clipped" << nl
-        << "    smallest cell size (cube root of volume) / largest particle: "
-        << dxMin/max(dMax, VSMALL) << nl;
+        << "    cell size (cube root of the smallest cell) / largest particle = "
+        << dxMin/max(dMax, VSMALL) << " (CFD-DEM wants >= 3)" << nl;
     if (dMin < GREAT)
     {
-        const scalar muRef = 3e-5; // Pa s, a typical gas: the estimate only
-        const scalar tauStokes = rhoP*sqr(dMin)/(18*muRef);
-        Info<< "    Stokes response time of the smallest particle ~ " << tauStokes
-            << " s = " << tauStokes/dt << " CFD steps (the exchange is exact for any ratio)"
-            << nl;
+        const scalar tauP = rhoP*sqr(dMin)/(18*gMax(mu));
+        Info<< "    Stokes response time of the smallest particle " << tauP << " s = "
+            << tauP/dt << " CFD steps (the exchange is exact for any ratio)" << nl
+            << "    particle CFL max|v| dt/dx = " << vMax*dt/dxMin << nl;
+    }
+    const scalar tCol = dem_->minCollisionTime();
+    if (tCol > 0)
+    {
+        Info<< "    collision time t_col = " << tCol << " s = " << tCol/dtDem
+            << " DEM steps (fix contact/lsd checks its dt_fraction)" << nl;
     }
     Info<< endl;
 }
@@ -417,6 +425,7 @@ void Foam::bfb::demCoupling::evolve
 )
 {
     step_ = phaseTimes();
+    if (nSteps_ == 0) reportDiagnostics(mu);
     double t0 = now();
     if (nSteps_ == 0) loopStart_ = t0;
     // The solids' share of the pressure force, from the same face pressure gradients

@@ -129,7 +129,7 @@ private:
         void gatherParticles(bool withImpulses);
         void locateParticles();
         void computeVoidfraction();
-        void reportDiagnostics(scalar particleDensity) const;
+        void reportDiagnostics(const volScalarField& mu) const;
 
 public:
 

@@ -3,6 +3,7 @@
 // LIGGGHTS only: no OpenFOAM header may come into this translation unit.
 #include "atom.h"
 #include "fix_bfb_exchange.h"
+#include "fix_contact_lsd.h"
 #include "fix_property_atom.h"
 #include "input.h"
 #include "lammps.h"
@@ -92,6 +93,13 @@ void Foam::bfb::liggghtsInstance::command(const std::string& line)
 double Foam::bfb::liggghtsInstance::timeStep() const
 {
     return L(lmp_)->update->dt;
+}
+
+
+double Foam::bfb::liggghtsInstance::minCollisionTime() const
+{
+    LAMMPS_NS::Fix* f = L(lmp_)->modify->find_fix_style("contact/lsd", 0);
+    return f ? static_cast<LAMMPS_NS::FixContactLsd*>(f)->minimumCollisionTime() : 0.0;
 }
 
 

@@ -53,6 +53,9 @@ public:
     //- DEM time step, s
     double timeStep() const;
 
+    //- Smallest collision time of fix contact/lsd, s (0 if the script has none)
+    double minCollisionTime() const;
+
     //- Advances nSteps DEM steps; the exchange accumulators are reset first
     void run(long nSteps);
 
