@@ -9,9 +9,6 @@
 #include "random_park.h"
 #include "update.h"
 
-extern "C" {
-#include "bfbRelaxation.h"
-}
 
 #include <cmath>
 #include <cstdlib>
@@ -62,7 +59,7 @@ FixBfbExchange::FixBfbExchange(LAMMPS *lmp, int narg, char **arg)
       gasTemperature_(0.0), hA_(0.0), noiseVariance_(0.0), random_(nullptr), seed_(nullptr),
       fixK_(nullptr), fixU_(nullptr), fixFp_(nullptr), fixTg_(nullptr), fixHA_(nullptr),
       fixImpulse_(nullptr), fixHeat_(nullptr), fixVStart_(nullptr), fixFStart_(nullptr),
-      fixTemp_(nullptr), fixHeatFlux_(nullptr), fixCapacity_(nullptr), totalsValid_(false)
+      fixMomentumCache_(nullptr), fixHeatCache_(nullptr), fixTemp_(nullptr), fixHeatFlux_(nullptr), fixCapacity_(nullptr), totalsValid_(false)
 {
     for (int k = 0; k < 3; ++k) gasVelocity_[k] = pressureForce_[k] = 0.0;
     if (!atom->rmass_flag) error->all(FLERR, "fix bfb/exchange needs per-atom mass (atom_style granular/sphere)");
@@ -147,12 +144,12 @@ int FixBfbExchange::setmask()
     return mask;
 }
 
-FixPropertyAtom *FixBfbExchange::addProperty(const char *name, bool vector, const double *defaults)
+FixPropertyAtom *FixBfbExchange::addProperty(const char *name, int nValues, const double *defaults)
 {
-    std::vector<std::string> words = {name, "all", "property/atom", name, vector ? "vector" : "scalar",
+    std::vector<std::string> words = {name, "all", "property/atom", name, nValues > 1 ? "vector" : "scalar",
                                       "no", "no", "no"};
     char buffer[64];
-    for (int k = 0; k < (vector ? 3 : 1); ++k) {
+    for (int k = 0; k < nValues; ++k) {
         std::snprintf(buffer, sizeof buffer, "%.17g", defaults[k]);
         words.push_back(buffer);
     }
@@ -165,20 +162,25 @@ void FixBfbExchange::post_create()
 {
     // Created here: Modify::add_fix is not re-entrant from a fix constructor.
     const double zero[3] = {0.0, 0.0, 0.0};
+    const double unset[3] = {-1.0, -1.0, 0.0}; // K/hA and dt never match a cache entry
     if (momentum_) {
-        fixK_ = addProperty(dragCoefficientName, false, &dragCoefficient_);
-        fixU_ = addProperty(gasVelocityName, true, gasVelocity_);
-        fixFp_ = addProperty(pressureForceName, true, pressureForce_);
-        fixImpulse_ = addProperty(impulseName, true, zero);
-        if (!explicit_) {
-            fixVStart_ = addProperty("bfbStepStartVelocity", true, zero);
-            fixFStart_ = addProperty("bfbStepStartForce", true, zero);
+        fixK_ = addProperty(dragCoefficientName, 1, &dragCoefficient_);
+        fixU_ = addProperty(gasVelocityName, 3, gasVelocity_);
+        fixFp_ = addProperty(pressureForceName, 3, pressureForce_);
+        fixImpulse_ = addProperty(impulseName, 3, zero);
+        if (!explicit_ && !fixedParticles_) {
+            fixVStart_ = addProperty("bfbStepStartVelocity", 3, zero);
+            fixFStart_ = addProperty("bfbStepStartForce", 3, zero);
+            // K, dt, the step's coefficients (bfb_exchange_coefficients), OU amplitude
+            double unsetMomentum[BFB_EXCHANGE_NCOEF + 3] = {-1.0, -1.0};
+            fixMomentumCache_ = addProperty("bfbRelaxationCache", BFB_EXCHANGE_NCOEF + 3, unsetMomentum);
         }
     }
     if (heat_) {
-        fixTg_ = addProperty(gasTemperatureName, false, &gasTemperature_);
-        fixHA_ = addProperty(heatTransferCoefficientName, false, &hA_);
-        fixHeat_ = addProperty(heatName, false, zero);
+        fixTg_ = addProperty(gasTemperatureName, 1, &gasTemperature_);
+        fixHA_ = addProperty(heatTransferCoefficientName, 1, &hA_);
+        fixHeat_ = addProperty(heatName, 1, zero);
+        fixHeatCache_ = addProperty("bfbHeatRelaxationCache", 3, unset); // hA, dt, phi
     }
 }
 
@@ -217,6 +219,32 @@ void FixBfbExchange::init()
     }
 }
 
+inline const double *FixBfbExchange::momentumCoefficients(int i, double K, double mass, double dt)
+{
+    // cache: K, dt, the coefficients, the OU amplitude
+    double *cache = vectorProperty(fixMomentumCache_)[i];
+    if (cache[0] != K || cache[1] != dt) {
+        cache[0] = K;
+        cache[1] = dt;
+        bfb_exchange_coefficients(dt, mass, K, cache + 2);
+        cache[2 + BFB_EXCHANGE_NCOEF] = random_ ? bfb_ou_amplitude(noiseVariance_, K * dt / mass) : 0.0;
+    }
+    return cache + 2;
+}
+
+double FixBfbExchange::heatPhi(int i, double hA, double capacity, double dt)
+{
+    double *cache = vectorProperty(fixHeatCache_)[i];
+    if (cache[0] != hA || cache[1] != dt) {
+        double e, phi, psi;
+        bfb_relaxation_factors(hA * dt / capacity, &e, &phi, &psi);
+        cache[0] = hA;
+        cache[1] = dt;
+        cache[2] = phi;
+    }
+    return cache[2];
+}
+
 void FixBfbExchange::initial_integrate(int)
 {
     // nve has advanced v by dt/2 f/m and x by dt v; recover the step-start state and
@@ -226,17 +254,16 @@ void FixBfbExchange::initial_integrate(int)
     double *K = scalarProperty(fixK_), **u = vectorProperty(fixU_);
     double **vStart = vectorProperty(fixVStart_), **fStart = vectorProperty(fixFStart_);
     const int *mask = atom->mask;
-    for (int i = 0; i < atom->nlocal; ++i) {
+    const int nlocal = atom->nlocal;
+    for (int i = 0; i < nlocal; ++i) {
         if (!(mask[i] & groupbit)) continue;
-        const double m = rmass[i];
-        double xStart[3];
+        const double *c = momentumCoefficients(i, K[i], rmass[i], dt);
         for (int k = 0; k < 3; ++k) {
-            xStart[k] = x[i][k] - dt * v[i][k];
-            vStart[i][k] = v[i][k] - 0.5 * dt * f[i][k] / m;
+            x[i][k] -= dt * v[i][k];
+            vStart[i][k] = v[i][k] - c[9] * f[i][k];
             fStart[i][k] = f[i][k];
         }
-        bfb_exchange_drift(dt, m, K[i], u[i], vStart[i], fStart[i], xStart, v[i]);
-        for (int k = 0; k < 3; ++k) x[i][k] = xStart[k];
+        bfb_exchange_drift_coef(c, u[i], vStart[i], fStart[i], x[i], v[i]);
     }
 }
 
@@ -275,7 +302,8 @@ void FixBfbExchange::post_force(int)
         for (int i = 0; i < nlocal; ++i) {
             if (!(mask[i] & groupbit)) continue;
             const double capacity = rmass[i] * fixCapacity_->compute_vector(type[i] - 1); // J/K
-            const double flow = bfb_exchange_heat_flow(dt, capacity, hA[i], T[i], Tg[i], q[i]);
+            const double phi = heatPhi(i, hA[i], capacity, dt);
+            const double flow = bfb_exchange_heat_flow_prepared(phi, hA[i], T[i], Tg[i], q[i]);
             q[i] += flow;
             heat[i] += flow * dt;
         }
@@ -291,15 +319,16 @@ void FixBfbExchange::final_integrate()
     double **vStart = vectorProperty(fixVStart_), **fStart = vectorProperty(fixFStart_);
     double **impulse = vectorProperty(fixImpulse_);
     const int *mask = atom->mask;
+    const int nlocal = atom->nlocal;
     double noise[3] = {0.0, 0.0, 0.0}, J[3];
-    for (int i = 0; i < atom->nlocal; ++i) {
+    for (int i = 0; i < nlocal; ++i) {
         if (!(mask[i] & groupbit)) continue;
-        const double m = rmass[i];
+        const double *c = momentumCoefficients(i, K[i], rmass[i], dt);
         if (random_) {
-            const double amplitude = bfb_ou_amplitude(noiseVariance_, K[i] * dt / m);
+            const double amplitude = c[BFB_EXCHANGE_NCOEF];
             for (int k = 0; k < 3; ++k) noise[k] = amplitude * random_->gaussian();
         }
-        bfb_exchange_kick(dt, m, K[i], u[i], vStart[i], fStart[i], f[i], noise, v[i], J);
+        bfb_exchange_kick_coef(c, dt, rmass[i], u[i], vStart[i], fStart[i], f[i], noise, v[i], J);
         for (int k = 0; k < 3; ++k) impulse[i][k] += J[k];
     }
 }

@@ -30,6 +30,10 @@
 
 #include "fix.h"
 
+extern "C" {
+#include "bfbRelaxation.h"
+}
+
 namespace LAMMPS_NS {
 
 class FixBfbExchange : public Fix {
@@ -62,7 +66,11 @@ public:
     bool heatOn() const { return heat_; }
 
 private:
-    class FixPropertyAtom *addProperty(const char *name, bool vector, const double *defaults);
+    class FixPropertyAtom *addProperty(const char *name, int nValues, const double *defaults);
+    // The relaxation factors of atom i for its current K (or hA) and dt, recomputed
+    // only when those change (once per coupling interval), not every step.
+    const double *momentumCoefficients(int i, double K, double mass, double dt);
+    double heatPhi(int i, double hA, double capacity, double dt);
     double *scalarProperty(class FixPropertyAtom *fix) const;
     double **vectorProperty(class FixPropertyAtom *fix) const;
 
@@ -74,6 +82,7 @@ private:
 
     class FixPropertyAtom *fixK_, *fixU_, *fixFp_, *fixTg_, *fixHA_, *fixImpulse_, *fixHeat_;
     class FixPropertyAtom *fixVStart_, *fixFStart_; // per-atom step-start state (internal)
+    class FixPropertyAtom *fixMomentumCache_, *fixHeatCache_; // per-atom factor caches (internal)
     class FixPropertyAtom *fixTemp_, *fixHeatFlux_;
     class FixPropertyGlobal *fixCapacity_;
     double totals_[4];

@@ -18,20 +18,32 @@ void bfb_relaxation_factors(double z, double *decay, double *phi, double *psi)
     *psi = (1.0 - *phi) / z;
 }
 
+void bfb_exchange_coefficients(double dt, double mass, double drag_coefficient,
+                               double coef[BFB_EXCHANGE_NCOEF])
+{
+    const double z = drag_coefficient * dt / mass;
+    double e, phi, psi, e_half, phi_half, psi_half;
+    bfb_relaxation_factors(z, &e, &phi, &psi);
+    bfb_relaxation_factors(0.5 * z, &e_half, &phi_half, &psi_half);
+    coef[0] = dt * phi;
+    coef[1] = dt * (1.0 - phi);
+    coef[2] = dt * dt / mass * psi;
+    coef[3] = e_half;
+    coef[4] = 1.0 - e_half;
+    coef[5] = 0.5 * dt / mass * phi_half;
+    coef[6] = e;
+    coef[7] = 1.0 - e;
+    coef[8] = 0.5 * dt / mass * phi; /* times (f0 + f1): dt/m phi times the mean force */
+    coef[9] = 0.5 * dt / mass;
+}
+
 void bfb_exchange_drift(double dt, double mass, double drag_coefficient,
                         const double gas_velocity[3], const double v_start[3],
                         const double f_start[3], double x[3], double v_mid[3])
 {
-    double e, phi, psi, e_half, phi_half, psi_half;
-    const double z = drag_coefficient * dt / mass;
-    bfb_relaxation_factors(z, &e, &phi, &psi);
-    bfb_relaxation_factors(0.5 * z, &e_half, &phi_half, &psi_half);
-    for (int k = 0; k < 3; ++k) {
-        x[k] += dt * phi * v_start[k] + dt * (1.0 - phi) * gas_velocity[k]
-                + dt * dt / mass * psi * f_start[k];
-        v_mid[k] = e_half * v_start[k] + (1.0 - e_half) * gas_velocity[k]
-                   + 0.5 * dt / mass * phi_half * f_start[k];
-    }
+    double coef[BFB_EXCHANGE_NCOEF];
+    bfb_exchange_coefficients(dt, mass, drag_coefficient, coef);
+    bfb_exchange_drift_coef(coef, gas_velocity, v_start, f_start, x, v_mid);
 }
 
 void bfb_exchange_kick(double dt, double mass, double drag_coefficient,
@@ -39,14 +51,10 @@ void bfb_exchange_kick(double dt, double mass, double drag_coefficient,
                        const double f_start[3], const double f_end[3],
                        const double noise[3], double v_end[3], double impulse[3])
 {
-    double e, phi, psi;
-    bfb_relaxation_factors(drag_coefficient * dt / mass, &e, &phi, &psi);
-    for (int k = 0; k < 3; ++k) {
-        const double f_mean = 0.5 * (f_start[k] + f_end[k]);
-        v_end[k] = e * v_start[k] + (1.0 - e) * gas_velocity[k] + dt / mass * phi * f_mean
-                   + noise[k];
-        impulse[k] = mass * (v_end[k] - v_start[k]) - dt * f_mean;
-    }
+    double coef[BFB_EXCHANGE_NCOEF];
+    bfb_exchange_coefficients(dt, mass, drag_coefficient, coef);
+    bfb_exchange_kick_coef(coef, dt, mass, gas_velocity, v_start, f_start, f_end, noise, v_end,
+                           impulse);
 }
 
 double bfb_ou_amplitude(double velocity_variance, double z)
@@ -60,5 +68,12 @@ double bfb_exchange_heat_flow(double dt, double heat_capacity, double hA,
 {
     double e, phi, psi;
     bfb_relaxation_factors(hA * dt / heat_capacity, &e, &phi, &psi);
+    return bfb_exchange_heat_flow_prepared(phi, hA, particle_temperature, gas_temperature,
+                                           other_heat_flow);
+}
+
+double bfb_exchange_heat_flow_prepared(double phi, double hA, double particle_temperature,
+                                       double gas_temperature, double other_heat_flow)
+{
     return phi * hA * (gas_temperature - particle_temperature) + (phi - 1.0) * other_heat_flow;
 }

@@ -25,11 +25,49 @@
 #define BFB_RELAXATION_H
 
 #ifdef __cplusplus
+#define restrict __restrict__
 extern "C" {
 #endif
 
 /* E = exp(-z), phi(z), psi(z) for z = K dt/m >= 0. */
 void bfb_relaxation_factors(double z, double *decay, double *phi, double *psi);
+
+/* The coefficients of one particle's exact step, for its K, m and dt.  They change
+ * only when the coupling hands over a new K, so a DEM code computes them once per
+ * coupling interval (exp and expm1 are most of the cost) and each step is then a few
+ * fused multiply-adds:
+ *   x   = x0 + c[0] v0 + c[1] u + c[2] f0          (drift)
+ *   v_h = c[3] v0 + c[4] u + c[5] f0                (mid-step velocity)
+ *   v1  = c[6] v0 + c[7] u + c[8] (f0 + f1) + noise (kick)
+ *   c[9] = dt/(2 m), to recover v0 from velocity Verlet's half step. */
+enum { BFB_EXCHANGE_NCOEF = 10 };
+void bfb_exchange_coefficients(double dt, double mass, double drag_coefficient,
+                               double coef[BFB_EXCHANGE_NCOEF]);
+/* Inline: a DEM code calls them for every atom at every step. */
+static inline void bfb_exchange_drift_coef(const double *restrict coef,
+                                           const double gas_velocity[3],
+                                           const double v_start[3], const double f_start[3],
+                                           double *restrict x, double *restrict v_mid)
+{
+    for (int k = 0; k < 3; ++k) {
+        x[k] += coef[0] * v_start[k] + coef[1] * gas_velocity[k] + coef[2] * f_start[k];
+        v_mid[k] = coef[3] * v_start[k] + coef[4] * gas_velocity[k] + coef[5] * f_start[k];
+    }
+}
+
+static inline void bfb_exchange_kick_coef(const double *restrict coef, double dt, double mass,
+                                          const double gas_velocity[3], const double v_start[3],
+                                          const double f_start[3], const double f_end[3],
+                                          const double noise[3], double *restrict v_end,
+                                          double *restrict impulse)
+{
+    for (int k = 0; k < 3; ++k) {
+        const double f_sum = f_start[k] + f_end[k];
+        v_end[k] = coef[6] * v_start[k] + coef[7] * gas_velocity[k] + coef[8] * f_sum + noise[k];
+        impulse[k] = mass * (v_end[k] - v_start[k]) - 0.5 * dt * f_sum;
+    }
+}
+
 
 /* Position over the step and the mid-step velocity (used by contact damping while the
  * forces at the end of the step are computed).  f_start: forces at the step start. */
@@ -57,7 +95,12 @@ double bfb_exchange_heat_flow(double dt, double heat_capacity, double hA,
                               double particle_temperature, double gas_temperature,
                               double other_heat_flow);
 
+/* The same with phi(z') prepared (z' = hA dt/(m c)). */
+double bfb_exchange_heat_flow_prepared(double phi, double hA, double particle_temperature,
+                                       double gas_temperature, double other_heat_flow);
+
 #ifdef __cplusplus
 }
+#undef restrict
 #endif
 #endif
