@@ -20,6 +20,10 @@
 using namespace LAMMPS_NS;
 using namespace FixConst;
 
+// Per-atom cache row: K, dt, the step's coefficients (bfb_exchange_coefficients), the
+// OU amplitude, nve/sphere's rotation factor dt/2 / (0.4 m r^2).
+enum { CACHE_OU = 2 + BFB_EXCHANGE_NCOEF, CACHE_ROTATION, CACHE_SIZE };
+
 const char *const FixBfbExchange::dragCoefficientName = "bfbDragCoefficient";
 const char *const FixBfbExchange::gasVelocityName = "bfbGasVelocity";
 const char *const FixBfbExchange::pressureForceName = "bfbPressureForce";
@@ -55,6 +59,7 @@ bool yesNo(Error *error, const char *value, const char *key)
 
 FixBfbExchange::FixBfbExchange(LAMMPS *lmp, int narg, char **arg)
     : Fix(lmp, narg, arg), momentum_(true), heat_(false), explicit_(false), fixedParticles_(false),
+      selfIntegrate_(true),
       dragCoefficient_(0.0),
       gasTemperature_(0.0), hA_(0.0), noiseVariance_(0.0), random_(nullptr), seed_(nullptr),
       fixK_(nullptr), fixU_(nullptr), fixFp_(nullptr), fixTg_(nullptr), fixHA_(nullptr),
@@ -121,6 +126,8 @@ FixBfbExchange::FixBfbExchange(LAMMPS *lmp, int narg, char **arg)
     if (fixedParticles_ && (explicit_ || noiseVariance_ > 0.0))
         error->all(FLERR, "fix bfb/exchange: 'particles fixed' takes neither 'integrator explicit' nor 'noise'");
     if (noiseVariance_ > 0.0) random_ = new RanPark(lmp, seed_, true);
+    // Until init() has seen the other fixes: it may integrate the particles itself.
+    if (momentum_ && !explicit_ && !fixedParticles_) time_integrate = 1;
 
     vector_flag = 1;
     size_vector = 4;
@@ -171,9 +178,8 @@ void FixBfbExchange::post_create()
         if (!explicit_ && !fixedParticles_) {
             fixVStart_ = addProperty("bfbStepStartVelocity", 3, zero);
             fixFStart_ = addProperty("bfbStepStartForce", 3, zero);
-            // K, dt, the step's coefficients (bfb_exchange_coefficients), OU amplitude
-            double unsetMomentum[BFB_EXCHANGE_NCOEF + 3] = {-1.0, -1.0};
-            fixMomentumCache_ = addProperty("bfbRelaxationCache", BFB_EXCHANGE_NCOEF + 3, unsetMomentum);
+            double unsetMomentum[CACHE_SIZE] = {-1.0, -1.0}; // K and dt never match
+            fixMomentumCache_ = addProperty("bfbRelaxationCache", CACHE_SIZE, unsetMomentum);
         }
     }
     if (heat_) {
@@ -198,8 +204,21 @@ void FixBfbExchange::init()
         int nve = -1;
         for (int f = 0; f < modify->nfix; ++f)
             if (!std::strncmp(modify->fix[f]->style, "nve", 3)) nve = f;
-        if (nve < 0 || nve > me)
-            error->all(FLERR, "fix bfb/exchange: define it after the integrator ('fix ... nve/sphere')");
+        if (nve > me)
+            error->all(FLERR, "fix bfb/exchange: define it after the integrator ('fix ... nve/sphere'), "
+                              "or leave the integrator out: bfb/exchange integrates the particles itself");
+        selfIntegrate_ = nve < 0;
+        if (selfIntegrate_ && (!atom->omega || !atom->torque || !atom->radius))
+            error->all(FLERR, "fix bfb/exchange: integrating the particles itself needs atom_style "
+                              "granular/sphere (omega, torque, radius)");
+    }
+    if (momentum_ && explicit_) {
+        bool nve = false;
+        for (int f = 0; f < me; ++f)
+            if (!std::strncmp(modify->fix[f]->style, "nve", 3)) nve = true;
+        if (!nve)
+            error->all(FLERR, "fix bfb/exchange: 'integrator explicit' only adds a force: it needs "
+                              "'fix ... nve/sphere' before it");
     }
     if (heat_) {
         for (int f = me + 1; f < modify->nfix; ++f)
@@ -219,15 +238,15 @@ void FixBfbExchange::init()
     }
 }
 
-inline const double *FixBfbExchange::momentumCoefficients(int i, double K, double mass, double dt)
+inline const double *FixBfbExchange::momentumCoefficients(double *cache, double K, double mass,
+                                                          double radius, double dt)
 {
-    // cache: K, dt, the coefficients, the OU amplitude
-    double *cache = vectorProperty(fixMomentumCache_)[i];
     if (cache[0] != K || cache[1] != dt) {
         cache[0] = K;
         cache[1] = dt;
         bfb_exchange_coefficients(dt, mass, K, cache + 2);
-        cache[2 + BFB_EXCHANGE_NCOEF] = random_ ? bfb_ou_amplitude(noiseVariance_, K * dt / mass) : 0.0;
+        cache[CACHE_OU] = random_ ? bfb_ou_amplitude(noiseVariance_, K * dt / mass) : 0.0;
+        cache[CACHE_ROTATION] = radius > 0.0 ? 0.5 * dt / (0.4 * mass * radius * radius) : 0.0;
     }
     return cache + 2;
 }
@@ -247,17 +266,35 @@ double FixBfbExchange::heatPhi(int i, double hA, double capacity, double dt)
 
 void FixBfbExchange::initial_integrate(int)
 {
-    // nve has advanced v by dt/2 f/m and x by dt v; recover the step-start state and
-    // replace the drift by the exact one.
+    // Own integration: the exact drift from the step-start state, and nve/sphere's
+    // rotation (omega += dt/2 torque/I, I = 0.4 m r^2).  After nve: nve has advanced
+    // v by dt/2 f/m and x by dt v; recover the step-start state, then drift.
     const double dt = update->dt;
-    double **x = atom->x, **v = atom->v, **f = atom->f, *rmass = atom->rmass;
+    double **x = atom->x, **v = atom->v, **f = atom->f, *rmass = atom->rmass, *radius = atom->radius;
     double *K = scalarProperty(fixK_), **u = vectorProperty(fixU_);
     double **vStart = vectorProperty(fixVStart_), **fStart = vectorProperty(fixFStart_);
+    double **cache = vectorProperty(fixMomentumCache_);
     const int *mask = atom->mask;
     const int nlocal = atom->nlocal;
+    if (selfIntegrate_) {
+        double **omega = atom->omega, **torque = atom->torque;
+        for (int i = 0; i < nlocal; ++i) {
+            if (!(mask[i] & groupbit)) continue;
+            const double *c = momentumCoefficients(cache[i], K[i], rmass[i], radius[i], dt);
+            double *vs = vStart[i], *fs = fStart[i];
+            vs[0] = v[i][0]; vs[1] = v[i][1]; vs[2] = v[i][2];
+            fs[0] = f[i][0]; fs[1] = f[i][1]; fs[2] = f[i][2];
+            bfb_exchange_drift_coef(c, u[i], vs, fs, x[i], v[i]);
+            const double rot = cache[i][CACHE_ROTATION];
+            omega[i][0] += rot * torque[i][0];
+            omega[i][1] += rot * torque[i][1];
+            omega[i][2] += rot * torque[i][2];
+        }
+        return;
+    }
     for (int i = 0; i < nlocal; ++i) {
         if (!(mask[i] & groupbit)) continue;
-        const double *c = momentumCoefficients(i, K[i], rmass[i], dt);
+        const double *c = momentumCoefficients(cache[i], K[i], rmass[i], radius[i], dt);
         for (int k = 0; k < 3; ++k) {
             x[i][k] -= dt * v[i][k];
             vStart[i][k] = v[i][k] - c[9] * f[i][k];
@@ -312,24 +349,33 @@ void FixBfbExchange::post_force(int)
 
 void FixBfbExchange::final_integrate()
 {
-    // nve has added dt/2 f/m; set the exact end-of-step velocity instead.
+    // The exact end-of-step velocity (replacing nve's half kick if nve ran).
     const double dt = update->dt;
-    double **v = atom->v, **f = atom->f, *rmass = atom->rmass;
+    double **v = atom->v, **f = atom->f, *rmass = atom->rmass, *radius = atom->radius;
     double *K = scalarProperty(fixK_), **u = vectorProperty(fixU_);
     double **vStart = vectorProperty(fixVStart_), **fStart = vectorProperty(fixFStart_);
-    double **impulse = vectorProperty(fixImpulse_);
+    double **impulse = vectorProperty(fixImpulse_), **cache = vectorProperty(fixMomentumCache_);
+    double **omega = atom->omega, **torque = atom->torque;
     const int *mask = atom->mask;
     const int nlocal = atom->nlocal;
+    const bool rotate = selfIntegrate_;
     double noise[3] = {0.0, 0.0, 0.0}, J[3];
     for (int i = 0; i < nlocal; ++i) {
         if (!(mask[i] & groupbit)) continue;
-        const double *c = momentumCoefficients(i, K[i], rmass[i], dt);
+        const double *c = momentumCoefficients(cache[i], K[i], rmass[i], radius[i], dt);
         if (random_) {
-            const double amplitude = c[BFB_EXCHANGE_NCOEF];
+            const double amplitude = cache[i][CACHE_OU];
             for (int k = 0; k < 3; ++k) noise[k] = amplitude * random_->gaussian();
         }
         bfb_exchange_kick_coef(c, dt, rmass[i], u[i], vStart[i], fStart[i], f[i], noise, v[i], J);
-        for (int k = 0; k < 3; ++k) impulse[i][k] += J[k];
+        double *imp = impulse[i];
+        imp[0] += J[0]; imp[1] += J[1]; imp[2] += J[2];
+        if (rotate) {
+            const double rot = cache[i][CACHE_ROTATION];
+            omega[i][0] += rot * torque[i][0];
+            omega[i][1] += rot * torque[i][1];
+            omega[i][2] += rot * torque[i][2];
+        }
     }
 }
 

@@ -17,8 +17,11 @@
  *   bfbExchangeHeat (J): likewise for heat.
  * Global vector (thermo: f_ID[1..4]): total impulse x, y, z (N s) and heat (J) since reset.
  *
- * Momentum: define it after 'fix nve/sphere'; it turns nve's velocity Verlet step into
- * the exact exponential step for m dv/dt = K(u - v) + F.  'integrator explicit' adds
+ * Momentum: it integrates the particles itself (translation exactly, rotation as
+ * nve/sphere does), so a script needs no 'fix nve/sphere' for its group: that is the
+ * cheap way.  If the script has an nve fix anyway, define bfb/exchange after it: it
+ * then turns nve's velocity Verlet step into the exact exponential step for
+ * m dv/dt = K(u - v) + F (the same result, at twice the integration cost).  'integrator explicit' adds
  * K(u - v) as an ordinary force instead: for comparison only (unstable for dt > 2m/K).
  * 'particles fixed' holds a bed in place (no integrator needed; verification of
  * packed beds): the particles are set at rest and the impulse is K u dt.
@@ -69,12 +72,13 @@ private:
     class FixPropertyAtom *addProperty(const char *name, int nValues, const double *defaults);
     // The relaxation factors of atom i for its current K (or hA) and dt, recomputed
     // only when those change (once per coupling interval), not every step.
-    const double *momentumCoefficients(int i, double K, double mass, double dt);
+    const double *momentumCoefficients(double *cacheRow, double K, double mass, double radius, double dt);
     double heatPhi(int i, double hA, double capacity, double dt);
     double *scalarProperty(class FixPropertyAtom *fix) const;
     double **vectorProperty(class FixPropertyAtom *fix) const;
 
     bool momentum_, heat_, explicit_, fixedParticles_;
+    bool selfIntegrate_; // no nve fix: this fix integrates translation and rotation
     double dragCoefficient_, gasVelocity_[3], pressureForce_[3], gasTemperature_, hA_;
     double noiseVariance_; // m2/s2 per component; 0: no stochastic forcing
     class RanPark *random_;

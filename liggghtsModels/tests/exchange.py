@@ -136,6 +136,31 @@ def noise(a):
               % (ratio, measured, variance, 100 * (measured / variance - 1)))
 
 
+def selfintegrate(a):
+    """Without fix nve/sphere, bfb/exchange integrates the particles itself: the same
+    exact relaxation, and with K = 0 the same collision (translation and rotation) as
+    LIGGGHTS's own velocity Verlet."""
+    base = open(os.path.join(INPUTS, "in.exchangeMomentum")).read()
+    nve = "fix             integrate all nve/sphere\n"
+    assert nve in base
+    K = MASS / TAU
+    v = dict(K="%.17g" % K, dt="%.17g" % TAU, steps=20, g=9.81, integrator="exact")
+    _, with_nve = run(a, "in.exchangeMomentum", v)
+    _, without = run(a, "in.exchangeMomentum", v, text=base.replace(nve, ""))
+    diff = np.max(np.abs(with_nve[:, 1:] - without[:, 1:]) / np.maximum(np.abs(with_nve[:, 1:]), 1e-30))
+    check(diff < 1e-12, "self-integration: same relaxation with and without nve/sphere, max relative "
+          "difference %.1e (< 1e-12)" % diff)
+    coll = open(os.path.join(INPUTS, "in.binaryCollision")).read()
+    t_col = 2.91e-6
+    cv = dict(e=0.9, mu=0.3, dt=t_col / 50, vn=0.01, vt=0.04, x0=0.0625e-3 + 5e-8, y0=0.04 * 4e-6, steps=300)
+    _, ref = run(a, "in.binaryCollision", cv)
+    own = coll.replace(nve, "fix             exchange all bfb/exchange\n")
+    _, mine = run(a, "in.binaryCollision", cv, text=own)
+    diff = np.max(np.abs(ref[:, 3:] - mine[:, 3:])) / np.max(np.abs(ref[:, 3:]))
+    check(diff < 1e-9, "self-integration with K = 0: an oblique (rotating) collision as with nve/sphere, "
+          "max difference %.1e of the velocity scale (< 1e-9)" % diff)
+
+
 def errors(a):
     base = open(os.path.join(INPUTS, "in.exchangeMomentum")).read()
     line = "fix             exch all bfb/exchange integrator ${integrator} drag_coefficient ${K} gas_velocity 0.1 0.2 -0.05"
@@ -164,7 +189,7 @@ def main():
     a.workdir = a.workdir or tempfile.mkdtemp(prefix="bfb_exchange_")
     os.makedirs(a.workdir, exist_ok=True)
     {"momentum": momentum, "gravity": gravity, "explicit": explicit, "heat": heat, "noise": noise,
-     "errors": errors}[a.check](a)
+     "errors": errors, "selfintegrate": selfintegrate}[a.check](a)
     finish()
 
 

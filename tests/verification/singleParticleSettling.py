@@ -68,8 +68,10 @@ def stiff(a):
         subprocess.run(["./Allclean"], cwd=case, check=True)
         edit(os.path.join(case, "DEM", "in.init"), "diameter 1.25e-4", "diameter %.17g" % D)
         edit(os.path.join(case, "DEM", "in.liggghts"), "timestep        1e-5", "timestep        %.17g" % dt)
+        # The explicit force needs LIGGGHTS's own integrator; the exact exchange is one.
         edit(os.path.join(case, "DEM", "in.liggghts"), "fix             exchange all bfb/exchange",
-             "fix             exchange all bfb/exchange integrator %s" % integrator)
+             ("fix             integrate all nve/sphere\n" if integrator == "explicit" else "")
+             + "fix             exchange all bfb/exchange integrator %s" % integrator)
         edit(os.path.join(case, "DEM", "in.liggghts"), 'print 10 "', 'print 1 "')
         edit(os.path.join(case, "system", "controlDict"), "deltaT          1e-4;", "deltaT          %.17g;" % dt)
         edit(os.path.join(case, "system", "controlDict"), "endTime         0.4;", "endTime         %.17g;" % (30 * dt))
