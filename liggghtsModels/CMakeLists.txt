@@ -11,8 +11,9 @@ endif()
 # C kernels: no LIGGGHTS dependency, unit-tested on their own.
 add_library(bfbliggghtskernels STATIC
   kernels/contact/bfbLsd.c
-  kernels/exchange/bfbRelaxation.c)
-target_include_directories(bfbliggghtskernels PUBLIC kernels/contact kernels/exchange)
+  kernels/exchange/bfbRelaxation.c
+  kernels/heat/bfbHeat.c)
+target_include_directories(bfbliggghtskernels PUBLIC kernels/contact kernels/exchange kernels/heat)
 target_link_libraries(bfbliggghtskernels PUBLIC m)
 
 # The styles and their registration: one shared library, used by liggghtsBFB and by
@@ -20,7 +21,8 @@ target_link_libraries(bfbliggghtskernels PUBLIC m)
 add_library(bfbliggghts SHARED
   launcher/bfbRegisterStyles.cpp
   styles/fix_contact_lsd.cpp
-  styles/fix_bfb_exchange.cpp)
+  styles/fix_bfb_exchange.cpp
+  styles/fix_heat_gran_bfb.cpp)
 target_include_directories(bfbliggghts PUBLIC launcher styles ${LIGGGHTS_INCLUDE_DIR})
 target_link_libraries(bfbliggghts PUBLIC bfbliggghtskernels ${LIGGGHTS_LIBRARY} MPI::MPI_CXX)
 # LIGGGHTS's headers are old-style C++; keep our warnings for our code only.

@@ -13,6 +13,7 @@
 
 #include "fix_bfb_exchange.h"
 #include "fix_contact_lsd.h"
+#include "fix_heat_gran_bfb.h"
 
 #include <map>
 #include <string>
@@ -42,6 +43,7 @@ Fix *createFix(LAMMPS *lmp, int narg, char **arg) { return new T(lmp, narg, arg)
 const char *const styleNames[] = {
     "fix contact/lsd",
     "fix bfb/exchange",
+    "fix heat/gran/bfb",
     nullptr
 };
 
@@ -53,6 +55,7 @@ void bfbRegisterStyles(LAMMPS *lmp)
     FixMap &fixes = *(lmp->modify->*member(ModifyFixMap()));
     fixes["contact/lsd"] = &createFix<FixContactLsd>;
     fixes["bfb/exchange"] = &createFix<FixBfbExchange>;
+    fixes["heat/gran/bfb"] = &createFix<FixHeatGranBfb>;
 }
 
 extern "C" int bfb_liggghts_register_styles(void *lmp)

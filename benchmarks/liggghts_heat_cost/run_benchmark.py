@@ -1,0 +1,212 @@
+#!/usr/bin/python3
+"""benchmarks/liggghts_heat_cost: DEM step cost of fix heat/gran/bfb, and its sub-cycling error.
+
+usage: run_benchmark.py --launcher PATH [--repeat 3] [--steps 1000] [--heat-steps 200000]
+                        [--error-ycut 1.0] [--skip-bed] [--skip-cost] [--skip-error]
+
+1. bed: in.bed packs the paper's bed (5.2e4 particles of 0.125 mm, 15 x 11 x 0.5 mm, fcc
+   of touching spheres, then 2000 steps of settling under gravity) into bed/restart.bed (cached;
+   --skip-bed reuses it).
+2. cost: in.cost from that restart, 'steps' DEM steps per measurement, serial, for plain
+   LIGGGHTS (no heat fix) and each heat mode / all modes at every 1 and every 10; the
+   configurations are interleaved in 'repeat' rounds.  The cost is the CPU time of the
+   process (so that a shared machine does not distort it) less that of a 0-step run of
+   the same configuration (read_restart and setup); the median is reported as a ratio to
+   the median of plain LIGGGHTS.
+3. error: all modes at every 1, 10 and 100 for 'heat-steps' steps (0.01 s at dt = 5e-8 s),
+   side by side, on the slab y < error-ycut of the bed (default: all of it); Temp dumped
+   every heat-steps/4; the every-10 and every-100 temperatures against every 1.
+Writes ../results/liggghts_heat_cost.json and .md.
+"""
+import argparse
+import json
+import os
+import re
+import resource
+import statistics
+import subprocess
+import sys
+import time
+
+import numpy as np
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+RESULTS = os.path.join(HERE, "..", "results")
+BASE = "fix heat all heat/gran/bfb initial_temperature 300"
+MODES = {
+    "conduction": "conduction yes",
+    "pgp": "pgp yes gas_conductivity 0.1",
+    "radiation": "radiation yes emissivity 0.7 tenv 673",
+}
+ALL = " ".join(MODES.values())
+
+
+def env():
+    return dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1",
+                OMPI_MCA_rmaps_base_oversubscribe="1")
+
+
+def liggghts(launcher, infile, workdir, variables, ranks=1):
+    cmd = [launcher, "-in", os.path.join(HERE, infile), "-log", "log.liggghts", "-screen", "none"]
+    for k, v in variables.items():
+        cmd += ["-var", k, str(v)]
+    if ranks > 1:
+        cmd = ["mpirun", "--oversubscribe", "-np", str(ranks)] + cmd
+    os.makedirs(workdir, exist_ok=True)
+    p = subprocess.run(cmd, cwd=workdir, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+                       universal_newlines=True, errors="replace", env=env())
+    log = open(os.path.join(workdir, "log.liggghts")).read() if os.path.exists(os.path.join(workdir, "log.liggghts")) else ""
+    if p.returncode != 0:
+        sys.exit("run failed in %s:\n%s\n%s" % (workdir, p.stdout[-2000:], log[-2000:]))
+    return log
+
+
+def loop_time(log):
+    times = re.findall(r"Loop time of (\S+) on \d+ procs for (\d+) steps", log)
+    t, n = times[-1]
+    return float(t) / int(n)
+
+
+def read_dump(path):
+    frames, lines, k = {}, open(path).read().split("\n"), 0
+    while k < len(lines):
+        if lines[k].startswith("ITEM: TIMESTEP"):
+            step, n = int(lines[k + 1]), int(lines[k + 3])
+            d = np.array([list(map(float, l.split())) for l in lines[k + 9:k + 9 + n]])
+            frames[step] = d[np.argsort(d[:, 0])]
+            k += 9 + n
+        else:
+            k += 1
+    return frames
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--launcher", required=True)
+    ap.add_argument("--repeat", type=int, default=3)
+    ap.add_argument("--steps", type=int, default=1000)
+    ap.add_argument("--heat-steps", type=int, default=200000)
+    ap.add_argument("--error-ycut", type=float, default=1.0, help="m; error runs on the slab below it")
+    ap.add_argument("--skip-bed", action="store_true")
+    ap.add_argument("--skip-cost", action="store_true")
+    ap.add_argument("--skip-error", action="store_true")
+    a = ap.parse_args()
+    os.makedirs(RESULTS, exist_ok=True)
+    out_json = os.path.join(RESULTS, "liggghts_heat_cost.json")
+    result = json.load(open(out_json)) if os.path.exists(out_json) else {}
+    restart = os.path.join(HERE, "bed", "restart.bed")
+    if not (a.skip_bed and os.path.exists(restart)):
+        t0 = time.time()
+        liggghts(a.launcher, "in.bed", os.path.join(HERE, "bed"), {}, ranks=2)
+        print("bed: %.0f s" % (time.time() - t0), flush=True)
+    logs = [os.path.join(HERE, "bed", f) for f in ("log.liggghts", "log.bed")]
+    log = "".join(open(f).read() for f in logs if os.path.exists(f))
+    result["bed"] = {"restart": os.path.relpath(restart, os.path.join(HERE, "..", "..")),
+                     "atoms": int(re.findall(r"Created (\d+) atoms", log)[-1]) if log else None}
+
+    if not a.skip_cost:
+        configs = {"plain": None}
+        for every in (1, 10):
+            for name, words in MODES.items():
+                configs["%s every %d" % (name, every)] = "%s %s every %d" % (BASE, words, every)
+            configs["all every %d" % every] = "%s %s every %d" % (BASE, ALL, every)
+        # The machine may be shared: the cost is the CPU time of the process (getrusage of
+        # the child), with the setup (read_restart, init: a run of 0 steps) subtracted.
+        times = {k: [] for k in configs}
+        walls = {k: [] for k in configs}
+
+        def cpu_of(fix, steps, wd):
+            v = dict(restart=restart, steps=steps, dumpEvery=0)
+            v.update(dict(heatFix='print "plain LIGGGHTS: no heat fix"', hasTemp=0) if fix is None
+                     else dict(heatFix=fix, hasTemp=1))
+            before = resource.getrusage(resource.RUSAGE_CHILDREN)
+            log = liggghts(a.launcher, "in.cost", wd, v)
+            after = resource.getrusage(resource.RUSAGE_CHILDREN)
+            cpu = (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
+            return cpu, (loop_time(log) if steps > 0 else 0.0)
+
+        for r in range(a.repeat):
+            for name, fix in configs.items():
+                wd = os.path.join(HERE, "runs", "cost", name.replace(" ", "_"))
+                setup, _ = cpu_of(fix, 0, wd)
+                total, wall = cpu_of(fix, a.steps, wd)
+                times[name].append((total - setup) / a.steps)
+                walls[name].append(wall)
+                print("round %d %-22s %.4e s/step CPU (wall %.4e)" % (r + 1, name, times[name][-1], wall), flush=True)
+        plain = statistics.median(times["plain"])
+        result["cost"] = {"steps": a.steps, "repeat": a.repeat, "seconds_per_step": times,
+                          "wall_seconds_per_step": walls,
+                          "median_ratio": {k: statistics.median(v) / plain for k, v in times.items()}}
+        json.dump(result, open(out_json, "w"), indent=1)
+
+    if not a.skip_error:
+        # The three runs go side by side (one rank each), on the bottom slab of the bed
+        # (y < y_cut) when --error-ycut is given: the error is an intensive quantity.
+        procs, t0 = {}, time.time()
+        for every in (1, 10, 100):
+            wd = os.path.join(HERE, "runs", "error", "every_%d" % every)
+            os.makedirs(wd, exist_ok=True)
+            v = dict(restart=restart, steps=a.heat_steps, dumpEvery=a.heat_steps // 4, hasTemp=1, yCut=a.error_ycut,
+                     heatFix="%s %s every %d" % (BASE, ALL, every))
+            cmd = [a.launcher, "-in", os.path.join(HERE, "in.cost"), "-log", "log.liggghts", "-screen", "none"]
+            for k, val in v.items():
+                cmd += ["-var", k, str(val)]
+            procs[every] = (wd, subprocess.Popen(cmd, cwd=wd, env=env(), stdout=subprocess.DEVNULL,
+                                                 stderr=subprocess.STDOUT))
+        temps, cost = {}, {}
+        for every, (wd, p) in procs.items():
+            if p.wait() != 0:
+                sys.exit("error run every %d failed in %s" % (every, wd))
+            log = open(os.path.join(wd, "log.liggghts")).read()
+            temps[every] = read_dump(os.path.join(wd, "temps.dump"))
+            cost[str(every)] = loop_time(log)
+            atoms = int(re.findall(r"with (\d+) atoms", log)[-1])
+            print("error run every %d: %.4e s/step, %d atoms" % (every, cost[str(every)], atoms), flush=True)
+        print("error runs: %.0f s wall" % (time.time() - t0), flush=True)
+        ref = temps[1]
+        steps = sorted(ref)  # the first frame is the initial state (dump_modify first yes)
+        t_start = ref[steps[0]][:, 1]
+        err = {}
+        for every in (10, 100):
+            rows = []
+            for s in steps[1:]:
+                d = temps[every][s][:, 1] - ref[s][:, 1]
+                change = ref[s][:, 1] - t_start
+                rows.append({"time_s": s * 5e-8, "max_abs_K": float(np.max(np.abs(d))),
+                             "rms_K": float(np.sqrt(np.mean(d * d))),
+                             "max_change_K": float(np.max(np.abs(change))),
+                             "rms_change_K": float(np.sqrt(np.mean(change * change)))})
+            err[str(every)] = rows
+        result["error"] = {"steps": a.heat_steps, "atoms": atoms, "y_cut_m": a.error_ycut,
+                           "seconds_per_step": cost, "vs_every_1": err}
+        json.dump(result, open(out_json, "w"), indent=1)
+
+    # Markdown summary
+    md = ["# liggghts_heat_cost", "",
+          "Bed: %s atoms (in.bed: fcc of touching spheres, settled 2000 steps = 0.1 ms), 15 x 11 x 0.5 mm." % result["bed"]["atoms"],
+          ""]
+    if "cost" in result:
+        c = result["cost"]
+        md += ["## DEM step cost, serial, %d steps, median of %d (ratio to plain LIGGGHTS)" % (c["steps"], c["repeat"]),
+               "", "CPU time of the process per step, setup (a run of 0 steps) subtracted.", "",
+               "| configuration | CPU s/step (median) | ratio |", "|---|---|---|"]
+        for k, v in c["seconds_per_step"].items():
+            md.append("| %s | %.4e | %.3f |" % (k, statistics.median(v), c["median_ratio"][k]))
+        md.append("")
+    if "error" in result:
+        e = result["error"]
+        md += ["## Temperature error of sub-cycling against every 1 (all modes, %d atoms, %d steps)" % (e["atoms"], e["steps"]),
+               "", "DEM step cost of these runs (run side by side, so only their ratios mean anything): "
+               + ", ".join("every %s: %.3e s/step" % (k, v) for k, v in e["seconds_per_step"].items()), "",
+               "| every | time (s) | max abs (K) | rms (K) | max change of T (K) | rms change (K) |", "|---|---|---|---|---|---|"]
+        for every, rows in result["error"]["vs_every_1"].items():
+            for r in rows:
+                md.append("| %s | %.4f | %.3e | %.3e | %.3f | %.3f |" % (every, r["time_s"], r["max_abs_K"], r["rms_K"],
+                                                                  r["max_change_K"], r["rms_change_K"]))
+        md.append("")
+    open(os.path.join(RESULTS, "liggghts_heat_cost.md"), "w").write("\n".join(md))
+    print("\n".join(md))
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,482 @@
+#include "fix_heat_gran_bfb.h"
+
+#include "atom.h"
+#include "comm.h"
+#include "error.h"
+#include "fix_property_atom.h"
+#include "fix_property_global.h"
+#include "force.h"
+#include "group.h"
+#include "modify.h"
+#include "neigh_list.h"
+#include "neighbor.h"
+#include "pair.h"
+#include "update.h"
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <mpi.h>
+#include <sstream>
+
+using namespace LAMMPS_NS;
+using namespace FixConst;
+
+namespace {
+
+const char *const kAllowed =
+    "initial_temperature conduction contact_radius pgp gas_conductivity lens min_gap "
+    "radiation emissivity tenv every integration q_gp";
+
+[[noreturn]] void fail(Error *error, const std::string &what)
+{
+    error->all(FLERR, ("fix heat/gran/bfb: " + what).c_str());
+    std::abort(); // error->all does not return
+}
+
+double number(Error *error, const char *value, const char *key, double lo, double hi, bool loOpen)
+{
+    char *end = nullptr;
+    const double x = std::strtod(value, &end);
+    const bool bad = end == value || *end != '\0' || !std::isfinite(x) || x < lo || x > hi || (loOpen && x == lo);
+    if (bad) {
+        std::ostringstream msg;
+        msg << "keyword '" << key << "' needs a number in " << (loOpen ? "(" : "[") << lo << ", " << hi
+            << "], got '" << value << "'";
+        fail(error, msg.str());
+    }
+    return x;
+}
+
+bool yesNo(Error *error, const char *value, const char *key)
+{
+    if (!std::strcmp(value, "yes")) return true;
+    if (!std::strcmp(value, "no")) return false;
+    fail(error, std::string("keyword '") + key + "' needs 'yes' or 'no', got '" + value + "'");
+}
+
+} // namespace
+
+FixHeatGranBfb::FixHeatGranBfb(LAMMPS *lmp, int narg, char **arg)
+    : Fix(lmp, narg, arg), initialTemperature_(-1.0), conduction_(false), pgp_(false),
+      radiation_(false), recordOther_(false), gasConductivity_(-1.0), emissivity_(0.7),
+      tenvMode_(TENV_CONSTANT), tenv_(-1.0), every_(1), nextEvaluation_(-1), pair_(nullptr),
+      fixTemp_(nullptr), fixHeatFlux_(nullptr), fixHeatSource_(nullptr), fixQpp_(nullptr),
+      fixQpgp_(nullptr), fixQrad_(nullptr), fixQgp_(nullptr), fixContacts_(nullptr),
+      fixGasConductivity_(nullptr), fixTenv_(nullptr), fixCapacity_(nullptr),
+      fixConductivity_(nullptr), temp_(nullptr), heatFlux_(nullptr), heatSource_(nullptr),
+      qpp_(nullptr), qpgp_(nullptr), qrad_(nullptr), qgp_(nullptr), contacts_(nullptr)
+{
+    if (!atom->radius_flag || !atom->rmass_flag)
+        fail(error, "needs per-particle radius and mass (atom_style granular/sphere)");
+    model_.conduction = 0;
+    model_.contact_mode = BFB_HEAT_CONTACT_PAPER;
+    model_.pgp = 0;
+    model_.lens.lens = 0.2;     // paper: gas layer of 0.2 d_p (its ref. [35])
+    model_.lens.min_gap = 1e-4; // minimum conduction distance / d_p
+    model_.exact_pair = 1;
+
+    // Mode parameters given while the mode is off are errors: they would silently do nothing.
+    bool contactRadiusGiven = false, gasGiven = false, lensGiven = false, emissivityGiven = false,
+         tenvGiven = false;
+    int i = 3;
+    auto need = [&](int n, const char *key) {
+        if (i + n >= narg)
+            fail(error, std::string("keyword '") + key + "' needs " + std::to_string(n) + " value(s)");
+    };
+    while (i < narg) {
+        const char *key = arg[i];
+        if (!std::strcmp(key, "initial_temperature")) {
+            need(1, key); initialTemperature_ = number(error, arg[i + 1], key, 0.0, HUGE_VAL, true); i += 2;
+        } else if (!std::strcmp(key, "conduction")) {
+            need(1, key); conduction_ = yesNo(error, arg[i + 1], key); i += 2;
+        } else if (!std::strcmp(key, "contact_radius")) {
+            need(1, key);
+            if (!std::strcmp(arg[i + 1], "paper")) model_.contact_mode = BFB_HEAT_CONTACT_PAPER;
+            else if (!std::strcmp(arg[i + 1], "liggghts")) model_.contact_mode = BFB_HEAT_CONTACT_LIGGGHTS;
+            else fail(error, std::string("keyword 'contact_radius' needs 'paper' or 'liggghts', got '") + arg[i + 1] + "'");
+            contactRadiusGiven = true; i += 2;
+        } else if (!std::strcmp(key, "pgp")) {
+            need(1, key); pgp_ = yesNo(error, arg[i + 1], key); i += 2;
+        } else if (!std::strcmp(key, "gas_conductivity")) {
+            need(1, key);
+            if (!std::strcmp(arg[i + 1], "atom")) {
+                need(2, key); gasConductivityName_ = arg[i + 2]; i += 3;
+            } else {
+                gasConductivity_ = number(error, arg[i + 1], key, 0.0, HUGE_VAL, false); i += 2;
+            }
+            gasGiven = true;
+        } else if (!std::strcmp(key, "lens")) {
+            need(1, key); model_.lens.lens = number(error, arg[i + 1], key, 0.0, 10.0, true); lensGiven = true; i += 2;
+        } else if (!std::strcmp(key, "min_gap")) {
+            need(1, key); model_.lens.min_gap = number(error, arg[i + 1], key, 0.0, 1.0, true); lensGiven = true; i += 2;
+        } else if (!std::strcmp(key, "radiation")) {
+            need(1, key); radiation_ = yesNo(error, arg[i + 1], key); i += 2;
+        } else if (!std::strcmp(key, "emissivity")) {
+            need(1, key); emissivity_ = number(error, arg[i + 1], key, 0.0, 1.0, false); emissivityGiven = true; i += 2;
+        } else if (!std::strcmp(key, "tenv")) {
+            need(1, key);
+            if (!std::strcmp(arg[i + 1], "atom")) {
+                need(2, key); tenvMode_ = TENV_ATOM; tenvName_ = arg[i + 2]; i += 3;
+            } else if (!std::strcmp(arg[i + 1], "mean")) {
+                tenvMode_ = TENV_MEAN; i += 2;
+            } else {
+                tenvMode_ = TENV_CONSTANT; tenv_ = number(error, arg[i + 1], key, 0.0, HUGE_VAL, false); i += 2;
+            }
+            tenvGiven = true;
+        } else if (!std::strcmp(key, "every")) {
+            need(1, key);
+            char *end = nullptr;
+            const long n = std::strtol(arg[i + 1], &end, 10);
+            if (end == arg[i + 1] || *end != '\0' || n < 1 || n > 1000000000L)
+                fail(error, std::string("keyword 'every' needs a whole number >= 1, got '") + arg[i + 1] + "'");
+            every_ = static_cast<int>(n); i += 2;
+        } else if (!std::strcmp(key, "integration")) {
+            need(1, key);
+            if (!std::strcmp(arg[i + 1], "exact")) model_.exact_pair = 1;
+            else if (!std::strcmp(arg[i + 1], "euler")) model_.exact_pair = 0;
+            else fail(error, std::string("keyword 'integration' needs 'exact' or 'euler', got '") + arg[i + 1] + "'");
+            i += 2;
+        } else if (!std::strcmp(key, "q_gp")) {
+            need(1, key); recordOther_ = yesNo(error, arg[i + 1], key); i += 2;
+        } else {
+            fail(error, std::string("unknown keyword '") + key + "'; allowed: " + kAllowed);
+        }
+    }
+    if (initialTemperature_ < 0.0) fail(error, "keyword 'initial_temperature' (K) is required");
+    if (contactRadiusGiven && !conduction_) fail(error, "keyword 'contact_radius' needs 'conduction yes'");
+    if ((gasGiven || lensGiven) && !pgp_) fail(error, "keywords 'gas_conductivity', 'lens', 'min_gap' need 'pgp yes'");
+    if (pgp_ && !gasGiven) fail(error, "'pgp yes' needs keyword 'gas_conductivity' (W/(m K), or 'atom <property/atom>')");
+    if ((emissivityGiven || tenvGiven) && !radiation_) fail(error, "keywords 'emissivity', 'tenv' need 'radiation yes'");
+    if (radiation_ && !tenvGiven) fail(error, "'radiation yes' needs keyword 'tenv' (K, 'atom <property/atom>' or 'mean')");
+    model_.conduction = conduction_;
+    model_.pgp = pgp_;
+
+    vector_flag = 1;
+    size_vector = 4;
+    global_freq = 1;
+    extvector = 1;
+}
+
+int FixHeatGranBfb::setmask() { return INITIAL_INTEGRATE | PRE_FORCE | FINAL_INTEGRATE; }
+
+FixPropertyAtom *FixHeatGranBfb::findOrAddProperty(const char *name, bool restart, bool ghost,
+                                                   bool reverse, double value)
+{
+    FixPropertyAtom *fix = static_cast<FixPropertyAtom *>(
+        modify->find_fix_property(name, "property/atom", "scalar", 0, 0, style, false));
+    if (fix) return fix;
+    char buffer[64];
+    std::snprintf(buffer, sizeof buffer, "%.17g", value);
+    const char *words[9] = {name, "all", "property/atom", name, "scalar", restart ? "yes" : "no",
+                            ghost ? "yes" : "no", reverse ? "yes" : "no", buffer};
+    return modify->add_fix_property_atom(9, const_cast<char **>(words), style);
+}
+
+void FixHeatGranBfb::post_create()
+{
+    // LIGGGHTS's names and communication flags (as transportequation/scalar creates them):
+    // Temp to ghosts, heatFlux reverse-communicated, heatSource to ghosts.
+    fixTemp_ = findOrAddProperty("Temp", true, true, false, initialTemperature_);
+    fixHeatFlux_ = findOrAddProperty("heatFlux", true, false, true, 0.0);
+    fixHeatSource_ = findOrAddProperty("heatSource", true, true, false, 0.0);
+    // Diagnostics and held fluxes only for the modes that are on.  Pairwise ones are
+    // reverse-communicated (newton on); all migrate with their atoms.
+    if (conduction_) fixQpp_ = findOrAddProperty("q_pp", false, false, true, 0.0);
+    if (pgp_) fixQpgp_ = findOrAddProperty("q_pgp", false, false, true, 0.0);
+    if (conduction_ || pgp_) fixContacts_ = findOrAddProperty("nContacts", false, false, true, 0.0);
+    if (radiation_) fixQrad_ = findOrAddProperty("q_rad", false, false, false, 0.0);
+    if (recordOther_) fixQgp_ = findOrAddProperty("q_gp", false, false, false, 0.0);
+
+    if (pgp_) {
+        // The lens reaches centre distances up to r_b (1 + 2 lens) + r_s: widen the granular
+        // neighbour list by LIGGGHTS's contact distance factor (as its capillary cohesion
+        // models do), from the radius range present now (1 + 2 lens if there are no atoms).
+        double rLo = HUGE_VAL, rHi = 0.0, g[2];
+        for (int k = 0; k < atom->nlocal; ++k) {
+            rLo = std::fmin(rLo, atom->radius[k]);
+            rHi = std::fmax(rHi, atom->radius[k]);
+        }
+        MPI_Allreduce(&rLo, &g[0], 1, MPI_DOUBLE, MPI_MIN, world);
+        MPI_Allreduce(&rHi, &g[1], 1, MPI_DOUBLE, MPI_MAX, world);
+        const double factor = g[1] > 0.0 ? bfb_heat_pgp_range(g[1], g[0], &model_.lens) / (g[0] + g[1])
+                                         : 1.0 + 2.0 * model_.lens.lens;
+        neighbor->register_contact_dist_factor(factor * (1.0 + 1e-12));
+    }
+}
+
+FixPropertyAtom *FixHeatGranBfb::requireProperty(const std::string &name, const char *keyword)
+{
+    FixPropertyAtom *fix = static_cast<FixPropertyAtom *>(
+        modify->find_fix_property(name.c_str(), "property/atom", "scalar", 0, 0, style, false));
+    if (!fix)
+        fail(error, std::string("keyword '") + keyword + " atom " + name + "': no 'fix " + name + " all property/atom "
+                        + name + " scalar ...' is defined (the coupling defines and fills it)");
+    if (fix->comm_forward <= 0)
+        fail(error, std::string("keyword '") + keyword + " atom " + name + "': the property/atom must be "
+                        + "communicated to ghost atoms (its 7th argument 'yes')");
+    return fix;
+}
+
+void FixHeatGranBfb::init()
+{
+    if (modify->n_fixes_style(style) > 1) fail(error, "define at most one fix heat/gran/bfb");
+    if (modify->find_fix_scalar_transport_equation("heattransfer"))
+        fail(error, "cannot run with fix heat/gran or heat/gran/conduction (their transportequation/scalar "
+                    "integrates Temp too); use 'conduction yes contact_radius liggghts' instead");
+    fixTemp_ = requireProperty("Temp", "initial_temperature");
+    fixHeatFlux_ = static_cast<FixPropertyAtom *>(
+        modify->find_fix_property("heatFlux", "property/atom", "scalar", 0, 0, style, false));
+    fixHeatSource_ = static_cast<FixPropertyAtom *>(
+        modify->find_fix_property("heatSource", "property/atom", "scalar", 0, 0, style, false));
+    if (!fixHeatFlux_ || !fixHeatSource_) fail(error, "the property/atom heatFlux or heatSource was deleted");
+
+    const int ntypes = atom->ntypes;
+    fixCapacity_ = static_cast<FixPropertyGlobal *>(
+        modify->find_fix_property("thermalCapacity", "property/global", "peratomtype", ntypes, 0, style, false));
+    if (!fixCapacity_)
+        fail(error, "needs 'fix ID all property/global thermalCapacity peratomtype <c_p, J/(kg K), per type>'");
+    capacity_.assign(ntypes + 1, 0.0);
+    for (int t = 1; t <= ntypes; ++t) {
+        capacity_[t] = fixCapacity_->compute_vector(t - 1);
+        if (!(capacity_[t] > 0.0) || !std::isfinite(capacity_[t])) {
+            std::ostringstream msg;
+            msg << "property/global 'thermalCapacity' must be > 0 for every atom type; type " << t << " has " << capacity_[t];
+            fail(error, msg.str());
+        }
+    }
+    conductivity_.assign(ntypes + 1, 0.0);
+    if (conduction_) {
+        fixConductivity_ = static_cast<FixPropertyGlobal *>(modify->find_fix_property(
+            "thermalConductivity", "property/global", "peratomtype", ntypes, 0, style, false));
+        if (!fixConductivity_)
+            fail(error, "keyword 'conduction yes' needs 'fix ID all property/global thermalConductivity peratomtype "
+                        "<k_p, W/(m K), per type>'");
+        for (int t = 1; t <= ntypes; ++t) {
+            conductivity_[t] = fixConductivity_->compute_vector(t - 1);
+            if (!(conductivity_[t] >= 0.0) || !std::isfinite(conductivity_[t])) {
+                std::ostringstream msg;
+                msg << "property/global 'thermalConductivity' (keyword 'conduction') must be >= 0; type " << t
+                    << " has " << conductivity_[t];
+                fail(error, msg.str());
+            }
+        }
+    }
+    fixGasConductivity_ = gasConductivityName_.empty() ? nullptr : requireProperty(gasConductivityName_, "gas_conductivity");
+    fixTenv_ = tenvMode_ == TENV_ATOM ? requireProperty(tenvName_, "tenv") : nullptr;
+
+    pair_ = nullptr;
+    if (conduction_ || pgp_) {
+        pair_ = force->pair_match("gran", 0);
+        if (!pair_) fail(error, "keywords 'conduction'/'pgp' need a granular pair style (pair_style gran ...)");
+    }
+    if (pgp_) {
+        double rLo = HUGE_VAL, rHi = 0.0, g[2];
+        for (int k = 0; k < atom->nlocal; ++k) {
+            rLo = std::fmin(rLo, atom->radius[k]);
+            rHi = std::fmax(rHi, atom->radius[k]);
+        }
+        MPI_Allreduce(&rLo, &g[0], 1, MPI_DOUBLE, MPI_MIN, world);
+        MPI_Allreduce(&rHi, &g[1], 1, MPI_DOUBLE, MPI_MAX, world);
+        if (g[1] > 0.0 && bfb_heat_pgp_range(g[1], g[0], &model_.lens) / (g[0] + g[1]) > neighbor->contactDistanceFactor) {
+            std::ostringstream msg;
+            msg << "keyword 'lens': radii " << g[0] << ".." << g[1] << " m need neigh_modify contact_distance_factor "
+                << bfb_heat_pgp_range(g[1], g[0], &model_.lens) / (g[0] + g[1]) << " (define the particles before this fix, or set it)";
+            fail(error, msg.str());
+        }
+    }
+    // Each run starts with a fresh evaluation; 'every' counts from there.
+    nextEvaluation_ = -1;
+}
+
+void FixHeatGranBfb::updatePointers()
+{
+    // property/atom storage moves when atoms are added: refresh every step.
+    temp_ = fixTemp_->vector_atom;
+    heatFlux_ = fixHeatFlux_->vector_atom;
+    heatSource_ = fixHeatSource_->vector_atom;
+    qpp_ = fixQpp_ ? fixQpp_->vector_atom : nullptr;
+    qpgp_ = fixQpgp_ ? fixQpgp_->vector_atom : nullptr;
+    qrad_ = fixQrad_ ? fixQrad_->vector_atom : nullptr;
+    qgp_ = fixQgp_ ? fixQgp_->vector_atom : nullptr;
+    contacts_ = fixContacts_ ? fixContacts_->vector_atom : nullptr;
+}
+
+void FixHeatGranBfb::initial_integrate(int)
+{
+    // LIGGGHTS's convention (transportequation/scalar): heatFlux is rebuilt every step by
+    // the fixes that contribute to it; heatSource is persistent.
+    updatePointers();
+    const int nlocal = atom->nlocal;
+    for (int i = 0; i < nlocal; ++i) heatFlux_[i] = 0.0;
+}
+
+double FixHeatGranBfb::environmentMeanTemperature()
+{
+    // Area-weighted mean of T^4 over the group: the bed radiating to itself, so that
+    // sum q_rad = 0 (an adiabatic enclosure).  Returns the fourth power, K^4.
+    const int *mask = atom->mask;
+    double local[2] = {0.0, 0.0}, global[2];
+    for (int i = 0; i < atom->nlocal; ++i) {
+        if (!(mask[i] & groupbit)) continue;
+        const double r = atom->radius[i], t2 = temp_[i] * temp_[i];
+        local[0] += r * r * t2 * t2;
+        local[1] += r * r;
+    }
+    MPI_Allreduce(local, global, 2, MPI_DOUBLE, MPI_SUM, world);
+    return global[1] > 0.0 ? global[0] / global[1] : 0.0;
+}
+
+void FixHeatGranBfb::evaluate()
+{
+    const double h = every_ * update->dt; // the fluxes are held for N steps
+    const int nlocal = atom->nlocal;
+    const int *mask = atom->mask, *type = atom->type;
+    const int *tag = atom->tag;
+    const double *radius = atom->radius, *rmass = atom->rmass;
+    double **x = atom->x;
+
+    if (pair_) {
+        const int newton = force->newton_pair;
+        fixTemp_->do_forward_comm();
+        if (fixGasConductivity_) fixGasConductivity_->do_forward_comm();
+        updatePointers();
+        const double *kgAtom = fixGasConductivity_ ? fixGasConductivity_->vector_atom : nullptr;
+        const int nall = nlocal + (newton ? atom->nghost : 0);
+        for (int i = 0; i < nall; ++i) {
+            if (qpp_) qpp_[i] = 0.0;
+            if (qpgp_) qpgp_[i] = 0.0;
+            contacts_[i] = 0.0;
+        }
+        const double lensFactor = 1.0 + 2.0 * model_.lens.lens;
+        NeighList *list = pair_->list;
+        bfb_heat_particle p[2];
+        bfb_heat_pair_flux flux;
+        for (int ii = 0; ii < list->inum; ++ii) {
+            const int i = list->ilist[ii];
+            if (!(mask[i] & groupbit)) continue;
+            const int *jlist = list->firstneigh[i];
+            for (int jj = 0; jj < list->numneigh[i]; ++jj) {
+                const int j = jlist[jj] & NEIGHMASK;
+                if (!(mask[j] & groupbit)) continue;
+                const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = x[i][2] - x[j][2];
+                const double rsq = dx * dx + dy * dy + dz * dz;
+                const double ri = radius[i], rj = radius[j];
+                double reach = ri + rj;
+                if (pgp_) reach = ri > rj ? ri * lensFactor + rj : rj * lensFactor + ri;
+                if (rsq >= reach * reach) continue;
+                // The pair is evaluated in the order of the atom IDs, so that the two ranks
+                // holding it (newton off) compute bit-identical, opposite fluxes.
+                const int first = tag[i] < tag[j] ? i : j, second = first == i ? j : i;
+                const int idx[2] = {first, second};
+                for (int k = 0; k < 2; ++k) {
+                    const int a = idx[k];
+                    p[k].radius = radius[a];
+                    p[k].temperature = temp_[a];
+                    p[k].conductivity = conductivity_[type[a]];
+                    p[k].gas_conductivity = kgAtom ? kgAtom[a] : gasConductivity_;
+                    p[k].heat_capacity = rmass[a] * capacity_[type[a]];
+                }
+                bfb_heat_pair(&model_, &p[0], &p[1], std::sqrt(rsq), h, &flux);
+                const double sign = first == i ? 1.0 : -1.0; // flux is what 'first' receives
+                const bool touchJ = newton || j < nlocal;
+                if (qpp_) {
+                    qpp_[i] += sign * flux.q_pp;
+                    if (touchJ) qpp_[j] -= sign * flux.q_pp;
+                }
+                if (qpgp_) {
+                    qpgp_[i] += sign * flux.q_pgp;
+                    if (touchJ) qpgp_[j] -= sign * flux.q_pgp;
+                }
+                if (flux.touching) {
+                    contacts_[i] += 1.0;
+                    if (touchJ) contacts_[j] += 1.0;
+                }
+            }
+        }
+        if (newton) {
+            if (fixQpp_) fixQpp_->do_reverse_comm();
+            if (fixQpgp_) fixQpgp_->do_reverse_comm();
+            fixContacts_->do_reverse_comm();
+        }
+    }
+    if (radiation_) {
+        updatePointers();
+        const double *tenvAtom = fixTenv_ ? fixTenv_->vector_atom : nullptr;
+        if (tenvMode_ == TENV_MEAN) {
+            const double mean4 = environmentMeanTemperature();
+            const double c = emissivity_ * BFB_STEFAN_BOLTZMANN * 4.0 * M_PI;
+            for (int i = 0; i < nlocal; ++i) {
+                if (!(mask[i] & groupbit)) { qrad_[i] = 0.0; continue; }
+                const double t2 = temp_[i] * temp_[i];
+                qrad_[i] = c * radius[i] * radius[i] * (mean4 - t2 * t2);
+            }
+        } else {
+            for (int i = 0; i < nlocal; ++i) {
+                const double te = tenvAtom ? tenvAtom[i] : tenv_;
+                qrad_[i] = (mask[i] & groupbit) ? bfb_heat_radiation(emissivity_, radius[i], temp_[i], te) : 0.0;
+            }
+        }
+    }
+}
+
+void FixHeatGranBfb::pre_force(int)
+{
+    const bigint step = update->ntimestep;
+    if (nextEvaluation_ < 0 || step >= nextEvaluation_) {
+        evaluate();
+        nextEvaluation_ = step + every_;
+    }
+    // The held fluxes enter heatFlux every step, before the post_force fixes (the exchange
+    // fix's exact step reads heatFlux as q_other).
+    updatePointers();
+    const int nlocal = atom->nlocal;
+    const int *mask = atom->mask;
+    for (int i = 0; i < nlocal; ++i) {
+        if (!(mask[i] & groupbit)) continue;
+        double q = 0.0;
+        if (qpp_) q += qpp_[i];
+        if (qpgp_) q += qpgp_[i];
+        if (qrad_) q += qrad_[i];
+        heatFlux_[i] += q;
+    }
+}
+
+void FixHeatGranBfb::final_integrate()
+{
+    // Eq. (8): m c_p dT/dt = q_gp + q_pp + q_pgp + q_rad (+ heatSource), one explicit step;
+    // q_gp arrives through heatFlux from fix bfb/exchange, already made exact for the step.
+    updatePointers();
+    const double dt = update->dt;
+    const int nlocal = atom->nlocal;
+    const int *mask = atom->mask, *type = atom->type;
+    const double *rmass = atom->rmass;
+    for (int i = 0; i < nlocal; ++i) {
+        if (!(mask[i] & groupbit)) continue;
+        if (qgp_) {
+            double own = 0.0;
+            if (qpp_) own += qpp_[i];
+            if (qpgp_) own += qpgp_[i];
+            if (qrad_) own += qrad_[i];
+            qgp_[i] = heatFlux_[i] - own;
+        }
+        temp_[i] = bfb_heat_advance(temp_[i], heatFlux_[i] + heatSource_[i], rmass[i] * capacity_[type[i]], dt);
+    }
+}
+
+double FixHeatGranBfb::compute_vector(int n)
+{
+    // 0..2: sums of the held q_pp, q_pgp, q_rad (W); 3: sum of m c_p T (J).
+    updatePointers();
+    const int *mask = atom->mask, *type = atom->type;
+    double local = 0.0, global = 0.0;
+    const double *q = n == 0 ? qpp_ : n == 1 ? qpgp_ : n == 2 ? qrad_ : nullptr;
+    for (int i = 0; i < atom->nlocal; ++i) {
+        if (!(mask[i] & groupbit)) continue;
+        if (n == 3) local += atom->rmass[i] * capacity_[type[i]] * temp_[i];
+        else if (q) local += q[i];
+    }
+    MPI_Allreduce(&local, &global, 1, MPI_DOUBLE, MPI_SUM, world);
+    return global;
+}

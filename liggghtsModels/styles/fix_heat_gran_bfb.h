@@ -1,0 +1,89 @@
+/* fix heat/gran/bfb: particle temperature with the heat-transfer modes of the model paper,
+ * Eq. (8) and Table 1 (kernels/heat/bfbHeat.h):
+ *
+ *   fix ID group heat/gran/bfb initial_temperature <T0, K>
+ *       [conduction yes|no] [contact_radius paper|liggghts]
+ *       [pgp yes|no] [gas_conductivity <W/(m K)> | gas_conductivity atom <property/atom>]
+ *           [lens <gas layer / d_p, 0.2>] [min_gap <min conduction distance / d_p, 1e-4>]
+ *       [radiation yes|no] [emissivity <0.7 (Table 2)>]
+ *           [tenv <K> | tenv atom <property/atom> | tenv mean]
+ *       [every <N, 1>] [integration exact|euler] [q_gp yes|no]
+ *
+ * LIGGGHTS's thermal conventions (as fix heat/gran): per-atom property/atom Temp (K),
+ * heatFlux (W) and heatSource (W), created here if missing; property/global
+ * thermalCapacity (J/(kg K)) and, for conduction, thermalConductivity (W/(m K)), both
+ * peratomtype.  Each step: heatFlux is zeroed in initial_integrate; this fix adds its
+ * fluxes in pre_force; other fixes (fix bfb/exchange: q_gp) add theirs in post_force;
+ * final_integrate advances Temp += dt (heatFlux + heatSource)/(m c_p) once.  So Temp is
+ * integrated exactly once per step, by this fix; do not combine it with fix heat/gran.
+ *
+ * 'every N': the fluxes are evaluated at the first step of a run and every N steps after
+ * it, and held for the N steps that follow (their heat is integrated over N dt).
+ * 'integration exact' (default) scales each pair's flux by phi(lambda N dt),
+ * phi(x) = (1-e^-x)/x, lambda = H (1/C_i + 1/C_j): the exact exchange of an isolated pair
+ * over the sub-cycle, so large N never overshoots; 'euler' is the plain explicit flux.
+ *
+ * Per-atom diagnostics (dump custom f_<name>), created only for the modes switched on:
+ * q_pp, q_pgp, q_rad (W, the held values), nContacts (overlapping neighbours),
+ * q_gp (W, 'q_gp yes': the heatFlux other fixes added in the step).
+ * Global vector f_ID[1..4]: sums of q_pp, q_pgp, q_rad (W) over the group and the heat
+ * content sum m c_p T (J). */
+#ifndef BFB_FIX_HEAT_GRAN_BFB_H
+#define BFB_FIX_HEAT_GRAN_BFB_H
+
+#include "fix.h"
+
+extern "C" {
+#include "bfbHeat.h"
+}
+
+#include <string>
+#include <vector>
+
+namespace LAMMPS_NS {
+
+class FixHeatGranBfb : public Fix {
+public:
+    FixHeatGranBfb(class LAMMPS *lmp, int narg, char **arg);
+    int setmask() override;
+    void post_create() override;
+    void init() override;
+    void initial_integrate(int vflag) override;
+    void pre_force(int vflag) override;
+    void final_integrate() override;
+    double compute_vector(int n) override;
+
+private:
+    enum TenvMode { TENV_CONSTANT, TENV_ATOM, TENV_MEAN };
+
+    class FixPropertyAtom *findOrAddProperty(const char *name, bool restart, bool ghost,
+                                             bool reverse, double value);
+    class FixPropertyAtom *requireProperty(const std::string &name, const char *keyword);
+    void evaluate();
+    void updatePointers();
+    double environmentMeanTemperature();
+
+    double initialTemperature_;
+    bfb_heat_pair_model model_;
+    bool conduction_, pgp_, radiation_, recordOther_;
+    double gasConductivity_; // W/(m K), if not per atom
+    std::string gasConductivityName_;
+    double emissivity_;
+    TenvMode tenvMode_;
+    double tenv_; // K
+    std::string tenvName_;
+    int every_;
+    bigint nextEvaluation_;
+
+    class Pair *pair_; // granular pair style: its neighbour list is used
+    class FixPropertyAtom *fixTemp_, *fixHeatFlux_, *fixHeatSource_;
+    class FixPropertyAtom *fixQpp_, *fixQpgp_, *fixQrad_, *fixQgp_, *fixContacts_;
+    class FixPropertyAtom *fixGasConductivity_, *fixTenv_;
+    class FixPropertyGlobal *fixCapacity_, *fixConductivity_;
+    std::vector<double> capacity_, conductivity_; // per type (index 1..ntypes)
+    double *temp_, *heatFlux_, *heatSource_, *qpp_, *qpgp_, *qrad_, *qgp_, *contacts_;
+};
+
+} // namespace LAMMPS_NS
+
+#endif
