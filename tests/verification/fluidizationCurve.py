@@ -11,11 +11,13 @@ periodic sideways, fluidized by a slow ramp of the superficial velocity U to abo
     just below U_mf); the Wen-Yu correlation is printed beside it.
 usage: fluidizationCurve.py [--case DIR]  (DIR: an already run case, to re-check)
 
-Status (LABEL long, not yet passing): in this 1 x 1 mm periodic column the bed starts
-to move at 86% of its weight per area and the plateau lies 6.6% below it; U_mf comes
-out 24% above Ergun's.  The rows of the bed differ in eps_g by +-0.015, and the local
-U_mf ~ eps^3/(1 - eps) differs by 30% between them: the densest rows (at the top)
-lift first.  A wider bed (more particles across) is the next thing to try."""
+Status (LABEL long, not yet passing): the bed starts to move at 86% of its weight per
+area, the plateau lies 6.6% below the weight, and U_mf comes out 24% above Ergun's.
+A bed three times wider (3 x 1 mm, 5280 particles) gives the same (-6.5%, +24%), so
+it is not a narrow-column effect.  Over the plateau the drag carries 39% of the
+weight; the rest must come from the particles' pressure force.  Next: log the sum of
+the particles' pressure forces and the floor's and lid's contact forces against the
+bed weight, to find which one the 6.5% sits in."""
 import argparse
 import math
 import os
