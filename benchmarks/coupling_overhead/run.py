@@ -44,7 +44,7 @@ def main():
     subprocess.run("liggghtsBFB -in DEM/in.init -log log.init > /dev/null && blockMesh > log.blockMesh",
                    cwd=case, shell=True, check=True)
     dem_steps = a.steps * 200
-    coupled, alone, chunked, breakdowns = [], [], [], []
+    coupled, alone, chunked, plain, breakdowns = [], [], [], [], []
     for r in range(a.repeats):
         # The time loop only (setup excluded), as the coupling reports it; LIGGGHTS's
         # own 'Loop time' likewise.
@@ -54,6 +54,10 @@ def main():
         coupled.append(float(re.search(r"coupling steps, of ([0-9.e+-]+) s in all", log).group(1)))
         breakdowns.append({p: float(re.search(re.escape(p) + r"\s*: ([0-9.e+-]+) s", log).group(1))
                            for p in PHASES})
+        subprocess.run("liggghtsBFB -in DEM/in.plain -var demRestart DEM/restart.settled -var steps %d "
+                       "-log log.plain.%d > /dev/null" % (dem_steps, r), cwd=case, shell=True, check=True)
+        log = open(os.path.join(case, "log.plain.%d" % r)).read()
+        plain.append(float(re.findall(r"Loop time of ([0-9.e+-]+) on", log)[-1]))
         for chunk, store in ((dem_steps, alone), (200, chunked)):
             subprocess.run("liggghtsBFB -in DEM/in.alone -var demRestart DEM/restart.settled -var steps %d "
                            "-var chunk %d -log log.alone.%d > /dev/null" % (dem_steps, chunk, r),
@@ -62,6 +66,7 @@ def main():
             store.append(sum(float(x) for x in re.findall(r"Loop time of ([0-9.e+-]+) on", log)))
     n = int(re.search(r"LIGGGHTS with (\d+) particles", open(os.path.join(case, "log.coupled.0")).read()).group(1))
     c, l, lc = statistics.median(coupled), statistics.median(alone), statistics.median(chunked)
+    lp = statistics.median(plain)
     med = {p: statistics.median(b[p] for b in breakdowns) for p in PHASES}
     rate = n * dem_steps / l
     lines = [
@@ -72,11 +77,13 @@ def main():
         "",
         "| run | wall time of the time loop (s) |",
         "|---|---|",
+        "| plain LIGGGHTS (nve/sphere, no exchange fix) | %.3f |" % lp,
         "| LIGGGHTS alone (liggghtsBFB, exchange fix fed constants) | %.3f |" % l,
         "| LIGGGHTS alone, in the coupled run's chunks of 200 steps | %.3f |" % lc,
         "| coupled (bfbReactingDEMFoam) | %.3f |" % c,
         "| **ratio coupled / LIGGGHTS alone** | **%.3f** (target <= 1.25) |" % (c / l),
         "| ratio coupled / LIGGGHTS alone in chunks | %.3f |" % (c / lc),
+        "| ratio LIGGGHTS with the exchange fix / plain (the fix's cost) | %.3f (target <= 1.10) |" % (l / lp),
         "",
         "Breakdown of the coupled run (median per phase):",
         "",
@@ -94,8 +101,9 @@ def main():
         "cores for 15 s, i.e. %.3g core-s per simulated second." % (per_sim_second, per_sim_second / 86400,
                                                                      7 * 86400 * 16 / 15),
         "",
-        "All runs (s): coupled %s; alone %s; alone in chunks %s" % (
-            ["%.3f" % x for x in coupled], ["%.3f" % x for x in alone], ["%.3f" % x for x in chunked]),
+        "All runs (s): coupled %s; alone %s; alone in chunks %s; plain %s" % (
+            ["%.3f" % x for x in coupled], ["%.3f" % x for x in alone], ["%.3f" % x for x in chunked],
+            ["%.3f" % x for x in plain]),
     ]
     report = "\n".join(lines) + "\n"
     print(report)
