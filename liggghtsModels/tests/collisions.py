@@ -11,7 +11,6 @@ import argparse
 import math
 import os
 import re
-import subprocess
 import sys
 import tempfile
 
@@ -20,7 +19,7 @@ import numpy as np
 HERE = os.path.dirname(os.path.abspath(__file__))
 INPUTS = os.path.join(HERE, "inputs")
 sys.path.insert(0, os.path.join(HERE, "..", "..", "tests", "python"))
-from bfbtest import check, finish  # noqa: E402
+from bfbtest import check, finish, run_liggghts  # noqa: E402
 RADIUS, DENSITY, KN = 0.0625e-3, 1680.0, 1000.0
 MASS = 4.0 / 3.0 * math.pi * RADIUS**3 * DENSITY
 
@@ -33,20 +32,8 @@ def collision_time(k, m_eff, e):
 
 
 def run(args, launcher, workdir, variables, infile, np_ranks=1, expect_ok=True):
-    cmd = [launcher, "-in", os.path.join(INPUTS, infile) if not os.path.isabs(infile) else infile,
-           "-log", "log.liggghts"]
-    for k, v in variables.items():
-        cmd += ["-var", k, str(v)]
-    if np_ranks > 1:
-        cmd = ["mpirun", "--oversubscribe", "-np", str(np_ranks)] + cmd
-    env = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1",
-               OMPI_MCA_rmaps_base_oversubscribe="1")
-    p = subprocess.run(cmd, cwd=workdir, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
-                       universal_newlines=True, errors="replace", env=env, timeout=600)
-    if expect_ok and p.returncode != 0:
-        print(p.stdout[-3000:])
-        raise SystemExit("FAIL: %s exited with %d" % (" ".join(cmd), p.returncode))
-    return p
+    path = infile if os.path.isabs(infile) else os.path.join(INPUTS, infile)
+    return run_liggghts(launcher, path, workdir, variables, np_ranks, expect_ok, timeout=600)
 
 
 def crossing_times(t, gap):

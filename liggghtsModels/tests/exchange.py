@@ -9,7 +9,6 @@ m c dT/dt = hA (T_g - T), computed here, not by the code under test."""
 import argparse
 import math
 import os
-import subprocess
 import sys
 import tempfile
 
@@ -18,7 +17,7 @@ import numpy as np
 HERE = os.path.dirname(os.path.abspath(__file__))
 INPUTS = os.path.join(HERE, "inputs")
 sys.path.insert(0, os.path.join(HERE, "..", "..", "tests", "python"))
-from bfbtest import check, finish  # noqa: E402
+from bfbtest import check, finish, run_liggghts  # noqa: E402
 MASS = 4.0 / 3.0 * math.pi * 0.0625e-3**3 * 1680.0  # kg, the paper's particle
 U_GAS = np.array([0.1, 0.2, -0.05])                   # m/s, in in.exchangeMomentum
 V0 = np.array([1.0, -1.0, 0.5])
@@ -33,14 +32,7 @@ def run(a, infile, variables, expect_ok=True, text=None):
         path = os.path.join(wd, "in.modified")
         with open(path, "w") as f:
             f.write(text)
-    cmd = [a.launcher, "-in", path, "-log", "log.liggghts"]
-    for k, v in variables.items():
-        cmd += ["-var", k, str(v)]
-    p = subprocess.run(cmd, cwd=wd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
-                       universal_newlines=True, errors="replace", timeout=600)
-    if expect_ok and p.returncode != 0:
-        print(p.stdout[-3000:])
-        raise SystemExit("FAIL: %s exited with %d" % (" ".join(cmd), p.returncode))
+    p = run_liggghts(a.launcher, path, wd, variables, expect_ok=expect_ok, timeout=600)
     data = None
     if os.path.exists(os.path.join(wd, "trajectory.txt")):
         data = np.atleast_2d(np.loadtxt(os.path.join(wd, "trajectory.txt")))

@@ -12,7 +12,6 @@ radiating to T_env follows t(T) = [ln((Te+T)/(Te-T)) + 2 atan(T/Te)]/(4 a Te^3) 
 import argparse
 import math
 import os
-import subprocess
 import sys
 import tempfile
 
@@ -20,35 +19,17 @@ import numpy as np
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 INPUTS = os.path.join(HERE, "inputs")
+sys.path.insert(0, os.path.join(HERE, "..", "..", "tests", "python"))
+from bfbtest import check, finish, run_liggghts  # noqa: E402
 RADIUS, DENSITY, KP = 0.0625e-3, 1680.0, 10.0  # Table 2
 MASS = 4.0 / 3.0 * math.pi * RADIUS**3 * DENSITY
 SIGMA = 5.670374419e-8
 DT = 5e-8
-failures = []
-passes = [0]
 
-
-def check(ok, what):
-    print(("PASS " if ok else "FAIL ") + what, flush=True)
-    passes[0] += ok
-    if not ok:
-        failures.append(what)
 
 
 def run(a, workdir, variables, infile, np_ranks=1, expect_ok=True):
-    cmd = [a.launcher, "-in", os.path.join(INPUTS, infile), "-log", "log.liggghts"]
-    for k, v in variables.items():
-        cmd += ["-var", k, str(v)]
-    if np_ranks > 1:
-        cmd = ["mpirun", "--oversubscribe", "-np", str(np_ranks)] + cmd
-    env = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1",
-               OMPI_MCA_rmaps_base_oversubscribe="1")
-    p = subprocess.run(cmd, cwd=workdir, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
-                       universal_newlines=True, errors="replace", env=env, timeout=900)
-    if expect_ok and p.returncode != 0:
-        print(p.stdout[-3000:])
-        raise SystemExit("FAIL: %s exited with %d" % (" ".join(cmd), p.returncode))
-    return p
+    return run_liggghts(a.launcher, os.path.join(INPUTS, infile), workdir, variables, np_ranks, expect_ok)
 
 
 def read_dump(path):
@@ -312,8 +293,7 @@ def main():
     os.makedirs(a.workdir, exist_ok=True)
     {"twobody": twobody, "liggghts": liggghts, "radiation": radiation, "energy": energy,
      "errors": errors, "exchange": exchange}[a.check](a)
-    print("%d passed, %d failed" % (passes[0], len(failures)))
-    sys.exit(1 if failures else 0)
+    finish()
 
 
 if __name__ == "__main__":

@@ -4,7 +4,9 @@
 Each driver reports 'PASS ...'/'FAIL ...' lines and ends with the plain
 'N passed, N failed' line that CI reads."""
 import math
+import os
 import re
+import subprocess
 import sys
 
 import numpy as np
@@ -26,6 +28,26 @@ def finish():
     """Prints the closing line and exits non-zero if any check failed."""
     print("%d passed, %d failed" % (_passed[0], len(_failed)))
     sys.exit(1 if _failed else 0)
+
+
+def run_liggghts(launcher, infile, workdir, variables=None, np_ranks=1, expect_ok=True, timeout=900):
+    """Runs liggghtsBFB (or liggghts) on infile in workdir with '-var NAME VALUE' for each
+    variable, under mpirun when np_ranks > 1 (as root: Open MPI's allow-root variables);
+    log in workdir/log.liggghts.  A failing run stops the test unless expect_ok is False.
+    Returns the CompletedProcess (stdout and stderr together, as text)."""
+    cmd = [launcher, "-in", infile, "-log", "log.liggghts"]
+    for k, v in (variables or {}).items():
+        cmd += ["-var", k, str(v)]
+    if np_ranks > 1:
+        cmd = ["mpirun", "--oversubscribe", "-np", str(np_ranks)] + cmd
+    env = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1",
+               OMPI_MCA_rmaps_base_oversubscribe="1")
+    p = subprocess.run(cmd, cwd=workdir, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+                       universal_newlines=True, errors="replace", env=env, timeout=timeout)
+    if expect_ok and p.returncode != 0:
+        print(p.stdout[-3000:])
+        raise SystemExit("FAIL: %s exited with %d" % (" ".join(cmd), p.returncode))
+    return p
 
 
 def read_scalar_field(path, n_cells=None):
