@@ -7,7 +7,6 @@ checks: headon wall oblique guard plain mpi
 Every expected value is computed here from the damped linear oscillator (not from the
 code under test): t_col = pi / sqrt(k/m - (eta/2m)^2), eta = 2 sqrt(k m)|ln e|/sqrt(pi^2+ln^2 e).
 """
-import argparse
 import math
 import os
 import re
@@ -19,7 +18,7 @@ import numpy as np
 HERE = os.path.dirname(os.path.abspath(__file__))
 INPUTS = os.path.join(HERE, "inputs")
 sys.path.insert(0, os.path.join(HERE, "..", "..", "tests", "python"))
-from bfbtest import check, finish, run_liggghts  # noqa: E402
+from bfbtest import check, run_check_from_command_line, run_liggghts  # noqa: E402
 RADIUS, DENSITY, KN = 0.0625e-3, 1680.0, 1000.0
 MASS = 4.0 / 3.0 * math.pi * RADIUS**3 * DENSITY
 
@@ -176,16 +175,7 @@ def mpi(a):
 
 
 def main():
-    ap = argparse.ArgumentParser()
-    ap.add_argument("check")
-    ap.add_argument("--launcher", required=True)
-    ap.add_argument("--liggghts", default="/usr/bin/liggghts")
-    ap.add_argument("--workdir", default=None)
-    a = ap.parse_args()
-    a.workdir = a.workdir or tempfile.mkdtemp(prefix="bfb_collisions_")
-    os.makedirs(a.workdir, exist_ok=True)
-    {"headon": headon, "wall": wall, "oblique": oblique, "guard": guard, "plain": plain, "mpi": mpi}[a.check](a)
-    finish()
+    run_check_from_command_line({"headon": headon, "wall": wall, "oblique": oblique, "guard": guard, "plain": plain, "mpi": mpi}, "bfb_collisions_")
 
 
 if __name__ == "__main__":

@@ -6,7 +6,6 @@ checks: momentum gravity explicit heat noise errors
 
 Expected values are closed forms of m dv/dt = K (u - v) + m g and of
 m c dT/dt = hA (T_g - T), computed here, not by the code under test."""
-import argparse
 import math
 import os
 import sys
@@ -17,7 +16,7 @@ import numpy as np
 HERE = os.path.dirname(os.path.abspath(__file__))
 INPUTS = os.path.join(HERE, "inputs")
 sys.path.insert(0, os.path.join(HERE, "..", "..", "tests", "python"))
-from bfbtest import check, finish, run_liggghts  # noqa: E402
+from bfbtest import check, run_check_from_command_line, run_liggghts  # noqa: E402
 MASS = 4.0 / 3.0 * math.pi * 0.0625e-3**3 * 1680.0  # kg, the paper's particle
 U_GAS = np.array([0.1, 0.2, -0.05])                   # m/s, in in.exchangeMomentum
 V0 = np.array([1.0, -1.0, 0.5])
@@ -173,16 +172,8 @@ def errors(a):
 
 
 def main():
-    ap = argparse.ArgumentParser()
-    ap.add_argument("check")
-    ap.add_argument("--launcher", required=True)
-    ap.add_argument("--workdir", default=None)
-    a = ap.parse_args()
-    a.workdir = a.workdir or tempfile.mkdtemp(prefix="bfb_exchange_")
-    os.makedirs(a.workdir, exist_ok=True)
-    {"momentum": momentum, "gravity": gravity, "explicit": explicit, "heat": heat, "noise": noise,
-     "errors": errors, "selfintegrate": selfintegrate}[a.check](a)
-    finish()
+    run_check_from_command_line({"momentum": momentum, "gravity": gravity, "explicit": explicit, "heat": heat, "noise": noise,
+     "errors": errors, "selfintegrate": selfintegrate}, "bfb_exchange_")
 
 
 if __name__ == "__main__":

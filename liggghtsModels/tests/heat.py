@@ -9,7 +9,6 @@ two bodies joined by a conductance H relax as dT(t) = dT0 exp(-H (1/C1 + 1/C2) t
 H = 4 k1 k2/(k1+k2) R_c and R_c from the sphere intersection (NOTES.md item 3); a body
 radiating to T_env follows t(T) = [ln((Te+T)/(Te-T)) + 2 atan(T/Te)]/(4 a Te^3) + const.
 """
-import argparse
 import math
 import os
 import sys
@@ -20,7 +19,7 @@ import numpy as np
 HERE = os.path.dirname(os.path.abspath(__file__))
 INPUTS = os.path.join(HERE, "inputs")
 sys.path.insert(0, os.path.join(HERE, "..", "..", "tests", "python"))
-from bfbtest import check, finish, run_liggghts  # noqa: E402
+from bfbtest import check, run_check_from_command_line, run_liggghts  # noqa: E402
 RADIUS, DENSITY, KP = 0.0625e-3, 1680.0, 10.0  # Table 2
 MASS = 4.0 / 3.0 * math.pi * RADIUS**3 * DENSITY
 SIGMA = 5.670374419e-8
@@ -284,16 +283,8 @@ def exchange(a):
 
 
 def main():
-    ap = argparse.ArgumentParser()
-    ap.add_argument("check")
-    ap.add_argument("--launcher", required=True)
-    ap.add_argument("--workdir", default=None)
-    a = ap.parse_args()
-    a.workdir = a.workdir or tempfile.mkdtemp(prefix="bfb_heat_")
-    os.makedirs(a.workdir, exist_ok=True)
-    {"twobody": twobody, "liggghts": liggghts, "radiation": radiation, "energy": energy,
-     "errors": errors, "exchange": exchange}[a.check](a)
-    finish()
+    run_check_from_command_line({"twobody": twobody, "liggghts": liggghts, "radiation": radiation, "energy": energy,
+     "errors": errors, "exchange": exchange}, "bfb_heat_")
 
 
 if __name__ == "__main__":

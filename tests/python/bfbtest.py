@@ -3,11 +3,13 @@
     from bfbtest import check, finish, read_scalar_field, FEED_GAS
 Each driver reports 'PASS ...'/'FAIL ...' lines and ends with the plain
 'N passed, N failed' line that CI reads."""
+import argparse
 import math
 import os
 import re
 import subprocess
 import sys
+import tempfile
 
 import numpy as np
 
@@ -28,6 +30,21 @@ def finish():
     """Prints the closing line and exits non-zero if any check failed."""
     print("%d passed, %d failed" % (_passed[0], len(_failed)))
     sys.exit(1 if _failed else 0)
+
+
+def run_check_from_command_line(checks, prefix):
+    """The LIGGGHTS test drivers' command line: '<check> --launcher PATH [--liggghts PATH]
+    [--workdir DIR]'; runs checks[check](args) in the work folder, then finish()."""
+    ap = argparse.ArgumentParser()
+    ap.add_argument("check", choices=sorted(checks))
+    ap.add_argument("--launcher", required=True)
+    ap.add_argument("--liggghts", default="/usr/bin/liggghts")
+    ap.add_argument("--workdir", default=None)
+    a = ap.parse_args()
+    a.workdir = a.workdir or tempfile.mkdtemp(prefix=prefix)
+    os.makedirs(a.workdir, exist_ok=True)
+    checks[a.check](a)
+    finish()
 
 
 def run_liggghts(launcher, infile, workdir, variables=None, np_ranks=1, expect_ok=True, timeout=900):
