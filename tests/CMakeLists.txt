@@ -31,6 +31,20 @@ if(BFB_BUILD_FOAM_TESTS)
 endif()
 if(BFB_BUILD_FOAM_TESTS)
   # About 7 minutes: not in the default set (see the status in the script).
+  bfb_add_test(NAME coupled_thermal_relaxation LABEL integration
+    COMMAND bash -c "${BFB_FOAM_ENV} exec ${BFB_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/verification/thermalRelaxation.py")
   bfb_add_test(NAME coupled_fluidization_curve LABEL long
     COMMAND bash -c "${BFB_FOAM_ENV} exec ${BFB_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/verification/fluidizationCurve.py")
+endif()
+if(BFB_BUILD_FOAM_TESTS AND TARGET bfbWriteParticlesH5Test)
+  # particles.h5 from the real writer in a case's time folders: OpenFOAM's utilities
+  # (foamListTimes, foamToVTK, decomposePar, reconstructPar) work and leave it intact;
+  # bfbBubbles reads it.
+  set(BFB_PH5_ARGS $<TARGET_FILE:bfbWriteParticlesH5Test>)
+  if(TARGET bfbBubbles)
+    list(APPEND BFB_PH5_ARGS $<TARGET_FILE:bfbBubbles>)
+  endif()
+  string(REPLACE ";" " " BFB_PH5_ARGS "${BFB_PH5_ARGS}")
+  bfb_add_test(NAME foam_particles_h5_utilities LABEL integration
+    COMMAND bash -c "${BFB_FOAM_ENV} exec ${BFB_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/foam/particlesH5Case.py ${BFB_PH5_ARGS}")
 endif()

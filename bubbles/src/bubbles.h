@@ -73,7 +73,8 @@ typedef struct {
     double v_freeboard;
     int coalescences, splits;
     /* particles.h5 phase analysis; np < 0: file absent */
-    long np;
+    long np;                        /* particles in the mesh (analysed) */
+    long np_outside;                /* particles with cell -1 (outside the mesh, skipped); -1: file absent */
     long np_phase[3];
     double elapsed;                 /* wall time of this time directory's analysis (s) */
     double re_phase[3], nu_phase[3];

@@ -363,6 +363,7 @@ typedef struct {
     int nprof_times;
     /* particles */
     int have_particles, missing_particles;
+    long outside_particles;         /* cell -1 in particles.h5, summed over the times */
     long q_count[NQBINS];
     double q_sum[5][NQBINS];
     double setup_s;       /* mesh reading and topology preparation (s) */
@@ -664,11 +665,14 @@ static int analyse_particles(ctx *C, int ti, const char *tdir, const double *eps
     bfb_particles p;
     int r = bfb_particles_read(path, C->m.ncells, &p, err, sizeof err);
     S->np = -1;
+    S->np_outside = -1;
     for (int k = 0; k < 3; k++) { S->np_phase[k] = 0; S->re_phase[k] = S->nu_phase[k] = NAN; }
     if (r == 1) { C->missing_particles++; return 0; }
     if (r < 0) return fail("%s", err);
     C->have_particles = 1;
     S->np = p.n;
+    S->np_outside = p.n_outside;
+    C->outside_particles += p.n_outside;
     double re[3] = {0, 0, 0}, nu[3] = {0, 0, 0};
     for (long i = 0; i < p.n; i++) {
         double es = 1 - eps[p.cell[i]];
@@ -1150,6 +1154,8 @@ static int write_outputs(ctx *C)
         r |= h5o_double(g, "time", col, nt, 1, "s");
         for (int i = 0; i < nt; i++) lcol[i] = C->ts[i].np;
         r |= h5o_long(g, "n", lcol, nt, "1");
+        for (int i = 0; i < nt; i++) lcol[i] = C->ts[i].np_outside;
+        r |= h5o_long(g, "n_outside", lcol, nt, "1");
         const char *ph3[3] = {"BP", "IP", "EP"};
         for (int k = 0; k < 3; k++) {
             char nm[32];
@@ -1281,6 +1287,8 @@ int main(int argc, char **argv)
         if (C.have_particles) note(&o, "particles.h5 absent in %d of %d times; those times are skipped in the particle analysis", C.missing_particles, nt);
         else note(&o, "no particles.h5 in the selected times: particle phase analysis skipped");
     }
+    if (C.outside_particles)
+        note(&o, "%ld particle record(s) with cell -1 (outside the mesh) skipped in the particle analysis", C.outside_particles);
     if (write_outputs(&C) < 0) { free(times); return 1; }
     note(&o, "wrote %s/bubbles.h5 and bubbles_summary.csv (%d times, %ld bubbles)", o.out_dir, nt, C.all.n);
     free(times);

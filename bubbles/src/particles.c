@@ -66,13 +66,24 @@ int bfb_particles_read(const char *path, long ncells, bfb_particles *p, char *er
         r = read_1d(f, path, names[k], H5T_NATIVE_DOUBLE, 8, &n, (void **)dst[k], err, errlen);
     H5Fclose(f);
     if (r < 0) { bfb_particles_free(p); return -1; }
-    p->n = n;
-    for (long i = 0; i < n; i++)
+    /* A particle that has left the mesh (cell -1) belongs to no phase: it is
+     * skipped and counted, the others are compacted in file order. */
+    long kept = 0;
+    for (long i = 0; i < n; i++) {
+        if (p->cell[i] == -1) { p->n_outside++; continue; }
         if (p->cell[i] < 0 || p->cell[i] >= ncells) {
-            snprintf(err, errlen, "%s: particle %ld has cell %lld outside the mesh [0,%ld)", path, i, (long long)p->cell[i], ncells);
+            snprintf(err, errlen, "%s: particle %ld has cell %lld outside the mesh [0,%ld) (-1 marks a particle outside the mesh)",
+                     path, i, (long long)p->cell[i], ncells);
             bfb_particles_free(p);
             return -1;
         }
+        if (kept != i) {
+            p->cell[kept] = p->cell[i];
+            for (int k = 0; k < 6; k++) (*dst[k])[kept] = (*dst[k])[i];
+        }
+        kept++;
+    }
+    p->n = kept;
     return 0;
 }
 

@@ -85,6 +85,28 @@ r = fc.run(["-case", case2, "-freeboard", "none"])
 check("no particles.h5 in the selected times: particle phase analysis skipped" in r.stderr, "no particles.h5: said so and skipped")
 check("particles" not in fc.load(case2), "no particles group without particle files")
 
+# particles outside the mesh (cell -1, as bfb_particles_h5_write marks them) are
+# skipped and counted; the others are analysed as before
+case3 = fc.workdir("particles_outside")
+fc.write_mesh(case3, m)
+fc.write_field(case3, "0.1", "voidfraction", eps, m)
+out = np.zeros(N, bool); out[[0, 7, 100, N - 1]] = True
+cells_out = np.where(out, -1, cells)
+write_particles(os.path.join(case3, "0.1", "particles.h5"), cells_out, Re, Nu, q)
+r = fc.run(["-case", case3, "-quiet", "-freeboard", "none"])
+p = fc.load(case3)["particles"]
+check(list(p["n"]) == [N - 4] and list(p["n_outside"]) == [4],
+      "cell -1: %s analysed, %s outside" % (list(p["n"]), list(p["n_outside"])))
+check("4 particle record(s) with cell -1 (outside the mesh) skipped" in r.stderr, "outside particles reported: %s" % r.stderr.strip())
+for k, name in enumerate(("BP", "IP", "EP")):
+    sel = (phase == k) & ~out
+    check(p["n_" + name][0] == sel.sum() and abs(p["Re_p_" + name][0] - Re[sel].mean()) < 1e-12
+          and abs(p["Nu_p_" + name][0] - Nu[sel].mean()) < 1e-12, "cell -1 skipped: %s counts and means" % name)
+bad = cells.copy(); bad[5] = -2
+write_particles(os.path.join(case3, "0.1", "particles.h5"), bad, Re, Nu, q)
+r = fc.run(["-case", case3, "-quiet", "-freeboard", "none"], expect_ok=False)
+check(r.returncode == 1 and "particle 5 has cell -2 outside the mesh" in r.stderr, "cell -2 still an error: %s" % r.stderr.strip())
+
 # corrupt files
 bad = cells.copy(); bad[3] = n + 5
 write_particles(os.path.join(case2, "0.1", "particles.h5"), bad, Re, Nu, q)

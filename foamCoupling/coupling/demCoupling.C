@@ -9,6 +9,8 @@ extern "C"
 {
 #include "bfbVoidage.h"
 #include "bfbExchange.h"
+#include "bfbGasParticleHeat.h"
+#include "bfbParticlesH5.h"
 }
 
 #include <chrono>
@@ -75,6 +77,21 @@ void Foam::bfb::demCoupling::readSettings()
     // the source equals -sum J/(V dt) at the velocity the particles saw, to round-off.
     carryMismatch_ = dict_.lookupOrDefault<bool>("carryMismatch", false);
 
+    // Heat: the dictionary chooses the Nusselt law; whether heat is exchanged at all is
+    // the DEM script's choice (fix bfb/exchange heat yes|no), checked in the constructor.
+    nusselt_ = BFB_NU_RANZ_MARSHALL;
+    if (dict_.found("heatTransfer"))
+    {
+        const dictionary& heatDict = dict_.subDict("heatTransfer");
+        const word nu = heatDict.lookupOrDefault<word>("Nusselt", "RanzMarshall");
+        if (bfb_nusselt_model_from_name(nu.c_str(), &nusselt_, message, sizeof message) != BFB_OK)
+        {
+            FatalIOErrorInFunction(heatDict)
+                << "Nusselt '" << nu << "': " << message << exit(FatalIOError);
+        }
+    }
+    writeParticles_ = dict_.lookupOrDefault<bool>("writeParticles", true);
+
     const Vector2D<scalar> bounds =
         dict_.lookupOrDefault<Vector2D<scalar>>("voidfractionBounds", Vector2D<scalar>(0.3, 1.0));
     epsMin_ = bounds.x();
@@ -140,7 +157,12 @@ Foam::bfb::demCoupling::demCoupling(const fvMesh& mesh)
     loopStart_(0),
     impulseTotal_(Zero),
     gasMomentumTotal_(Zero),
-    gasMomentumAtRef_(Zero)
+    gasMomentumAtRef_(Zero),
+    heat_(false),
+    nusselt_(BFB_NU_RANZ_MARSHALL),
+    writeParticles_(true),
+    heatTotal_(0),
+    heatCorrectionTotal_(0)
 {
     readSettings();
     if (carryMismatch_)
@@ -209,6 +231,28 @@ Foam::bfb::demCoupling::demCoupling(const fvMesh& mesh)
             << " s is not an integer multiple of the DEM time step "
             << dem_->timeStep() << " s (ratio " << ratio << ") set in " << script
             << exit(FatalIOError);
+    }
+
+    heat_ = dem_->heatExchangeOn();
+    if (dict_.found("heatTransfer") && !heat_)
+    {
+        FatalIOErrorInFunction(dict_)
+            << "heatTransfer is set but the fix bfb/exchange of " << script
+            << " has 'heat no': add 'heat yes' (and fix heat/gran/bfb) or remove heatTransfer"
+            << exit(FatalIOError);
+    }
+    if (heat_)
+    {
+        heatA_.setSize(mesh.nCells(), 0);
+        heatB_.setSize(mesh.nCells(), 0);
+        // Cell neighbours for Table 1's environment temperature
+        const labelListList& cc = mesh.cellCells();
+        nbrOffsets_.assign(1, 0);
+        forAll(cc, celli)
+        {
+            for (const label j : cc[celli]) nbrs_.push_back(j);
+            nbrOffsets_.push_back(int32_t(nbrs_.size()));
+        }
     }
 
     // Face-based mesh arrays for the particle walk (labels are 32-bit: bfbKernels.h)
@@ -421,9 +465,20 @@ void Foam::bfb::demCoupling::evolve
     const volVectorField& U,
     const volScalarField& p,
     const volScalarField& rho,
-    const volScalarField& mu
+    const volScalarField& mu,
+    const volScalarField* T,
+    const volScalarField* he,
+    const volScalarField* kappa,
+    const volScalarField* cp
 )
 {
+    if (heat_ && !(T && he && kappa && cp))
+    {
+        FatalErrorInFunction
+            << "the DEM script's fix bfb/exchange has 'heat yes' but the gas has no energy "
+            << "equation (system/fvSolution PIMPLE solveEnergy, and a thermo with energy)"
+            << exit(FatalError);
+    }
     step_ = phaseTimes();
     if (nSteps_ == 0) reportDiagnostics(mu);
     double t0 = now();
@@ -496,10 +551,33 @@ void Foam::bfb::demCoupling::evolve
     MPI_Allreduce(MPI_IN_PLACE, uStar_.data(), int(3*n), MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
     MPI_Allreduce(MPI_IN_PLACE, Fp_.data(), int(3*n), MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
 
+    if (heat_)
+    {
+        gatherHeat();
+        setParticleHeat(U, rho, mu, *T, *kappa, *cp);
+        TRef_ = T->primitiveField();
+        heRef_ = he->primitiveField();
+    }
+
     // LIGGGHTS may reorder and migrate its atoms during the run; their per-atom
-    // properties move with them.  Remember K and the start cell by atom id.
+    // properties move with them.  Remember K, hA, ... and the start cell by atom id.
     std::vector<double> Kbyid(lastCellById_.size(), 0.0);
     for (size_t i = 0; i < n; ++i) Kbyid[id_[i]] = K_[i];
+    std::vector<double> hAbyid, Rebyid, Nubyid, slipbyid;
+    if (heat_)
+    {
+        hAbyid.assign(Kbyid.size(), 0.0);
+        Rebyid.assign(Kbyid.size(), 0.0);
+        Nubyid.assign(Kbyid.size(), 0.0);
+        slipbyid.assign(Kbyid.size(), 0.0);
+        for (size_t i = 0; i < n; ++i)
+        {
+            hAbyid[id_[i]] = hA_[i];
+            Rebyid[id_[i]] = Re_[i];
+            Nubyid[id_[i]] = Nu_[i];
+            slipbyid[id_[i]] = slip_[i];
+        }
+    }
     const std::vector<int32_t> startCellById(lastCellById_);
 
     // This rank's LIGGGHTS atoms are its slice of the gathered arrays
@@ -529,6 +607,36 @@ void Foam::bfb::demCoupling::evolve
         const bool known = size_t(id) < startCellById.size();
         startCell[i] = known ? startCellById[id] : -1;
         K_[i] = known ? Kbyid[id] : 0.0;
+    }
+
+    if (heat_)
+    {
+        // Heat each particle received, in the post-run order, with its start-of-step hA
+        std::vector<double> Qlocal;
+        dem_->scalarProperty("bfbExchangeHeat", Qlocal);
+        gatherScalar(Qlocal, Q_);
+        hA_.resize(nAfter);
+        Re_.resize(nAfter);
+        Nu_.resize(nAfter);
+        slip_.resize(nAfter);
+        for (size_t i = 0; i < nAfter; ++i)
+        {
+            const long id = id_[i];
+            const bool known = size_t(id) < hAbyid.size();
+            hA_[i] = known ? hAbyid[id] : 0.0;
+            Re_[i] = known ? Rebyid[id] : 0.0;
+            Nu_[i] = known ? Nubyid[id] : 0.0;
+            slip_[i] = known ? slipbyid[id] : 0.0;
+        }
+        scalar Qsum = 0;
+        bfb_heat_exchange_assemble
+        (
+            nAfter, startCell.data(), hA_.data(), Q_.data(), mesh_.time().deltaTValue(),
+            mesh_.nCells(), mesh_.V().cdata(), TRef_.cdata(), heatA_.data(), heatB_.data(),
+            &Qsum
+        );
+        heatTotal_ = returnReduce(Qsum, sumOp<scalar>());
+        startCell_ = startCell;
     }
 
     uRef_ = U.primitiveField();
@@ -582,7 +690,170 @@ void Foam::bfb::demCoupling::evolve
         << " s, coupling " << step_.total() - step_.dem << " s; eps_g " << gMin(voidfraction_)
         << " .. " << gMax(voidfraction_) << ", " << nClipped_ << " cells clipped, "
         << returnReduce(nLost_, sumOp<label>()) << " particles outside the mesh; "
-        << "gas-particle impulse " << impulseTotal_ << " N s" << endl;
+        << "gas-particle impulse " << impulseTotal_ << " N s";
+    if (heat_) Info<< ", heat " << heatTotal_ << " J";
+    Info<< endl;
+}
+
+
+void Foam::bfb::demCoupling::gatherScalar
+(
+    const std::vector<double>& local,
+    std::vector<double>& all
+) const
+{
+    int nRanks = 1;
+    MPI_Comm_size(MPI_COMM_WORLD, &nRanks);
+    const int nLocal = int(local.size());
+    std::vector<int> counts(nRanks), displs(nRanks, 0);
+    MPI_Allgather(&nLocal, 1, MPI_INT, counts.data(), 1, MPI_INT, MPI_COMM_WORLD);
+    for (int q = 1; q < nRanks; ++q) displs[q] = displs[q - 1] + counts[q - 1];
+    all.resize(size_t(displs[nRanks - 1] + counts[nRanks - 1]));
+    MPI_Allgatherv(local.data(), nLocal, MPI_DOUBLE, all.data(), counts.data(),
+                   displs.data(), MPI_DOUBLE, MPI_COMM_WORLD);
+}
+
+
+void Foam::bfb::demCoupling::gatherHeat()
+{
+    std::vector<double> Tlocal;
+    dem_->scalarProperty("Temp", Tlocal);
+    gatherScalar(Tlocal, Tp_);
+}
+
+
+void Foam::bfb::demCoupling::setParticleHeat
+(
+    const volVectorField& U,
+    const volScalarField& rho,
+    const volScalarField& mu,
+    const volScalarField& T,
+    const volScalarField& kappa,
+    const volScalarField& cp
+)
+{
+    // Per particle in this rank's cells (zero for the others, summed over ranks as for
+    // K): Re_p = eps rho d |u - v|/mu, Pr = mu cp/kappa, Nu_p, hA = Nu kappa pi d, T_g.
+    const size_t n = id_.size();
+    hA_.assign(n, 0.0);
+    Re_.assign(n, 0.0);
+    Nu_.assign(n, 0.0);
+    slip_.assign(n, 0.0);
+    std::vector<double> Tg(n, 0.0), kg(n, 0.0), Tenv;
+    for (size_t i = 0; i < n; ++i)
+    {
+        const label c = cell_[i];
+        if (c < 0) continue;
+        const vector vp(v_[3*i], v_[3*i + 1], v_[3*i + 2]);
+        const scalar slip = mag(vector(uStar_[3*i], uStar_[3*i + 1], uStar_[3*i + 2]) - vp);
+        const scalar dp = 2*radius_[i];
+        const scalar Re =
+            bfb_particle_reynolds(voidfraction_[c], rho[c], dp, slip, mu[c]);
+        const scalar Pr = bfb_prandtl(mu[c], cp[c], kappa[c]);
+        double Nu = 0;
+        if (bfb_nusselt(nusselt_, voidfraction_[c], Re, Pr, &Nu) != BFB_OK)
+        {
+            FatalErrorInFunction
+                << "Nusselt number of particle " << id_[i] << " in cell " << c << ": eps_g "
+                << voidfraction_[c] << ", Re_p " << Re << ", Pr " << Pr << exit(FatalError);
+        }
+        slip_[i] = slip;
+        Re_[i] = Re;
+        Nu_[i] = Nu;
+        hA_[i] = bfb_heat_transfer_hA(Nu, kappa[c], dp);
+        Tg[i] = T[c];
+        kg[i] = kappa[c];
+    }
+    const bool wantKappa = dem_->hasScalarProperty("bfbGasConductivity");
+    const bool wantTenv = dem_->hasScalarProperty("bfbEnvironmentTemperature");
+    if (wantTenv)
+    {
+        // Table 1's environment of a particle, over its cell and the face neighbours
+        scalarField TenvCell(mesh_.nCells());
+        std::vector<double> work(2*mesh_.nCells());
+        bfb_environment_temperature
+        (
+            mesh_.nCells(), nbrOffsets_.data(), nbrs_.data(), mesh_.V().cdata(),
+            voidfraction_.primitiveField().cdata(), T.primitiveField().cdata(),
+            n, cell_.data(), Tp_.data(), work.data(), TenvCell.data()
+        );
+        Tenv.assign(n, 0.0);
+        for (size_t i = 0; i < n; ++i)
+        {
+            if (cell_[i] >= 0) Tenv[i] = TenvCell[cell_[i]];
+        }
+    }
+    for (std::vector<double>* a : {&hA_, &Re_, &Nu_, &slip_, &Tg, &kg, &Tenv})
+    {
+        if (a->size() == n && n > 0)
+        {
+            MPI_Allreduce(MPI_IN_PLACE, a->data(), int(n), MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
+        }
+    }
+    // A particle outside the mesh keeps no gas contact: hA = 0 (and T_g irrelevant)
+    const size_t o = localOffset_, m = nLocalDem_;
+    auto slice = [&](const std::vector<double>& a)
+    {
+        return std::vector<double>(a.begin() + o, a.begin() + o + m);
+    };
+    dem_->setScalarProperty("bfbHeatTransferCoefficient", slice(hA_));
+    dem_->setScalarProperty("bfbGasTemperature", slice(Tg));
+    if (wantKappa) dem_->setScalarProperty("bfbGasConductivity", slice(kg));
+    if (wantTenv) dem_->setScalarProperty("bfbEnvironmentTemperature", slice(Tenv));
+}
+
+
+Foam::tmp<Foam::fvScalarMatrix>
+Foam::bfb::demCoupling::heatSource(volScalarField& he, const volScalarField& cp) const
+{
+    // S = B - A T, T = T* + (he - he*)/cp  =>  S = [B - A T* + (A/cp) he*] - (A/cp) he
+    tmp<fvScalarMatrix> tS(new fvScalarMatrix(he, dimEnergy/dimTime));
+    if (!heat_) return tS;
+    fvScalarMatrix& S = tS.ref();
+    const scalarField& V = mesh_.V();
+    heatSp_ = heatA_/cp.primitiveField();
+    const scalarField& Sp = heatSp_;
+    // fvMatrix convention: the term sp x + su is diag += sp V, source -= su V
+    S.diag() -= Sp*V;
+    S.source() -= (heatB_ - heatA_*TRef_ + Sp*heRef_)*V;
+    return tS;
+}
+
+
+void Foam::bfb::demCoupling::correctHeat(const volScalarField& he)
+{
+    heatCorrectionTotal_ = 0;
+    if (!heat_) return;
+    // What the gas took from the particles beyond sum Q_i, per cell (J): the linearised
+    // source's -(A/cp)(he - he*) part, at the solved he; it goes to the particles.
+    const scalar dt = mesh_.time().deltaTValue();
+    const scalarField Dc
+    (
+        heatSp_*(he.primitiveField() - heRef_)*mesh_.V()*dt
+    );
+    const size_t n = id_.size();
+    std::vector<double> Dp(n, 0.0), work(mesh_.nCells());
+    bfb_heat_distribute(n, startCell_.data(), hA_.data(), mesh_.nCells(), Dc.cdata(),
+                        work.data(), Dp.data());
+    if (n > 0)
+    {
+        MPI_Allreduce(MPI_IN_PLACE, Dp.data(), int(n), MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
+    }
+    const size_t o = localOffset_, m = nLocalDem_;
+    dem_->addHeat(std::vector<double>(Dp.begin() + o, Dp.begin() + o + m));
+    for (size_t i = 0; i < n; ++i) heatCorrectionTotal_ += Dp[i];
+}
+
+
+Foam::scalar Foam::bfb::demCoupling::particleHeatContent() const
+{
+    if (!dem_->hasScalarProperty("Temp")) return 0;
+    std::vector<double> mc, T;
+    dem_->heatCapacities(mc);
+    dem_->scalarProperty("Temp", T);
+    scalar H = 0;
+    for (size_t i = 0; i < T.size(); ++i) H += mc[i]*T[i];
+    return returnReduce(H, sumOp<scalar>());
 }
 
 
@@ -640,4 +911,99 @@ void Foam::bfb::demCoupling::write() const
 {
     const fileName restart = "DEM/restart." + mesh_.time().timeName();
     dem_->command("write_restart " + restart);
+    if (writeParticles_) writeParticlesH5();
+}
+
+
+void Foam::bfb::demCoupling::writeParticlesH5() const
+{
+    // Everything is gathered on every rank (the gather-based exchange), except that
+    // a particle's cell is known only to its owner rank, in local numbering.
+    const size_t n = id_.size();
+    std::vector<long> cellGlobal(n, -1);
+    autoPtr<labelIOList> cellProc;
+    if (Pstream::parRun())
+    {
+        cellProc.reset
+        (
+            new labelIOList
+            (
+                IOobject
+                (
+                    "cellProcAddressing", mesh_.facesInstance(), mesh_.meshSubDir, mesh_,
+                    IOobject::MUST_READ, IOobject::NO_WRITE, false
+                )
+            )
+        );
+    }
+    for (size_t i = 0; i < n; ++i)
+    {
+        if (cell_[i] >= 0) cellGlobal[i] = cellProc.valid() ? (*cellProc)[cell_[i]] : cell_[i];
+    }
+    std::vector<double> eps(n, 0.0);
+    for (size_t i = 0; i < n; ++i)
+    {
+        if (cell_[i] >= 0) eps[i] = voidfraction_[cell_[i]];
+    }
+    if (n > 0)
+    {
+        MPI_Allreduce(MPI_IN_PLACE, cellGlobal.data(), int(n), MPI_LONG, MPI_MAX, MPI_COMM_WORLD);
+        MPI_Allreduce(MPI_IN_PLACE, eps.data(), int(n), MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
+    }
+
+    // Per-atom values that live in LIGGGHTS only (gathered in the same order)
+    auto gathered = [&](const char* name, std::vector<double>& all)
+    {
+        if (!dem_->hasScalarProperty(name)) { all.assign(n, 0.0); return; }
+        std::vector<double> local;
+        dem_->scalarProperty(name, local);
+        gatherScalar(local, all);
+    };
+    std::vector<double> density, T, qpp, qpgp, qrad;
+    {
+        std::vector<double> local;
+        dem_->densities(local);
+        gatherScalar(local, density);
+    }
+    gathered("Temp", T);
+    gathered("q_pp", qpp);
+    gathered("q_pgp", qpgp);
+    gathered("q_rad", qrad);
+    std::vector<double> qgp(n, 0.0);
+    if (heat_)
+    {
+        const scalar dt = mesh_.time().deltaTValue();
+        for (size_t i = 0; i < n && i < Q_.size(); ++i) qgp[i] = Q_[i]/dt;
+    }
+    std::vector<double> d(n);
+    for (size_t i = 0; i < n; ++i) d[i] = 2*radius_[i];
+
+    if (!Pstream::master()) return;
+    const Time& time = mesh_.time();
+    const fileName dir = time.rootPath()/time.globalCaseName()/time.timeName();
+    mkDir(dir);
+    std::vector<int64_t> id(id_.begin(), id_.end()), cell(cellGlobal.begin(), cellGlobal.end());
+    auto ptr = [&](const std::vector<double>& a) { return a.size() == n ? a.data() : nullptr; };
+    bfb_particles_h5_fields f;
+    f.id = id.data();
+    f.position = x_.data();
+    f.velocity = v_.data();
+    f.diameter = d.data();
+    f.density = density.data();
+    f.temperature = T.data();
+    f.gas_fraction = eps.data();
+    f.slip_velocity = heat_ ? ptr(slip_) : nullptr;
+    f.Re_p = heat_ ? ptr(Re_) : nullptr;
+    f.Nu_p = heat_ ? ptr(Nu_) : nullptr;
+    f.q_gp = qgp.data();
+    f.q_pp = qpp.data();
+    f.q_pgp = qpgp.data();
+    f.q_rad = qrad.data();
+    f.cell = cell.data();
+    char message[512];
+    if (bfb_particles_h5_write((dir/"particles.h5").c_str(), time.value(), n, &f, message,
+                               sizeof message) != BFB_OK)
+    {
+        FatalErrorInFunction << message << exit(FatalError);
+    }
 }

@@ -32,7 +32,27 @@ Description
                                             // to the next step (exact running total;
                                             // oscillates for stiff drag: see readSettings)
     particleDensity     1680;               // kg/m3, for the start-of-run diagnostics
+
+    // Gas-particle heat (only with the solver's energy equation and a DEM script whose
+    // fix bfb/exchange has 'heat yes'; absent: no per-particle heat work at all)
+    heatTransfer
+    {
+        Nusselt         RanzMarshall;       // RanzMarshall (the paper) | Gunn
+    }
+    writeParticles      yes;                // <time>/particles.h5 at every write time
     \endverbatim
+
+    Heat: per particle Re_p = eps_g rho_g d |u_g - v|/mu_g, Nu_p (Ranz-Marshall or Gunn),
+    hA = Nu_p kappa_g/d pi d^2 and T_g of its cell go to fix bfb/exchange, which returns
+    the heat Q_i each particle received; the gas energy gets the implicit source of
+    bfbGasParticleHeat.h, and what the implicit gas took beyond sum Q_i goes back to the
+    particles (correctHeat), so gas + particles conserve energy to round-off.  If the DEM
+    script defines the per-atom properties bfbGasConductivity (for fix heat/gran/bfb
+    'gas_conductivity atom bfbGasConductivity') or bfbEnvironmentTemperature ('tenv atom
+    bfbEnvironmentTemperature'), they are filled too: kappa_g of the particle's cell, and
+    Table 1's T_env = eps_O T_g,O + (1 - eps_O) T_p,O over O = the particle's cell and its
+    face neighbours (the smallest sub-domain that holds the particles a particle of
+    d << cell sees, and the same on every mesh; documented in foamCoupling/README.md).
 
 SourceFiles
     demCoupling.C
@@ -54,6 +74,7 @@ extern "C"
 {
 #include "bfbDrag.h"
 #include "bfbLocate.h"
+#include "bfbHeatTransfer.h"
 }
 
 namespace Foam
@@ -93,6 +114,9 @@ private:
 
     // Per particle, all ranks' particles (the gather-based exchange)
     std::vector<double> x_, v_, radius_, diameter_, K_, uStar_, Fp_, J_;
+    // ... and for the heat exchange (empty when there is none): temperature (K),
+    // hA (W/K), received heat (J), Re_p, Nu_p, slip |u - v| (m/s)
+    std::vector<double> Tp_, hA_, Q_, Re_, Nu_, slip_;
     std::vector<long> id_;
     std::vector<int32_t> cell_;
     std::vector<int32_t> lastCellById_;
@@ -105,6 +129,20 @@ private:
     vectorField uRef_;          // u at which the source was linearised, m/s
     scalarField Vsolid_;        // particle volume per cell, m3 (the voidage's)
     autoPtr<volVectorField> carry_; // pending linearisation mismatch M_c, kg m/s (carryMismatch only)
+
+    // Heat exchange
+    bool heat_;                 // fix bfb/exchange has 'heat yes' and the gas has energy
+    bfb_nusselt_model nusselt_;
+    bool writeParticles_;
+    scalarField heatA_;         // A_c = sum hA/V_c, W/(m3 K)
+    scalarField heatB_;         // B_c, W/m3 (bfbGasParticleHeat.h)
+    scalarField TRef_;          // gas temperature the particles saw, K
+    scalarField heRef_;         // the gas energy variable then, J/kg
+    mutable scalarField heatSp_;// A_c/c_p of the last heatSource, kg/(m3 s)
+    scalar heatTotal_;          // sum Q_i over the last step, J
+    scalar heatCorrectionTotal_;// what correctHeat handed to the particles, J
+    std::vector<int32_t> startCell_; // each gathered particle's cell at the interval start
+    std::vector<int32_t> nbrOffsets_, nbrs_; // cell neighbours (CSR), for T_env
 
     // Diagnostics
     label nClipped_;
@@ -130,6 +168,13 @@ private:
         void locateParticles();
         void computeVoidfraction();
         void reportDiagnostics(const volScalarField& mu) const;
+        void gatherHeat();
+        void gatherScalar(const std::vector<double>& local, std::vector<double>& all) const;
+        void setParticleHeat
+        (
+            const volVectorField& U, const volScalarField& rho, const volScalarField& mu,
+            const volScalarField& T, const volScalarField& kappa, const volScalarField& cp
+        );
 
 public:
 
@@ -147,13 +192,37 @@ public:
 
     //- Hands the gas state to the particles, advances LIGGGHTS over one CFD step,
     //  then updates eps_g and the momentum source from the impulses
+    //  (T, he, kappa (W/(m K)) and cp (J/(kg K)): the gas energy, for the heat exchange;
+    //  null when the solver has no energy equation)
     void evolve
     (
         const volVectorField& U,
         const volScalarField& p,
         const volScalarField& rho,
-        const volScalarField& mu
+        const volScalarField& mu,
+        const volScalarField* T = nullptr,
+        const volScalarField* he = nullptr,
+        const volScalarField* kappa = nullptr,
+        const volScalarField* cp = nullptr
     );
+
+    //- Whether particles and gas exchange heat
+    bool heatExchange() const { return heat_; }
+
+    //- Gas energy source of the heat exchange, Eq. (3): -Q_gp, implicit in he
+    //  through T = T* + (he - he*)/cp (W/m3)
+    tmp<fvScalarMatrix> heatSource(volScalarField& he, const volScalarField& cp) const;
+
+    //- After the final energy solve: hands the particles the heat the implicit gas
+    //  source took beyond what they received, so the exchange conserves energy
+    void correctHeat(const volScalarField& he);
+
+    //- Heat the particles received over the last step, J, and the correction of it
+    scalar heatTotal() const { return heatTotal_; }
+    scalar heatCorrectionTotal() const { return heatCorrectionTotal_; }
+
+    //- Total particle heat content sum m c_p T (J), all ranks
+    scalar particleHeatContent() const;
 
     //- -sum_i K_i (U - vbar_i)/V_c, implicit in U (or explicit, for comparison)
     tmp<fvVectorMatrix> momentumSource(volVectorField& U) const;
@@ -171,9 +240,12 @@ public:
     //- Wall-time breakdown of the coupling over the run so far (log)
     void reportTiming() const;
 
-    //- Writes the LIGGGHTS restart DEM/restart.<time> for a restart from this time;
-    //  the DEM script reads it as ${demRestart}
+    //- Writes the LIGGGHTS restart DEM/restart.<time> for a restart from this time
+    //  (the DEM script reads it as ${demRestart}) and <time>/particles.h5
     void write() const;
+
+    //- Writes <case>/<time>/particles.h5 (format of bubbles/README.md)
+    void writeParticlesH5() const;
 };
 
 } // End namespace bfb

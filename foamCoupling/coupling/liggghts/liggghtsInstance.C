@@ -5,6 +5,7 @@
 #include "fix_bfb_exchange.h"
 #include "fix_contact_lsd.h"
 #include "fix_property_atom.h"
+#include "fix_property_global.h"
 #include "input.h"
 #include "lammps.h"
 #include "modify.h"
@@ -203,4 +204,85 @@ void Foam::bfb::liggghtsInstance::impulses(std::vector<double>& J) const
         nLocal(),
         J
     );
+}
+
+
+void Foam::bfb::liggghtsInstance::densities(std::vector<double>& rho) const
+{
+    const double* d = L(lmp_)->atom->density;
+    rho.assign(d, d + nLocal());
+}
+
+
+bool Foam::bfb::liggghtsInstance::heatExchangeOn() const
+{
+    return static_cast<LAMMPS_NS::FixBfbExchange*>(exchange_)->heatOn();
+}
+
+
+bool Foam::bfb::liggghtsInstance::hasScalarProperty(const std::string& name) const
+{
+    return L(lmp_)->modify->find_fix_property
+    (
+        name.c_str(), "property/atom", "scalar", 0, 0, "bfbCoupling", false
+    ) != nullptr;
+}
+
+
+void Foam::bfb::liggghtsInstance::scalarProperty
+(
+    const std::string& name,
+    std::vector<double>& values
+) const
+{
+    const double* v = property(L(lmp_), name.c_str(), "scalar")->vector_atom;
+    values.assign(v, v + nLocal());
+}
+
+
+void Foam::bfb::liggghtsInstance::setScalarProperty
+(
+    const std::string& name,
+    const std::vector<double>& values
+)
+{
+    double* v = property(L(lmp_), name.c_str(), "scalar")->vector_atom;
+    const int n = nLocal();
+    for (int i = 0; i < n; ++i) v[i] = values[i];
+}
+
+
+void Foam::bfb::liggghtsInstance::heatCapacities(std::vector<double>& mc) const
+{
+    LAMMPS_NS::LAMMPS* lmp = L(lmp_);
+    const int nTypes = lmp->atom->ntypes;
+    LAMMPS_NS::Fix* f = lmp->modify->find_fix_property
+    (
+        "thermalCapacity", "property/global", "peratomtype", nTypes, 0, "bfbCoupling", false
+    );
+    if (!f)
+    {
+        throw std::runtime_error
+        (
+            "LIGGGHTS has no property/global thermalCapacity peratomtype: the DEM script "
+            "needs it for the particle heat (fix heat/gran/bfb)"
+        );
+    }
+    LAMMPS_NS::FixPropertyGlobal* cp = static_cast<LAMMPS_NS::FixPropertyGlobal*>(f);
+    const int n = nLocal();
+    mc.resize(n);
+    for (int i = 0; i < n; ++i)
+    {
+        mc[i] = lmp->atom->rmass[i]*cp->compute_vector(lmp->atom->type[i] - 1);
+    }
+}
+
+
+void Foam::bfb::liggghtsInstance::addHeat(const std::vector<double>& Q)
+{
+    std::vector<double> mc;
+    heatCapacities(mc);
+    double* T = property(L(lmp_), "Temp", "scalar")->vector_atom;
+    const int n = nLocal();
+    for (int i = 0; i < n; ++i) T[i] += Q[i]/mc[i];
 }

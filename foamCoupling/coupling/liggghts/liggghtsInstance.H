@@ -84,6 +84,25 @@ public:
 
     //- Impulse (N s) each local atom received from the gas since the last run()
     void impulses(std::vector<double>& J) const;
+
+    //- Particle densities (kg/m3)
+    void densities(std::vector<double>& rho) const;
+
+    //- Whether fix bfb/exchange exchanges heat ('heat yes')
+    bool heatExchangeOn() const;
+
+    //- Whether a scalar per-atom property (fix property/atom) of that name exists
+    bool hasScalarProperty(const std::string& name) const;
+
+    //- Copies / sets a scalar per-atom property, one entry per local atom
+    void scalarProperty(const std::string& name, std::vector<double>& values) const;
+    void setScalarProperty(const std::string& name, const std::vector<double>& values);
+
+    //- Heat capacity m c_p (J/K) per local atom, from property/global thermalCapacity
+    void heatCapacities(std::vector<double>& mc) const;
+
+    //- Adds heat Q (J) to each local atom: Temp += Q/(m c_p)
+    void addHeat(const std::vector<double>& Q);
 };
 
 } // End namespace bfb

@@ -31,7 +31,8 @@ enum bfb_status {
     BFB_EINVAL = -1,   /* an argument is out of its physical/valid range */
     BFB_EUNKNOWN = -2, /* a model name is not one of the allowed names */
     BFB_ERANGE = -3,   /* an output buffer is too small */
-    BFB_ENOTFOUND = -4 /* a point is in no cell */
+    BFB_ENOTFOUND = -4, /* a point is in no cell */
+    BFB_EIO = -5        /* a file could not be written (bfbParticlesH5.h) */
 };
 
 /* Human-readable text for a status code (static storage, never NULL). */

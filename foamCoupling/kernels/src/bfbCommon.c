@@ -9,6 +9,7 @@ const char *bfb_status_string(int status)
     case BFB_EUNKNOWN: return "unknown model name";
     case BFB_ERANGE: return "output buffer too small";
     case BFB_ENOTFOUND: return "point not found in any cell";
+    case BFB_EIO: return "file input/output failed";
     default: return "unknown status";
     }
 }

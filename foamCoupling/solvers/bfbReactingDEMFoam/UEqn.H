@@ -6,7 +6,7 @@ fvVectorMatrix UEqn
     fvm::ddt(alpha, rho, U)
   + fvm::div(phi, U)
   - fvm::laplacian(alpha*mu, U)
-  - fvc::div((alpha*mu)*dev2(T(fvc::grad(U))))
+  - fvc::div((alpha*mu)*dev2(Foam::T(fvc::grad(U))))
  ==
     coupling.momentumSource(U)
 );

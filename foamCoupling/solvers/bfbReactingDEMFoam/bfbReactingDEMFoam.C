@@ -20,12 +20,19 @@ Description
     through OpenFOAM's psiThermo (constant/thermophysicalProperties); the coupling
     is set in constant/couplingProperties (see demCoupling.H).
 
-    The energy and species equations of the reacting case (Eqs. (3)-(4)) slot in
-    after the momentum predictor; a cold-flow case has none and pays nothing.
+    The reacting case adds Eqs. (3)-(4) (EEqn.H, YEqn.H) after the momentum
+    predictor: the gas energy with the gas-particle heat Q_gp (fix bfb/exchange, heat
+    yes) and the species with the catalytic reaction source (the fvOption
+    catalyticMethanation, libbfbCatalyticMethanation.so).  They are on when the
+    thermo is a multi-component mixture (or PIMPLE solveEnergy yes for a pure gas);
+    a cold-flow case has none and pays nothing.
 \*---------------------------------------------------------------------------*/
 
 #include "fvCFD.H"
 #include "psiThermo.H"
+#include "psiReactionThermo.H"
+#include "fvOptions.H"
+#include "gasTransport.H"
 #include "pimpleControl.H"
 #include "demCoupling.H"
 
@@ -52,22 +59,57 @@ int main(int argc, char *argv[])
 
         const scalar gasMassOld = fvc::domainIntegrate(coupling.voidfraction()*rho).value();
 
+        // Energy content at the start of the step, for the balance (energyBalance.H)
+        const scalar gasEnthalpyOld =
+            solveEnergy
+          ? fvc::domainIntegrate(coupling.voidfraction()*rho*(thermo.he() + thermo.hc())).value()
+          : 0;
+        const scalar particleHeatOld =
+            coupling.heatExchange() ? coupling.particleHeatContent() : 0;
+
         // Particles first: they see the gas of the last step; eps_g and the
-        // momentum source then hold for this step's gas solve.
-        coupling.evolve(U, p, rho, mu);
+        // momentum (and heat) sources then hold for this step's gas solve.
+        const volScalarField Cp0("Cp", thermo.Cp());
+        if (solveEnergy)
+        {
+            coupling.evolve(U, p, rho, mu, &T, &thermo.he(), &kappa, &Cp0);
+        }
+        else
+        {
+            coupling.evolve(U, p, rho, mu);
+        }
         const volScalarField& alpha = coupling.voidfraction();
 
         while (pimple.loop())
         {
             #include "UEqn.H"
+            #include "YEqn.H"
+            #include "EEqn.H"
             while (pimple.correct())
             {
                 #include "pEqn.H"
             }
         }
         coupling.correct(U);
+        if (coupling.heatExchange())
+        {
+            coupling.correctHeat(thermo.he());
+        }
 
         rho = thermo.rho();
+        if (solveSpecies)
+        {
+            transport->correct(T, p, mu, kappa, Dspecies);
+        }
+        else if (solveEnergy)
+        {
+            mu = thermo.mu();
+            kappa = thermo.kappa();
+        }
+        if (solveEnergy)
+        {
+            #include "energyBalance.H"
+        }
 
         // Gas mass balance of the step: accumulation + net outflow = 0
         {

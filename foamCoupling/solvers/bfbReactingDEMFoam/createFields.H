@@ -1,8 +1,59 @@
 Info<< "Reading thermophysical properties\n" << endl;
-autoPtr<psiThermo> pThermo(psiThermo::New(mesh));
+
+// A multi-component mixture (the reacting case) is a psiReactionThermo and brings the
+// species equations; a pure gas (cold flow) is a psiThermo and has none.
+const dictionary thermoType
+(
+    IOdictionary
+    (
+        IOobject
+        (
+            "thermophysicalProperties", runTime.constant(), mesh,
+            IOobject::MUST_READ, IOobject::NO_WRITE, false
+        )
+    ).subDict("thermoType")
+);
+const bool multiComponent = thermoType.get<word>("mixture") != "pureMixture";
+
+autoPtr<psiThermo> pThermo;
+psiReactionThermo* reactionThermoPtr = nullptr;
+if (multiComponent)
+{
+    reactionThermoPtr = psiReactionThermo::New(mesh).ptr();
+    pThermo.reset(reactionThermoPtr);
+}
+else
+{
+    pThermo = psiThermo::New(mesh);
+}
 psiThermo& thermo = pThermo();
+thermo.validate(args.executable(), "h");
 volScalarField& p = thermo.p();
 const volScalarField& psi = thermo.psi();
+volScalarField& T = thermo.T();
+
+// Eqs. (3)-(4) on or off, by the case (system/fvSolution PIMPLE): a cold-flow case
+// solves neither and pays nothing.
+const bool solveEnergy =
+    pimple.dict().lookupOrDefault<bool>("solveEnergy", multiComponent);
+const bool solveSpecies =
+    multiComponent && pimple.dict().lookupOrDefault<bool>("solveSpecies", true);
+if (pimple.dict().lookupOrDefault<bool>("solveSpecies", false) && !multiComponent)
+{
+    FatalIOErrorInFunction(pimple.dict())
+        << "solveSpecies needs a multi-component mixture in "
+        << "constant/thermophysicalProperties (thermoType/mixture), not pureMixture"
+        << exit(FatalIOError);
+}
+if (solveEnergy && thermoType.get<word>("energy") != "sensibleEnthalpy")
+{
+    FatalIOErrorInFunction(thermoType)
+        << "energy " << thermoType.get<word>("energy") << ": the energy equation (3) is "
+        << "solved for the sensible enthalpy; set 'energy sensibleEnthalpy;'"
+        << exit(FatalIOError);
+}
+Info<< "Energy equation (3): " << (solveEnergy ? "on" : "off")
+    << ", species equations (4): " << (solveSpecies ? "on" : "off") << nl << endl;
 
 volScalarField rho
 (
@@ -19,8 +70,42 @@ volVectorField U
 
 #include "readGravitationalAcceleration.H"
 
-// Laminar gas: the particle scale is below the cell scale (paper, section 2.4)
-const volScalarField mu("mu", thermo.mu());
+// Laminar gas: the particle scale is below the cell scale (paper, section 2.4).
+// Transport of a mixture from libbfbchem (gasTransport.H), of a pure gas from the thermo.
+volScalarField mu("mu", thermo.mu());
+volScalarField kappa("kappa", thermo.kappa());
+PtrList<volScalarField> Dspecies;
+autoPtr<bfb::gasTransport> transport;
+word inertSpecie;
+label inertIndex = -1;
+if (solveSpecies)
+{
+    basicSpecieMixture& composition = reactionThermoPtr->composition();
+    inertSpecie = thermo.lookupOrDefault<word>("inertSpecie", "AR");
+    if (!composition.species().found(inertSpecie))
+    {
+        FatalIOErrorInFunction(thermo)
+            << "inertSpecie " << inertSpecie << " is not a specie of the mixture "
+            << composition.species() << exit(FatalIOError);
+    }
+    inertIndex = composition.species()[inertSpecie];
+    Dspecies.setSize(composition.species().size());
+    forAll(Dspecies, i)
+    {
+        Dspecies.set
+        (
+            i,
+            new volScalarField
+            (
+                IOobject("D_" + composition.species()[i], runTime.timeName(), mesh),
+                mesh,
+                dimensionedScalar(dimArea/dimTime, Zero)
+            )
+        );
+    }
+    transport.reset(new bfb::gasTransport(composition));
+    transport->correct(T, p, mu, kappa, Dspecies);
+}
 
 Info<< "Creating the CFD-DEM coupling\n" << endl;
 bfb::demCoupling coupling(mesh);
@@ -37,3 +122,5 @@ surfaceScalarField phi
 );
 
 mesh.setFluxRequired(p.name());
+
+#include "createFvOptions.H"

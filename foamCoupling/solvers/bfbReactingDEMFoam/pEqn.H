@@ -1,5 +1,12 @@
 // Pressure, Eq. (1), with the momentum interpolation of the eps-weighted mass flux.
 {
+    // rho from this iteration's psi (after the energy and species solves): the
+    // linearisation rho + psi (p - p*) then ends at psi p, and the gas mass is conserved
+    // when the temperature or composition changes within the step.
+    if (solveEnergy || solveSpecies)
+    {
+        rho = thermo.rho();
+    }
     const volScalarField rAU("rAU", 1.0/UEqn.A());
     const surfaceScalarField alphaf("alphaf", fvc::interpolate(alpha));
     const surfaceScalarField alphaRhof("alphaRhof", fvc::interpolate(alpha*rho));
