@@ -15,6 +15,7 @@ extern "C"
 
 #include <chrono>
 #include <climits>
+#include <cstdio>
 #include <cmath>
 #include <mpi.h>
 #include <stdexcept>
@@ -151,18 +152,18 @@ Foam::bfb::demCoupling::demCoupling(const fvMesh& mesh)
     ),
     uRef_(mesh.nCells(), Zero),
     Vsolid_(mesh.nCells(), Zero),
+    heat_(false),
+    nusselt_(BFB_NU_RANZ_MARSHALL),
+    writeParticles_(true),
+    heatTotal_(0),
+    heatCorrectionTotal_(0),
     nClipped_(0),
     nLost_(0),
     nSteps_(0),
     loopStart_(0),
     impulseTotal_(Zero),
     gasMomentumTotal_(Zero),
-    gasMomentumAtRef_(Zero),
-    heat_(false),
-    nusselt_(BFB_NU_RANZ_MARSHALL),
-    writeParticles_(true),
-    heatTotal_(0),
-    heatCorrectionTotal_(0)
+    gasMomentumAtRef_(Zero)
 {
     readSettings();
     if (carryMismatch_)
@@ -204,6 +205,35 @@ Foam::bfb::demCoupling::demCoupling(const fvMesh& mesh)
             << time.timeName() << " (demInitialRestart, or DEM/restart.<time> written with "
             << "each time directory)" << exit(FatalIOError);
     }
+    // Further index-style variables for the script, from the dictionary demVariables
+    // (e.g. the case's stiffness, step, temperature): one source of the case's numbers.
+    std::vector<std::pair<std::string, std::string>> variables =
+        {{"demRestart", restart}, {"startTime", time.timeName()}};
+    if (dict_.found("demVariables"))
+    {
+        const dictionary& vars = dict_.subDict("demVariables");
+        for (const entry& e : vars)
+        {
+            ITstream& is = e.stream();
+            token t(is);
+            std::string value;
+            if (t.isNumber())
+            {
+                char buf[64];
+                std::snprintf(buf, sizeof buf, "%.17g", t.number());
+                value = buf;
+            }
+            else if (t.isWord()) value = t.wordToken();
+            else if (t.isString()) value = t.stringToken();
+            else
+            {
+                FatalIOErrorInFunction(vars)
+                    << "demVariables: " << e.keyword() << " must be a number, word or string"
+                    << exit(FatalIOError);
+            }
+            variables.emplace_back(e.keyword(), value);
+        }
+    }
     Info<< "bfbCoupling: LIGGGHTS reads " << script << " with demRestart = " << restart << endl;
     try
     {
@@ -211,8 +241,7 @@ Foam::bfb::demCoupling::demCoupling(const fvMesh& mesh)
         (
             new liggghtsInstance
             (
-                script, log,
-                {{"demRestart", restart}, {"startTime", time.timeName()}}
+                script, log, variables
             )
         );
     }
@@ -346,7 +375,9 @@ void Foam::bfb::demCoupling::locateParticles()
     // step), not a search over all cells; a particle new to this rank is first
     // tested against the subdomain's bounding box, then found with the octree.
     const double tol = 1e-9*cbrt(gAverage(mesh_.V()));
-    boundBox bb(mesh_.bounds());
+    // This rank's own box: mesh_.bounds() is the global one in a parallel run, which
+    // would send every other rank's particle through findCell at every step.
+    boundBox bb(mesh_.points(), false);
     bb.inflate(1e-9);
     int me = 0;
     MPI_Comm_rank(MPI_COMM_WORLD, &me);
@@ -556,7 +587,6 @@ void Foam::bfb::demCoupling::evolve
         gatherHeat();
         setParticleHeat(U, rho, mu, *T, *kappa, *cp);
         TRef_ = T->primitiveField();
-        heRef_ = he->primitiveField();
     }
 
     // LIGGGHTS may reorder and migrate its atoms during the run; their per-atom
@@ -804,7 +834,12 @@ void Foam::bfb::demCoupling::setParticleHeat
 
 
 Foam::tmp<Foam::fvScalarMatrix>
-Foam::bfb::demCoupling::heatSource(volScalarField& he, const volScalarField& cp) const
+Foam::bfb::demCoupling::heatSource
+(
+    volScalarField& he,
+    const volScalarField& cp,
+    const scalarField& heAtReferenceT
+) const
 {
     // S = B - A T, T = T* + (he - he*)/cp  =>  S = [B - A T* + (A/cp) he*] - (A/cp) he
     tmp<fvScalarMatrix> tS(new fvScalarMatrix(he, dimEnergy/dimTime));
@@ -812,6 +847,7 @@ Foam::bfb::demCoupling::heatSource(volScalarField& he, const volScalarField& cp)
     fvScalarMatrix& S = tS.ref();
     const scalarField& V = mesh_.V();
     heatSp_ = heatA_/cp.primitiveField();
+    heRef_ = heAtReferenceT;
     const scalarField& Sp = heatSp_;
     // fvMatrix convention: the term sp x + su is diag += sp V, source -= su V
     S.diag() -= Sp*V;
@@ -1006,4 +1042,35 @@ void Foam::bfb::demCoupling::writeParticlesH5() const
     {
         FatalErrorInFunction << message << exit(FatalError);
     }
+}
+
+
+void Foam::bfb::demCoupling::writeBedTemperatures(const volScalarField& T)
+{
+    if (!heat_) return;
+    // Particle temperatures after this step's DEM run (+ correctHeat)
+    std::vector<double> Tlocal;
+    dem_->scalarProperty("Temp", Tlocal);
+    scalar sumT = 0;
+    for (const double t : Tlocal) sumT += t;
+    const scalar nP = returnReduce(scalar(Tlocal.size()), sumOp<scalar>());
+    const scalar Tp = returnReduce(sumT, sumOp<scalar>())/max(nP, 1.0);
+    const scalar Vs = gSum(Vsolid_);
+    const scalar Tg = Vs > 0 ? gSum(Vsolid_*T.primitiveField())/Vs : gAverage(T.primitiveField());
+    if (!Pstream::master()) return;
+    if (!bedTemperatureFile_.valid())
+    {
+        const Time& time = mesh_.time();
+        const fileName dir =
+            time.globalPath()/"postProcessing"/"bedTemperature"
+           /time.timeName(time.startTime().value());
+        mkDir(dir);
+        bedTemperatureFile_.reset(new OFstream(dir/"bedTemperature.dat"));
+        bedTemperatureFile_()
+            << "# time (s), mean particle temperature (K), bed-averaged gas temperature (K)"
+            << nl;
+    }
+    bedTemperatureFile_().precision(10);
+    bedTemperatureFile_()
+        << mesh_.time().value() << tab << Tp << tab << Tg << endl;
 }

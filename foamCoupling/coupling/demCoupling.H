@@ -23,6 +23,7 @@ Description
     demInputScript      "DEM/in.liggghts";  // LIGGGHTS input; defines fix bfb/exchange
     demInitialRestart   "DEM/restart.settled"; // the bed at the first start (default)
     demLogFile          "log.liggghts";
+    demVariables        { kn 1000; dtDem 5e-8; } // more LIGGGHTS -var variables (optional)
     voidage             centre;             // centre | divided
     voidfractionBounds  (0.3 1);            // eps_min eps_max: clipped, count reported
     drag                Gidaspow;           // Gidaspow GidaspowBlended WenYu DiFelice Beetstra
@@ -66,6 +67,7 @@ SourceFiles
 #include "volFields.H"
 #include "fvMatrices.H"
 #include "autoPtr.H"
+#include "OFstream.H"
 
 #include <memory>
 #include <vector>
@@ -137,12 +139,13 @@ private:
     scalarField heatA_;         // A_c = sum hA/V_c, W/(m3 K)
     scalarField heatB_;         // B_c, W/m3 (bfbGasParticleHeat.h)
     scalarField TRef_;          // gas temperature the particles saw, K
-    scalarField heRef_;         // the gas energy variable then, J/kg
+    mutable scalarField heRef_; // he at T* of the composition of the last heatSource, J/kg
     mutable scalarField heatSp_;// A_c/c_p of the last heatSource, kg/(m3 s)
     scalar heatTotal_;          // sum Q_i over the last step, J
     scalar heatCorrectionTotal_;// what correctHeat handed to the particles, J
     std::vector<int32_t> startCell_; // each gathered particle's cell at the interval start
     std::vector<int32_t> nbrOffsets_, nbrs_; // cell neighbours (CSR), for T_env
+    autoPtr<OFstream> bedTemperatureFile_;
 
     // Diagnostics
     label nClipped_;
@@ -210,8 +213,18 @@ public:
     bool heatExchange() const { return heat_; }
 
     //- Gas energy source of the heat exchange, Eq. (3): -Q_gp, implicit in he
-    //  through T = T* + (he - he*)/cp (W/m3)
-    tmp<fvScalarMatrix> heatSource(volScalarField& he, const volScalarField& cp) const;
+    //  through T = T* + (he - he*)/cp (W/m3), with he* = he(T*) of the gas's current
+    //  composition (heAtReferenceT): the composition may change within the step
+    //  (species transport, reaction) without being mistaken for a temperature change.
+    tmp<fvScalarMatrix> heatSource
+    (
+        volScalarField& he,
+        const volScalarField& cp,
+        const scalarField& heAtReferenceT
+    ) const;
+
+    //- The gas temperature per cell the particles saw in this step, K
+    const scalarField& referenceTemperature() const { return TRef_; }
 
     //- After the final energy solve: hands the particles the heat the implicit gas
     //  source took beyond what they received, so the exchange conserves energy
@@ -223,6 +236,11 @@ public:
 
     //- Total particle heat content sum m c_p T (J), all ranks
     scalar particleHeatContent() const;
+
+    //- Appends time, the mean particle temperature and the bed-averaged gas
+    //  temperature (weighted by the particle volume per cell, i.e. where the catalyst
+    //  is), K, to postProcessing/bedTemperature/<startTime>/bedTemperature.dat
+    void writeBedTemperatures(const volScalarField& T);
 
     //- -sum_i K_i (U - vbar_i)/V_c, implicit in U (or explicit, for comparison)
     tmp<fvVectorMatrix> momentumSource(volVectorField& U) const;

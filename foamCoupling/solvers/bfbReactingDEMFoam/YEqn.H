@@ -12,7 +12,7 @@ if (solveSpecies)
         fvScalarMatrix YiEqn
         (
             fvm::ddt(alpha, rho, Yi)
-          + fvm::div(phi, Yi, "div(phi,Yi_h)")
+          + mvConvection->fvmDiv(phi, Yi)
           - fvm::laplacian(alpha*rho*Dspecies[i], Yi)
          ==
             fvOptions(alpha, rho, Yi)

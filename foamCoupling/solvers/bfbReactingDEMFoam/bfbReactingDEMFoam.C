@@ -33,6 +33,7 @@ Description
 #include "psiReactionThermo.H"
 #include "fvOptions.H"
 #include "gasTransport.H"
+#include "multivariateScheme.H"
 #include "pimpleControl.H"
 #include "demCoupling.H"
 
@@ -80,6 +81,12 @@ int main(int argc, char *argv[])
         }
         const volScalarField& alpha = coupling.voidfraction();
 
+        if (solveEnergy || solveSpecies)
+        {
+            // rho consistent with the flux and the new eps_g before Y and h move
+            #include "rhoEqn.H"
+        }
+
         while (pimple.loop())
         {
             #include "UEqn.H"
@@ -96,7 +103,10 @@ int main(int argc, char *argv[])
             coupling.correctHeat(thermo.he());
         }
 
-        rho = thermo.rho();
+        if (!(solveEnergy || solveSpecies))
+        {
+            rho = thermo.rho();
+        }
         if (solveSpecies)
         {
             transport->correct(T, p, mu, kappa, Dspecies);
@@ -109,6 +119,7 @@ int main(int argc, char *argv[])
         if (solveEnergy)
         {
             #include "energyBalance.H"
+            coupling.writeBedTemperatures(T);
         }
 
         // Gas mass balance of the step: accumulation + net outflow = 0

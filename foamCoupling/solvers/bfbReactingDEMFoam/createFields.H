@@ -124,3 +124,24 @@ surfaceScalarField phi
 mesh.setFluxRequired(p.name());
 
 #include "createFvOptions.H"
+
+// One convection scheme for all mass fractions and the enthalpy ('div(phi,Yi_h)',
+// multivariate as in reactingFoam): the same limiter for every field, so that gases of
+// one temperature mixed by the flow keep that temperature.
+multivariateSurfaceInterpolationScheme<scalar>::fieldTable convectedFields;
+if (solveSpecies)
+{
+    for (volScalarField& Yi : reactionThermoPtr->composition().Y())
+    {
+        convectedFields.add(Yi);
+    }
+}
+convectedFields.add(thermo.he());
+tmp<fv::convectionScheme<scalar>> mvConvection;
+if (solveSpecies || solveEnergy)
+{
+    mvConvection = fv::convectionScheme<scalar>::New
+    (
+        mesh, convectedFields, phi, mesh.divScheme("div(phi,Yi_h)")
+    );
+}

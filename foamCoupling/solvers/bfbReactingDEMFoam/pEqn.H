@@ -46,8 +46,20 @@
         }
     }
 
-    // psiThermo: rho follows p at fixed psi
-    rho = thermo.rho();
+    if (solveEnergy || solveSpecies)
+    {
+        // The density of the continuity equation with the new flux (as rhoPimpleFoam's
+        // rhoEqn.H): the species and energy equations of the next iteration or step
+        // then see a rho and a phi that conserve mass, so that transported Y and h
+        // stay consistent (no spurious temperatures where gases of different density
+        // meet).
+        #include "rhoEqn.H"
+    }
+    else
+    {
+        // psiThermo: rho follows p at fixed psi
+        rho = thermo.rho();
+    }
 
     Info<< "gas mass in the domain = "
         << fvc::domainIntegrate(alpha*rho).value() << " kg" << endl;

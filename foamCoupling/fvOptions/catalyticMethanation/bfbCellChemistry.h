@@ -1,0 +1,85 @@
+/* bfbCellChemistry.h -- the per-cell work of the catalyticMethanation fvOption, in C11:
+ * one CFD cell's catalytic methanation (Kong et al., Eqs. (16)-(23), via libbfbchem)
+ * over one flow time step, turned into the explicit species sources of the flow solver.
+ *
+ * Two gases meet here: the flow solver's (its own molar masses W_i, e.g. OpenFOAM's from
+ * chemkinToFoam, which differ from libbfbchem's IUPAC ones by ~2e-5 relative) and
+ * libbfbchem's.  The cell's MOLE fractions are handed over and the two reaction extents
+ * come back (the composition change is nu . xi, exactly, in any set of molar masses):
+ * the sources are built from the extents with the solver's W_i, so that in the solver's
+ * own data the elements C, H, O, Ar and the mass are conserved to round-off, and a species
+ * libbfbchem consumed completely ends at zero, not at -2e-5 of its start.
+ *
+ * Per cell (eps_g gas fraction, rho gas density, rho_p particle density):
+ *   catalyst per unit gas volume      cat = rho_p (1 - eps_g)/eps_g     [kg_cat/m3_gas]
+ *   extents over dt per mole of gas   zeta_R (R1 methanation, R2 water-gas shift)
+ *   species source per TOTAL volume   S_i = eps_g rho N W_i sum_R nu_iR zeta_R / dt
+ *                                          = eps_g rho (Y_i,new - Y_i)/dt   [kg/(m3 s)]
+ *   mean reaction rates               R_R = eps_g rho N zeta_R / dt / 1000  [kmol/(m3 s)]
+ * with N = sum_i Y_i/W_i the moles per kg of gas.  Species order is libbfbchem's
+ * (CO, H2, CH4, H2O, CO2, AR).  SI units; W in kg/mol. */
+#ifndef BFB_CELL_CHEMISTRY_H
+#define BFB_CELL_CHEMISTRY_H
+
+#include "bfbchem.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* A negative mass fraction below this is counted as "clipped" (it is clipped anyway). */
+#define BFB_CELLCHEM_CLIP_REPORT 1e-8
+
+typedef struct {
+  bfbchem_t *chem;                   /* integrator, not owned; one per thread */
+  double W_kg_mol[BFBCHEM_NSP];      /* the flow solver's molar masses, libbfbchem order */
+  double rho_p_kg_m3;                /* catalyst particle density */
+  double min_solid_fraction;         /* cells with 1 - eps_g below this have no catalyst */
+  int adiabatic;                     /* 1: T evolves inside the cell integration */
+  char msg[256];                     /* last failure: ours, or libbfbchem's last_error */
+} bfb_cellchem_t;
+
+/* Sums over the cells of one call of bfb_cellchem_cells. */
+typedef struct {
+  long cells;               /* cells integrated (catalyst present) */
+  long steps;               /* accepted internal integrator steps */
+  long rejected;            /* rejected internal steps */
+  long clipped;             /* cells with a mass fraction below -BFB_CELLCHEM_CLIP_REPORT */
+  double max_element_err;   /* libbfbchem's element check, max over the cells */
+} bfb_cellchem_totals_t;
+
+/* Sets up cc.  Checks every W_kg_mol against libbfbchem's molar mass of the same species
+ * (within 1e-3 relative: catches a species mapped onto the wrong one), rho_p > 0 and
+ * 0 <= min_solid_fraction < 1.  BFBCHEM_EARG otherwise (message in cc->msg). */
+int bfb_cellchem_init(bfb_cellchem_t *cc, bfbchem_t *chem, const double W_kg_mol[BFBCHEM_NSP],
+                      double rho_p_kg_m3, double min_solid_fraction, int adiabatic);
+
+/* Copies Y into y with negative entries set to 0, renormalised to sum 1 (libbfbchem
+ * rejects negative fractions; transport leaves small undershoots).  Returns 1 when an
+ * entry was below -BFB_CELLCHEM_CLIP_REPORT, 0 otherwise, or BFBCHEM_ECOMP when an entry
+ * is not finite or nothing positive is left. */
+int bfb_cellchem_normalise(const double Y[BFBCHEM_NSP], double y[BFBCHEM_NSP]);
+
+/* One cell over dt_s at T_K, p_Pa and mass fractions Y (left unchanged).  Writes the
+ * species sources S [kg/(m3 s)] and the step-mean rates R [kmol/(m3 s)] (both per total
+ * cell volume), and libbfbchem's work counters to st (may be NULL).  Cells with
+ * 1 - eps < min_solid_fraction return zeros at once (st->skipped = 1); eps must lie in
+ * (0, 1], rho and dt must be positive.  *clipped (may be NULL) as bfb_cellchem_normalise.
+ * Returns BFBCHEM_SUCCESS or a libbfbchem code, the message in cc->msg. */
+int bfb_cellchem_cell(bfb_cellchem_t *cc, double T_K, double p_Pa,
+                      const double Y[BFBCHEM_NSP], double eps, double rho_kg_m3, double dt_s,
+                      double S_kg_m3s[BFBCHEM_NSP], double R_kmol_m3s[BFBCHEM_NRX],
+                      bfbchem_stats_t *st, int *clipped);
+
+/* n cells at once (arrays of n, Y and S of n x BFBCHEM_NSP, R of n x BFBCHEM_NRX, row per
+ * cell).  Stops at the first failing cell: returns its code and sets *failed (may be NULL)
+ * to its index; *failed = -1 on success.  tot (may be NULL) is overwritten. */
+int bfb_cellchem_cells(bfb_cellchem_t *cc, long n, const double *T_K, const double *p_Pa,
+                       const double *Y, const double *eps, const double *rho_kg_m3, double dt_s,
+                       double *S_kg_m3s, double *R_kmol_m3s, bfb_cellchem_totals_t *tot,
+                       long *failed);
+
+#ifdef __cplusplus
+}
+#endif
+#endif /* BFB_CELL_CHEMISTRY_H */
