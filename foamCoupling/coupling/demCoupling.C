@@ -1074,3 +1074,14 @@ void Foam::bfb::demCoupling::writeBedTemperatures(const volScalarField& T)
     bedTemperatureFile_()
         << mesh_.time().value() << tab << Tp << tab << Tg << endl;
 }
+
+
+Foam::scalar Foam::bfb::demCoupling::radiationPower() const
+{
+    if (!dem_->hasScalarProperty("q_rad")) return 0;
+    std::vector<double> q;
+    dem_->scalarProperty("q_rad", q);
+    scalar sum = 0;
+    for (const double v : q) sum += v;
+    return returnReduce(sum, sumOp<scalar>());
+}

@@ -237,6 +237,10 @@ public:
     //- Total particle heat content sum m c_p T (J), all ranks
     scalar particleHeatContent() const;
 
+    //- Radiation the particles receive, sum q_rad (W, fix heat/gran/bfb's held values;
+    //  0 without radiation): heat from outside the gas-particle system
+    scalar radiationPower() const;
+
     //- Appends time, the mean particle temperature and the bed-averaged gas
     //  temperature (weighted by the particle volume per cell, i.e. where the catalyst
     //  is), K, to postProcessing/bedTemperature/<startTime>/bedTemperature.dat

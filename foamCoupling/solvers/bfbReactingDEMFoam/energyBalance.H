@@ -1,7 +1,7 @@
 // Energy balance of the step, for the log and the verification tests: the gas's
 // absolute enthalpy (sensible + formation, so the heat of reaction is inside it), the
 // particles' heat m c_p T, the net enthalpy outflow and the heat through the walls.
-// accumulation(gas + particles) + outflow - wall heat in = 0 up to the solver
+// accumulation(gas + particles) + outflow - wall heat in - radiation in = 0 up to the solver
 // tolerances (the reaction conserves absolute enthalpy; the exchange is exact).
 {
     const volScalarField ha("ha", thermo.he() + thermo.hc());
@@ -26,10 +26,13 @@
     const scalar dt = runTime.deltaTValue();
     const scalar accumulation =
         gasEnthalpy - gasEnthalpyOld + particleHeat - particleHeatOld;
+    // radiation from the environment of Table 1 (the held q_rad over the step)
+    const scalar radiationIn = coupling.heatExchange() ? coupling.radiationPower()*dt : 0;
     Info<< "energy balance: gas H " << gasEnthalpy << " J, particles mcT " << particleHeat
         << " J, accumulation " << accumulation << " J, net outflow " << outflow*dt
-        << " J, conduction in " << wallHeatIn*dt << " J, imbalance "
-        << accumulation + outflow*dt - wallHeatIn*dt << " J; gas-particle heat "
+        << " J, conduction in " << wallHeatIn*dt << " J, radiation in " << radiationIn
+        << " J, imbalance " << accumulation + outflow*dt - wallHeatIn*dt - radiationIn
+        << " J; gas-particle heat "
         << coupling.heatTotal() << " J (+ " << coupling.heatCorrectionTotal()
         << " J implicit correction)" << endl;
 }
