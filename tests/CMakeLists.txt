@@ -36,6 +36,16 @@ if(BFB_BUILD_FOAM_TESTS)
   bfb_add_test(NAME coupled_fluidization_curve LABEL long
     COMMAND bash -c "${BFB_FOAM_ENV} exec ${BFB_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/verification/fluidizationCurve.py")
 endif()
+if(BFB_BUILD_FOAM_TESTS)
+  # Thermochemistry verification 1: adiabatic closed box with a resting catalyst bed
+  # (tutorials/verification/adiabaticBox), about 10 s.
+  bfb_add_test(NAME coupled_adiabatic_box LABEL integration
+    COMMAND bash -c "${BFB_FOAM_ENV} exec ${BFB_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/verification/adiabaticBox.py")
+  # Thermochemistry verification 5: stiff and extreme variants of tutorials/methanationBFB
+  # (Ar-filled start, 900 K, 10 bar, catalyst x100, dt x10), 2-3 minutes.
+  bfb_add_test(NAME coupled_stiff_extremes LABEL integration
+    COMMAND bash -c "${BFB_FOAM_ENV} exec ${BFB_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/verification/stiffExtremes.py")
+endif()
 if(BFB_BUILD_FOAM_TESTS AND TARGET bfbWriteParticlesH5Test)
   # particles.h5 from the real writer in a case's time folders: OpenFOAM's utilities
   # (foamListTimes, foamToVTK, decomposePar, reconstructPar) work and leave it intact;

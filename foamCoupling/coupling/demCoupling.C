@@ -658,10 +658,25 @@ void Foam::bfb::demCoupling::evolve
             Nu_[i] = known ? Nubyid[id] : 0.0;
             slip_[i] = known ? slipbyid[id] : 0.0;
         }
+        // Linearise the gas's source with the particles' exact response over the step,
+        // dQ_i/dT_g = m c (1 - exp(-hA dt/(m c))), not with hA dt: the two agree for
+        // m c >> hA dt (a bed), and only the former keeps correctHeat from handing a
+        // particle of small m c more heat than takes it to the gas's new temperature
+        // (with hA dt >> m c it drove such particles to 1e5 K and below 0 K).
+        std::vector<double> mcLocal, mc;
+        dem_->heatCapacities(mcLocal);
+        gatherScalar(mcLocal, mc);
+        const scalar dtStep = mesh_.time().deltaTValue();
+        hAstep_.resize(nAfter);
+        for (size_t i = 0; i < nAfter; ++i)
+        {
+            const scalar x = mc[i] > 0 ? hA_[i]*dtStep/mc[i] : GREAT;
+            hAstep_[i] = x < 1e-12 ? hA_[i] : mc[i]*(-std::expm1(-x))/dtStep;
+        }
         scalar Qsum = 0;
         bfb_heat_exchange_assemble
         (
-            nAfter, startCell.data(), hA_.data(), Q_.data(), mesh_.time().deltaTValue(),
+            nAfter, startCell.data(), hAstep_.data(), Q_.data(), mesh_.time().deltaTValue(),
             mesh_.nCells(), mesh_.V().cdata(), TRef_.cdata(), heatA_.data(), heatB_.data(),
             &Qsum
         );
@@ -869,7 +884,7 @@ void Foam::bfb::demCoupling::correctHeat(const volScalarField& he)
     );
     const size_t n = id_.size();
     std::vector<double> Dp(n, 0.0), work(mesh_.nCells());
-    bfb_heat_distribute(n, startCell_.data(), hA_.data(), mesh_.nCells(), Dc.cdata(),
+    bfb_heat_distribute(n, startCell_.data(), hAstep_.data(), mesh_.nCells(), Dc.cdata(),
                         work.data(), Dp.data());
     if (n > 0)
     {

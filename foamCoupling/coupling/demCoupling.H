@@ -119,6 +119,10 @@ private:
     // ... and for the heat exchange (empty when there is none): temperature (K),
     // hA (W/K), received heat (J), Re_p, Nu_p, slip |u - v| (m/s)
     std::vector<double> Tp_, hA_, Q_, Re_, Nu_, slip_;
+    // ... and each particle's exact response to its gas temperature over the step,
+    // dQ_i/dT_g / dt = m c (1 - exp(-hA dt/(m c)))/dt (W/K): the conductance of the
+    // gas's implicit source and of correctHeat's hand-back
+    std::vector<double> hAstep_;
     std::vector<long> id_;
     std::vector<int32_t> cell_;
     std::vector<int32_t> lastCellById_;

@@ -13,7 +13,9 @@
  * receives the linearised S_c at its new temperature, not -sum Q_i/dt; the difference,
  * D_c = A_c (T_g,new - T_g*) V_c dt (J), is handed to the particles of the cell in
  * proportion to their hA (bfb_heat_distribute), so gas + particles conserve energy to
- * round-off.  The particles' heat capacity exceeds the gas's by ~1e3 in a bed, so this
+ * round-off (the caller passes as hA the exact response m c (1 - exp(-hA dt/(m c)))/dt of
+ * each particle over the step, so that no particle is handed more than takes it to the
+ * gas temperature).  The particles' heat capacity exceeds the gas's by ~1e3 in a bed, so this
  * correction is a tiny, unconditionally stable change of their temperature (handing it to
  * the gas instead, as a carried source, would oscillate for the same reason as explained
  * for momentum in bfbExchange.h).
