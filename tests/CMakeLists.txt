@@ -33,6 +33,8 @@ if(BFB_BUILD_FOAM_TESTS)
   # About 7 minutes: not in the default set (see the status in the script).
   bfb_add_test(NAME coupled_thermal_relaxation LABEL integration
     COMMAND bash -c "${BFB_FOAM_ENV} exec ${BFB_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/verification/thermalRelaxation.py")
+  bfb_add_test(NAME coupled_methanation_energy_balance LABEL integration TIMEOUT 900
+    COMMAND bash -c "${BFB_FOAM_ENV} exec ${BFB_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/verification/methanationEnergyBalance.py")
   bfb_add_test(NAME coupled_fluidization_curve LABEL long
     COMMAND bash -c "${BFB_FOAM_ENV} exec ${BFB_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/verification/fluidizationCurve.py")
 endif()

@@ -14,12 +14,7 @@ if (solveEnergy)
     // h_i grad Y_i.  The second part carries each specie's enthalpy with its own
     // diffusion flux; without it H2 (D ~ 7e-4 m2/s, Lewis number ~ 0.3) diffusing ahead
     // of the mixture would change the temperature where no heat is released.
-    surfaceScalarField speciesEnthalpyFlux
-    (
-        IOobject("speciesEnthalpyFlux", runTime.timeName(), mesh),
-        mesh,
-        dimensionedScalar(dimEnergy/dimTime, Zero)
-    );
+    speciesEnthalpyFlux = dimensionedScalar(dimEnergy/dimTime, Zero);
     if (solveSpecies)
     {
         // The inert specie's flux is minus the others' (it closes the sum of the Y,

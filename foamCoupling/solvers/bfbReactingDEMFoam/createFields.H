@@ -125,6 +125,15 @@ mesh.setFluxRequired(p.name());
 
 #include "createFvOptions.H"
 
+// The species-enthalpy part of the heat flux (EEqn.H), W per face; kept for the
+// energy balance's boundary fluxes
+surfaceScalarField speciesEnthalpyFlux
+(
+    IOobject("speciesEnthalpyFlux", runTime.timeName(), mesh),
+    mesh,
+    dimensionedScalar(dimEnergy/dimTime, Zero)
+);
+
 // One convection scheme for all mass fractions and the enthalpy ('div(phi,Yi_h)',
 // multivariate as in reactingFoam): the same limiter for every field, so that gases of
 // one temperature mixed by the flow keep that temperature.

@@ -13,13 +13,38 @@
     (
         fvc::interpolate(alpha*kappa/thermo.Cp())*fvc::snGrad(he)*mesh.magSf()
     );
+    // The formation enthalpy the species' diffusion fluxes carry through the boundary
+    // (the sensible part is in speciesEnthalpyFlux); the inert closes the fluxes.
+    surfaceScalarField formationFlux
+    (
+        IOobject("formationFlux", runTime.timeName(), mesh),
+        mesh,
+        dimensionedScalar(dimEnergy/dimTime, Zero)
+    );
+    if (solveSpecies)
+    {
+        const basicSpecieMixture& composition = reactionThermoPtr->composition();
+        const PtrList<volScalarField>& Y = composition.Y();
+        forAll(Y, i)
+        {
+            if (i == inertIndex) continue;
+            const dimensionedScalar dHc
+            (
+                "dHc", dimEnergy/dimMass, composition.Hc(i) - composition.Hc(inertIndex)
+            );
+            formationFlux +=
+                dHc*fvc::interpolate(alpha*rho*Dspecies[i])*fvc::snGrad(Y[i])*mesh.magSf();
+        }
+    }
     scalar outflow = 0, wallHeatIn = 0;
     forAll(phi.boundaryField(), patchi)
     {
         if (phi.boundaryField()[patchi].coupled()) continue;
         outflow += sum(phi.boundaryField()[patchi]*ha.boundaryField()[patchi]);
         // conduction into the domain through the patch (walls, and inlet/outlet)
-        wallHeatIn += sum(heatFlux.boundaryField()[patchi]);
+        wallHeatIn += sum(heatFlux.boundaryField()[patchi])
+          + sum(speciesEnthalpyFlux.boundaryField()[patchi])
+          + sum(formationFlux.boundaryField()[patchi]);
     }
     reduce(outflow, sumOp<scalar>());
     reduce(wallHeatIn, sumOp<scalar>());
