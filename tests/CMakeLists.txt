@@ -31,6 +31,8 @@ if(BFB_BUILD_FOAM_TESTS)
 endif()
 if(BFB_BUILD_FOAM_TESTS)
   # About 7 minutes: not in the default set (see the status in the script).
+  bfb_add_test(NAME coupled_voidage_constructed LABEL integration
+    COMMAND bash -c "${BFB_FOAM_ENV} exec ${BFB_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/verification/voidage.py")
   bfb_add_test(NAME coupled_thermal_relaxation LABEL integration
     COMMAND bash -c "${BFB_FOAM_ENV} exec ${BFB_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/verification/thermalRelaxation.py")
   bfb_add_test(NAME coupled_methanation_energy_balance LABEL integration TIMEOUT 900

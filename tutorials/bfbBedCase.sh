@@ -1,0 +1,67 @@
+# Shell functions shared by the bubbling-bed tutorials' Allrun scripts (methanationBFB,
+# coldBFB); source it after setting: name (for messages), full (0|1), np, T0, Ug, dp,
+# endTime (may be empty).  Each stage skips what is up to date.
+
+# Open MPI refuses root unless told (CI containers run as root)
+[ "$(id -u)" = 0 ] && export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
+
+# system/caseSettings: the case's numbers (tutorials/bfbCaseSettings.py); a change
+# invalidates the mesh and the settled bed
+bfb_case_settings()
+{
+    /usr/bin/python3 "$BFB_PROJECT_DIR/tutorials/bfbCaseSettings.py" --T0 "$T0" --Ug "$Ug" \
+        --dp "$dp" $( [ "$full" = 1 ] && echo --full ) ${endTime:+--endTime "$endTime"} \
+        > system/caseSettings.new
+    if ! cmp -s system/caseSettings.new system/caseSettings; then
+        mv system/caseSettings.new system/caseSettings
+        rm -f DEM/restart.settled constant/polyMesh/owner
+    else
+        rm system/caseSettings.new
+    fi
+}
+
+bfb_get() { sed -n "s/^$1 *\([^;]*\);/\1/p" system/caseSettings; }
+
+# blockMesh, then the bed poured and settled by LIGGGHTS (DEM/in.settle)
+bfb_mesh_and_bed()
+{
+    [ -f constant/polyMesh/owner ] || blockMesh > log.blockMesh 2>&1
+    if [ ! -f DEM/restart.settled ]; then
+        echo "$name: settling the bed (log.settle)"
+        local settle=(liggghtsBFB -in DEM/in.settle -log log.settle)
+        local v
+        for v in width height depth radius nParticles kn dtDem; do
+            settle+=(-var "$v" "$(bfb_get $v)")
+        done
+        settle+=(-var settleTime "$( [ "$full" = 1 ] && echo 0.06 || echo 0.05 )")
+        [ "$np" -gt 1 ] && settle=(mpirun --oversubscribe -np "$np" "${settle[@]}")
+        "${settle[@]}" > log.settle.screen
+    fi
+}
+
+# The coupled run from time 0 (serial, or decomposed on np ranks and reconstructed)
+bfb_run_coupled()
+{
+    rm -rf 0 [1-9]* 0.[0-9]* processor* postProcessing DEM/restart.[0-9]*
+    cp -r 0.orig 0
+    echo "$name: running bfbReactingDEMFoam (log.bfbReactingDEMFoam)"
+    if [ "$np" -gt 1 ]; then
+        sed "s/^numberOfSubdomains.*/numberOfSubdomains $np;/; s/^    n .*/    n ($np 1 1);/" \
+            system/decomposeParDict.orig > system/decomposeParDict
+        decomposePar -force > log.decomposePar 2>&1
+        mpirun --oversubscribe -np "$np" bfbReactingDEMFoam -parallel > log.bfbReactingDEMFoam 2>&1
+        # all times: -newTimes would skip the time folders that already hold particles.h5
+        reconstructPar > log.reconstructPar 2>&1
+    else
+        bfbReactingDEMFoam > log.bfbReactingDEMFoam 2>&1
+    fi
+    grep -h "^ExecutionTime" log.bfbReactingDEMFoam | tail -1
+}
+
+# Bubbles and phases of the written times (bfbBubbles, postProcessing/bubbles/)
+bfb_bubbles()
+{
+    bfbBubbles -case . -noZero -U "$Ug" -dp "$dp" -rhop 1680 -rhog 0.27 -mug 3.15e-5 \
+        -bedSurface top > log.bfbBubbles 2>&1 \
+        || echo "$name: bfbBubbles failed (log.bfbBubbles)" >&2
+}

@@ -1,0 +1,51 @@
+#!/usr/bin/python3
+"""Writes the system/caseSettings of the bubbling-bed tutorials (methanationBFB, coldBFB)
+to stdout: every number of a case, read by its dictionaries (#include) and, through
+couplingProperties' demVariables, by its DEM scripts.
+
+usage: bfbCaseSettings.py --T0 K --Ug m/s --dp m [--full] [--endTime s]
+  quick (default): 5 x 30 x 0.5 mm, 3 mm bed, k_n = 10 N/m, CFD step 2e-5 s, 0.4 s
+  --full: the paper's Table 2: 15 x 90 x 0.5 mm, 12 mm bed, k_n = 1000 N/m, 1e-5 s, 15 s
+The DEM step is the largest whole fraction of the CFD step at or below t_col/50 (fix
+contact/lsd's default check, dt_fraction 50), t_col of the LSD contact with e = 0.9."""
+import argparse
+import math
+
+RHO_P = 1680.0          # kg/m3, Table 2
+RESTITUTION = 0.9       # Table 2
+CELL = 0.0005           # m, Table 2
+DEPTH = 0.0005          # m, the quasi-3D reactor's depth
+PACKING = 0.6           # solid fraction of the settled bed, for the particle count
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--T0", type=float, required=True)
+    ap.add_argument("--Ug", type=float, required=True)
+    ap.add_argument("--dp", type=float, required=True)
+    ap.add_argument("--full", action="store_true")
+    ap.add_argument("--endTime", type=float, default=None)
+    a = ap.parse_args()
+    if a.full:
+        width, height, bed, kn, dt_cfd, t_end, dt_write, every = 0.015, 0.090, 0.012, 1000.0, 1e-5, 15.0, 0.1, 10
+    else:
+        width, height, bed, kn, dt_cfd, t_end, dt_write, every = 0.005, 0.030, 0.003, 10.0, 2e-5, 0.4, 0.02, 5
+    vp = math.pi / 6 * a.dp**3
+    n = int(round(bed * width * DEPTH * PACKING / vp))
+    m_eff = 0.5 * RHO_P * vp
+    lne = math.log(RESTITUTION)
+    t_col = math.pi / math.sqrt(kn / m_eff) * math.sqrt(1 + lne**2 / math.pi**2)
+    sub = math.ceil(dt_cfd / (t_col / 50))
+    print("// written by bfbCaseSettings.py: %s variant" % ("full" if a.full else "quick"))
+    for k, v in [("width", width), ("height", height), ("depth", DEPTH),
+                 ("cellsX", int(round(width / CELL))), ("cellsY", int(round(height / CELL))),
+                 ("radius", a.dp / 2), ("nParticles", n), ("bedHeight", bed), ("kn", kn),
+                 ("dtCfd", dt_cfd), ("dtDem", dt_cfd / sub),
+                 ("endTime", a.endTime if a.endTime else t_end),
+                 ("writeInterval", dt_write), ("sampleEvery", 5), ("heatEvery", every),
+                 ("T0", a.T0), ("Ug", a.Ug), ("collisionTime", t_col), ("dtFraction", 50)]:
+        print("%-14s %.10g;" % (k, v))
+
+
+if __name__ == "__main__":
+    main()

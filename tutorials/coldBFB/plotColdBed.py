@@ -1,0 +1,68 @@
+#!/usr/bin/python3
+"""Plots of the cold bubbling bed: the bed pressure drop (inlet - outlet, minus the gas's
+own hydrostatic head) against the bed weight per area, and the bed height, over time, in
+postProcessing/coldBFB.png; postProcessing/coldBFB_summary.txt has the averages over
+the second half.  usage: plotColdBed.py CASE"""
+import glob
+import math
+import os
+import re
+import sys
+
+import numpy as np
+
+
+def table(pattern):
+    files = sorted(glob.glob(pattern))
+    if not files:
+        raise SystemExit("plotColdBed: no %s" % pattern)
+    return np.loadtxt(files[0], comments="#")
+
+
+def setting(case, key):
+    text = open(os.path.join(case, "system", "caseSettings")).read()
+    return float(re.search(r"^%s\s+([^;]+);" % key, text, re.M).group(1))
+
+
+def main():
+    case = sys.argv[1] if len(sys.argv) > 1 else "."
+    pp = os.path.join(case, "postProcessing")
+    pin = table(os.path.join(pp, "inletPressure", "*", "surfaceFieldValue.dat"))
+    pout = table(os.path.join(pp, "outletPressure", "*", "surfaceFieldValue.dat"))
+    bed = table(os.path.join(pp, "bed", "*", "bedStatistics.dat"))
+    n = min(len(pin), len(pout))
+    t, dp = pin[:n, 0], pin[:n, 1] - pout[:n, 1]
+    r, N = setting(case, "radius"), setting(case, "nParticles")
+    area = setting(case, "width") * setting(case, "depth")
+    # bed weight per area less buoyancy; the gas's own head (rho_g g H) is 0.1% of it
+    rho_g = 101325 * 14.8012e-3 / (8.314462618 * 673)
+    weight = N * 4 / 3 * math.pi * r**3 * (1680 - rho_g) * 9.81 / area
+    head = rho_g * 9.81 * setting(case, "height")
+    late = t >= t[-1] / 2
+    ratio = (dp[late].mean() - head) / weight
+    lines = ["# coldBFB: averages over t = %.4g .. %.4g s" % (t[late][0], t[-1]),
+             "bed pressure drop %.3f Pa, bed weight per area %.3f Pa, ratio %.4f" % (dp[late].mean() - head, weight, ratio),
+             "bed height %.5f m (section-mean gas fraction 0.8)" % bed[bed[:, 0] >= t[-1] / 2, 4].mean()]
+    open(os.path.join(pp, "coldBFB_summary.txt"), "w").write("\n".join(lines) + "\n")
+    print("\n".join(lines))
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, ax = plt.subplots(1, 2, figsize=(11, 4.2))
+    ax[0].plot(t, dp - head, label="inlet - outlet (less gas head)")
+    ax[0].axhline(weight, color="k", ls="--", label="bed weight per area")
+    ax[0].set_xlabel("time (s)")
+    ax[0].set_ylabel("pressure drop (Pa)")
+    ax[0].legend()
+    ax[1].plot(bed[:, 0], bed[:, 4] * 1e3)
+    ax[1].set_xlabel("time (s)")
+    ax[1].set_ylabel("bed height (mm)")
+    fig.tight_layout()
+    png = os.path.join(pp, "coldBFB.png")
+    fig.savefig(png + ".tmp.png", dpi=110)
+    os.replace(png + ".tmp.png", png)
+    print("plotColdBed: wrote", png)
+
+
+if __name__ == "__main__":
+    main()
