@@ -31,6 +31,10 @@ if(BFB_BUILD_FOAM_TESTS)
 endif()
 if(BFB_BUILD_FOAM_TESTS)
   # About 7 minutes: not in the default set (see the status in the script).
+  bfb_add_test(NAME coupled_fixed_bed_pfr LABEL integration
+    COMMAND bash -c "${BFB_FOAM_ENV} exec ${BFB_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/verification/fixedBedPfr.py")
+  bfb_add_test(NAME coupled_fluidized_restart LABEL integration TIMEOUT 900
+    COMMAND bash -c "${BFB_FOAM_ENV} exec ${BFB_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/verification/fluidizedRestart.py")
   bfb_add_test(NAME coupled_voidage_constructed LABEL integration
     COMMAND bash -c "${BFB_FOAM_ENV} exec ${BFB_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/verification/voidage.py")
   bfb_add_test(NAME coupled_thermal_relaxation LABEL integration

@@ -8,7 +8,11 @@ particles, the same DEM steps and fix bfb/exchange fed constant values, run in o
 'run' and, like the coupled solver drives it, in 'run 200 pre no post no' chunks.
 Each is run --repeats times, alternately; medians are reported, with the coupled run's
 breakdown (from its log).  Writes benchmarks/results/coupling_overhead.md.
-usage: run.py [--repeats N] [--steps N]"""
+With --np N the coupled run is decomposed (decomposePar, split across x as LIGGGHTS's
+'processors * 1 1') and both runs use N MPI ranks: the gather-based particle exchange's
+cost at this particle count is the 'particle gather (MPI)' phase of the breakdown.
+Writes benchmarks/results/coupling_overhead_np<N>.md then.
+usage: run.py [--repeats N] [--steps N] [--np N]"""
 import argparse
 import os
 import re
@@ -34,7 +38,11 @@ def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--repeats", type=int, default=3)
     ap.add_argument("--steps", type=int, default=10, help="CFD steps")
+    ap.add_argument("--np", type=int, default=1, help="MPI ranks")
     a = ap.parse_args()
+    mpi = "mpirun --oversubscribe -np %d " % a.np if a.np > 1 else ""
+    if os.getuid() == 0:
+        os.environ.update(OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
     work = tempfile.mkdtemp(prefix="bfb_overhead_")
     case = os.path.join(work, "case")
     shutil.copytree(os.path.join(HERE, "case"), case)
@@ -43,23 +51,29 @@ def main():
     open(cd, "w").write(text)
     subprocess.run("liggghtsBFB -in DEM/in.init -log log.init > /dev/null && blockMesh > log.blockMesh",
                    cwd=case, shell=True, check=True)
+    if a.np > 1:
+        with open(os.path.join(case, "system", "decomposeParDict"), "w") as f:
+            f.write("FoamFile { version 2.0; format ascii; class dictionary; object decomposeParDict; }\n"
+                    "numberOfSubdomains %d;\nmethod simple;\ncoeffs { n (%d 1 1); }\n" % (a.np, a.np))
+        subprocess.run("decomposePar -force > log.decomposePar 2>&1", cwd=case, shell=True, check=True)
     dem_steps = a.steps * 200
     coupled, alone, chunked, plain, breakdowns = [], [], [], [], []
     for r in range(a.repeats):
         # The time loop only (setup excluded), as the coupling reports it; LIGGGHTS's
         # own 'Loop time' likewise.
-        subprocess.run("rm -rf [1-9]* 0.0* && bfbReactingDEMFoam > log.coupled.%d 2>&1" % r, cwd=case,
-                       shell=True, check=True)
+        par = " -parallel" if a.np > 1 else ""
+        subprocess.run("rm -rf [1-9]* 0.0* processor*/[1-9]* processor*/0.0* && %sbfbReactingDEMFoam%s "
+                       "> log.coupled.%d 2>&1" % (mpi, par, r), cwd=case, shell=True, check=True)
         log = open(os.path.join(case, "log.coupled.%d" % r)).read()
         coupled.append(float(re.search(r"coupling steps, of ([0-9.e+-]+) s in all", log).group(1)))
         breakdowns.append({p: float(re.search(re.escape(p) + r"\s*: ([0-9.e+-]+) s", log).group(1))
                            for p in PHASES})
-        subprocess.run("liggghtsBFB -in DEM/in.plain -var demRestart DEM/restart.settled -var steps %d "
+        subprocess.run(mpi + "liggghtsBFB -in DEM/in.plain -var demRestart DEM/restart.settled -var steps %d "
                        "-log log.plain.%d > /dev/null" % (dem_steps, r), cwd=case, shell=True, check=True)
         log = open(os.path.join(case, "log.plain.%d" % r)).read()
         plain.append(float(re.findall(r"Loop time of ([0-9.e+-]+) on", log)[-1]))
         for chunk, store in ((dem_steps, alone), (200, chunked)):
-            subprocess.run("liggghtsBFB -in DEM/in.alone -var demRestart DEM/restart.settled -var steps %d "
+            subprocess.run(mpi + "liggghtsBFB -in DEM/in.alone -var demRestart DEM/restart.settled -var steps %d "
                            "-var chunk %d -log log.alone.%d > /dev/null" % (dem_steps, chunk, r),
                            cwd=case, shell=True, check=True)
             log = open(os.path.join(case, "log.alone.%d" % r)).read()
@@ -73,7 +87,8 @@ def main():
         "# Coupling overhead (benchmarks/coupling_overhead/run.py)",
         "",
         "%d particles, mesh 30 x 180 x 1, %d CFD steps = %d DEM steps; medians of %d runs each, "
-        "alternating; %d core(s); %s" % (n, a.steps, dem_steps, a.repeats, 1, time.strftime("%Y-%m-%d")),
+        "alternating; %d MPI rank(s) on %d cores; %s" % (n, a.steps, dem_steps, a.repeats, a.np, os.cpu_count(),
+                                                         time.strftime("%Y-%m-%d")),
         "",
         "| run | wall time of the time loop (s) |",
         "|---|---|",
@@ -97,7 +112,7 @@ def main():
     lines += [
         "",
         "LIGGGHTS alone: %.3g particle-steps per second." % rate,
-        "Cost per simulated second, coupled: %.3g s on one core (%.1f days); the paper: 7 days on 16 "
+        "Cost per simulated second, coupled: %.3g s of wall time (%.1f days); the paper: 7 days on 16 "
         "cores for 15 s, i.e. %.3g core-s per simulated second." % (per_sim_second, per_sim_second / 86400,
                                                                      7 * 86400 * 16 / 15),
         "",
@@ -108,7 +123,7 @@ def main():
     report = "\n".join(lines) + "\n"
     print(report)
     os.makedirs(RESULTS, exist_ok=True)
-    out = os.path.join(RESULTS, "coupling_overhead.md")
+    out = os.path.join(RESULTS, "coupling_overhead.md" if a.np == 1 else "coupling_overhead_np%d.md" % a.np)
     with open(out + ".tmp", "w") as f:
         f.write(report)
     os.replace(out + ".tmp", out)
