@@ -49,49 +49,17 @@ import numpy as np
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "python"))
 from bfbtest import check, finish, read_scalar_field  # noqa: E402
+from foamthermo import ATOMS, R_FOAM, SPECIES, cp, ha, read_thermo  # noqa: E402
 
 CASE = os.path.join(os.environ["BFB_PROJECT_DIR"], "tutorials", "verification", "adiabaticBox")
-SPECIES = ["CO", "H2", "CH4", "H2O", "CO2", "AR"]
-ATOMS = {"CO": (1, 0, 1, 0), "H2": (0, 2, 0, 0), "CH4": (1, 4, 0, 0),   # C H O Ar
-         "H2O": (0, 2, 1, 0), "CO2": (1, 0, 2, 0), "AR": (0, 0, 0, 1)}
 FEED_X = "CO=0.2,H2=0.6,Ar=0.2"
 N_CELLS = 8
 V_CELL = (0.5e-3) ** 3                      # m3, system/blockMeshDict
 T0, P0 = 673.0, 101325.0                    # 0/T, 0/p
 N_P, D_P, RHO_P, C_P = 512, 1.25e-4, 1680.0, 1e-3   # DEM/in.liggghts
 C_BED = N_P * RHO_P * math.pi / 6 * D_P**3 * C_P     # J/K
-# OpenFOAM's universal gas constant, J/(kmol K): 1e3 N_A k_B with its constants
-R_FOAM = 1e3 * 6.0221417930e+23 * 1.38065e-23
 # (CFD step s, end time s, write every N steps): the reaction is over in ~5 ms
 RUNS = [(1e-4, 0.03, 50), (2e-5, 0.03, 250)]
-
-
-def read_thermo(constant):
-    """{species: (W kg/kmol, Tcommon, high coeffs, low coeffs)} from constant/thermo."""
-    text = open(os.path.join(constant, "thermo")).read()
-    out = {}
-    for sp in SPECIES:
-        body = re.search(r"^%s\s*\{(.*?)^\}" % sp, text, re.S | re.M).group(1)
-        num = r"([-+.eE0-9]+)"
-        W = float(re.search(r"molWeight\s+" + num, body).group(1))
-        Tc = float(re.search(r"Tcommon\s+" + num, body).group(1))
-        hi = [float(x) for x in re.search(r"highCpCoeffs\s*\(([^)]*)\)", body).group(1).split()]
-        lo = [float(x) for x in re.search(r"lowCpCoeffs\s*\(([^)]*)\)", body).group(1).split()]
-        out[sp] = (W, Tc, hi, lo)
-    return out
-
-
-def ha(thermo, sp, T):
-    """Absolute enthalpy (formation included) of sp, J/kg, as OpenFOAM's janaf."""
-    W, Tc, hi, lo = thermo[sp]
-    a = hi if T >= Tc else lo
-    return R_FOAM / W * (((((a[4] / 5 * T + a[3] / 4) * T + a[2] / 3) * T + a[1] / 2) * T + a[0]) * T + a[5])
-
-
-def cp(thermo, sp, T):
-    W, Tc, hi, lo = thermo[sp]
-    a = hi if T >= Tc else lo
-    return R_FOAM / W * ((((a[4] * T + a[3]) * T + a[2]) * T + a[1]) * T + a[0])
 
 
 def parse_log(path):

@@ -21,19 +21,10 @@ import numpy as np
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "python"))
 from bfbtest import check, finish, read_scalar_field  # noqa: E402
+from foamthermo import SPECIES, molar_masses  # noqa: E402
 
 CASE = os.path.join(os.environ["BFB_PROJECT_DIR"], "tutorials", "verification", "fixedBedPfr")
-SPECIES = ["CO", "H2", "CH4", "H2O", "CO2", "AR"]
 NCELLS, CELL_VOLUME, RHO_P = 160, 0.5e-3 * 0.25e-3 * 0.5e-3, 1680.0
-
-
-def molar_masses(thermo):
-    text = open(thermo).read()
-    out = {}
-    for sp in SPECIES:
-        m = re.search(r"^%s\s*\{.*?molWeight\s+([0-9.eE+-]+);" % sp, text, re.M | re.S)
-        out[sp] = float(m.group(1)) * 1e-3
-    return out
 
 
 def main():
@@ -47,7 +38,7 @@ def main():
     check(p.returncode == 0, "the case ran")
     if p.returncode != 0:
         finish()
-    M = molar_masses(os.path.join(case, "constant", "thermo"))
+    M = molar_masses(os.path.join(case, "constant"))
     rows = np.loadtxt(glob.glob(os.path.join(case, "postProcessing", "outletComposition", "*",
                                              "surfaceFieldValue.dat"))[0], comments="#")
     Y, Yprev = rows[-1, 1:7], rows[-6, 1:7]

@@ -15,13 +15,8 @@ sys.path.insert(0, os.path.join(os.environ["BFB_PROJECT_DIR"], "tests", "python"
 from bfbtest import read_scalar_field  # noqa: E402,F401
 
 DATA = os.path.join(os.environ["BFB_PROJECT_DIR"], "chemistry", "data")
-SPECIES = ["CO", "H2", "CH4", "H2O", "CO2", "AR"]          # libbfbchem's order
-ATOMS = {"CO": (1, 0, 1, 0), "H2": (0, 2, 0, 0), "CH4": (1, 4, 0, 0),   # C H O Ar
-         "H2O": (0, 2, 1, 0), "CO2": (1, 0, 2, 0), "AR": (0, 0, 0, 1)}
-FEED_X = {"CO": 0.2, "H2": 0.6, "AR": 0.2}
-T_STD = 298.15          # K, OpenFOAM's Tstd (formation enthalpy reference)
-# OpenFOAM's RR = 1e3 NA k with its NA (fundamentalConstants.C) and k (etc/controlDict), J/(kmol K)
-R_UNIVERSAL = 1e3 * 6.0221417930e+23 * 1.38065e-23
+from foamthermo import ATOMS, FEED_X, R_FOAM as R_UNIVERSAL, SPECIES, T_STD  # noqa: E402,F401
+from foamthermo import feed_Y, ha, hc, read_thermo  # noqa: E402,F401
 
 
 def header(cls, obj):
@@ -51,52 +46,10 @@ def sh(cmd, cwd, log=None, expect_ok=True, timeout=600):
 
 def make_thermo(constant, chem_inp=None):
     """constant/thermo and constant/reactions from the shipped CHEMKIN files (or another
-    species list chem_inp with the shipped therm.dat)."""
+    species list chem_inp with the shipped therm.dat), by bin/bfbFoamThermo."""
     os.makedirs(constant, exist_ok=True)
-    _, tp = sh(["bfbChem", "sutherland", "--data", DATA], constant, "log.bfbChem")
-    write(os.path.join(constant, "transportProperties.chemkin"), tp)
-    sh(["chemkinToFoam", chem_inp or os.path.join(DATA, "chem.inp"), os.path.join(DATA, "therm.dat"),
-        "transportProperties.chemkin", "reactions", "thermo"], constant)
-
-
-def read_thermo(constant):
-    """{species: (W kg/kmol, Tcommon, high coeffs, low coeffs)} from constant/thermo."""
-    text = open(os.path.join(constant, "thermo")).read()
-    out = {}
-    for sp in SPECIES:
-        m = re.search(r"^%s\s*\{(.*?)^\}" % sp, text, re.S | re.M)
-        if m is None:
-            continue
-        body = m.group(1)
-        W = float(re.search(r"molWeight\s+([-+.eE0-9]+)", body).group(1))
-        Tc = float(re.search(r"Tcommon\s+([-+.eE0-9]+)", body).group(1))
-        hi = [float(x) for x in re.search(r"highCpCoeffs\s*\(([^)]*)\)", body).group(1).split()]
-        lo = [float(x) for x in re.search(r"lowCpCoeffs\s*\(([^)]*)\)", body).group(1).split()]
-        out[sp] = (W, Tc, hi, lo)
-    return out
-
-
-def ha(thermo, sp, T):
-    """Absolute enthalpy (incl. formation) of species sp, J/kg, as OpenFOAM's janaf."""
-    W, Tc, hi, lo = thermo[sp]
-    a = hi if T >= Tc else lo
-    return R_UNIVERSAL / W * ((((a[4] / 5 * T + a[3] / 4) * T + a[2] / 3) * T + a[1] / 2) * T * T
-                              + a[0] * T + a[5])
-
-
-def hc(thermo, sp):
-    """OpenFOAM's Hc: the low-range enthalpy at Tstd, J/kg."""
-    W, Tc, hi, lo = thermo[sp]
-    a = lo
-    T = T_STD
-    return R_UNIVERSAL / W * ((((a[4] / 5 * T + a[3] / 4) * T + a[2] / 3) * T + a[1] / 2) * T * T
-                              + a[0] * T + a[5])
-
-
-def feed_Y(thermo):
-    """Mass fractions of the paper's feed CO:H2:Ar = 0.2:0.6:0.2 with OpenFOAM's W."""
-    m = sum(FEED_X.get(s, 0.0) * thermo[s][0] for s in thermo)
-    return {s: FEED_X.get(s, 0.0) * thermo[s][0] / m for s in thermo}
+    sh(["bfbFoamThermo"] + (["-chem", chem_inp] if chem_inp else []) + [os.path.abspath(constant)], constant,
+       "log.bfbFoamThermo")
 
 
 def thermophysical_properties():
