@@ -162,6 +162,7 @@ Foam::bfb::demCoupling::demCoupling(const fvMesh& mesh)
     nSteps_(0),
     loopStart_(0),
     impulseTotal_(Zero),
+    pressureForceTotal_(Zero),
     gasMomentumTotal_(Zero),
     gasMomentumAtRef_(Zero)
 {
@@ -581,6 +582,11 @@ void Foam::bfb::demCoupling::evolve
     MPI_Allreduce(MPI_IN_PLACE, K_.data(), int(n), MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
     MPI_Allreduce(MPI_IN_PLACE, uStar_.data(), int(3*n), MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
     MPI_Allreduce(MPI_IN_PLACE, Fp_.data(), int(3*n), MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
+    pressureForceTotal_ = Zero;
+    for (size_t i = 0; i < n; ++i)
+    {
+        for (direction k = 0; k < 3; ++k) pressureForceTotal_[k] += Fp_[3*i + k];
+    }
 
     if (heat_)
     {
@@ -735,7 +741,8 @@ void Foam::bfb::demCoupling::evolve
         << " s, coupling " << step_.total() - step_.dem << " s; eps_g " << gMin(voidfraction_)
         << " .. " << gMax(voidfraction_) << ", " << nClipped_ << " cells clipped, "
         << returnReduce(nLost_, sumOp<label>()) << " particles outside the mesh; "
-        << "gas-particle impulse " << impulseTotal_ << " N s";
+        << "gas-particle impulse " << impulseTotal_ << " N s, pressure force "
+        << pressureForceTotal_ << " N";
     if (heat_) Info<< ", heat " << heatTotal_ << " J";
     Info<< endl;
 }

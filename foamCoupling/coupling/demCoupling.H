@@ -164,6 +164,7 @@ private:
     label nSteps_;
     double loopStart_;          // wall clock at the first evolve(), s
     vector impulseTotal_;       // sum of J over the last step, N s
+    vector pressureForceTotal_; // sum of the particles' -grad(p) V_p of the last step, N
     vector gasMomentumTotal_;   // momentum given to the gas over the last step, N s
     vector gasMomentumAtRef_;   // the same at the gas velocity the particles saw, N s
 
