@@ -15,9 +15,13 @@ Status (LABEL long, not yet passing): the bed starts to move at 86% of its weigh
 area, the plateau lies 6.6% below the weight, and U_mf comes out 24% above Ergun's.
 A bed three times wider (3 x 1 mm, 5280 particles) gives the same (-6.5%, +24%), so
 it is not a narrow-column effect.  Over the plateau the drag carries 39% of the
-weight; the rest must come from the particles' pressure force.  Next: log the sum of
-the particles' pressure forces and the floor's and lid's contact forces against the
-bed weight, to find which one the 6.5% sits in."""
+weight; the rest must come from the particles' pressure force.  The coupling now
+logs that sum ('pressure force' in the bfbCoupling line): in tutorials/coldBFB (quick,
+0.1-0.2 s) drag 4.27e-5 N + pressure force 2.83e-5 N = 7.09e-5 N while dP A =
+7.15e-5 N: the gas side is consistent (dP A equals the gas's total force on the
+particles within 1%), and both lie 4% below the weight (7.42e-5 N).  So the missing
+part of the weight sits in the particles' contacts (floor, lid, walls), not in the
+coupling.  Next: log the wall fixes' forces to confirm, and ramp more slowly."""
 import argparse
 import math
 import os
