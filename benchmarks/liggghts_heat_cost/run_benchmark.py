@@ -12,7 +12,8 @@ usage: run_benchmark.py --launcher PATH [--repeat 3] [--steps 1000] [--heat-step
    configurations are interleaved in 'repeat' rounds.  The cost is the CPU time of the
    process (so that a shared machine does not distort it) less that of a 0-step run of
    the same configuration (read_restart and setup); the median is reported as a ratio to
-   the median of plain LIGGGHTS.
+   the median of plain LIGGGHTS.  Also 'exchange': fix bfb/exchange (momentum, constant K and
+   u_g) in place of nve/sphere, no heat fix.
 3. error: all modes at every 1, 10 and 100 for 'heat-steps' steps (0.01 s at dt = 5e-8 s),
    side by side, on the slab y < error-ycut of the bed (default: all of it); Temp dumped
    every heat-steps/4; the every-10 and every-100 temperatures against every 1.
@@ -39,6 +40,7 @@ MODES = {
     "radiation": "radiation yes emissivity 0.7 tenv 673",
 }
 ALL = " ".join(MODES.values())
+EXCHANGE = "fix exchange all bfb/exchange drag_coefficient 2.87e-7 gas_velocity 0 0.00625 0"
 
 
 def env():
@@ -110,6 +112,9 @@ def main():
             for name, words in MODES.items():
                 configs["%s every %d" % (name, every)] = "%s %s every %d" % (BASE, words, every)
             configs["all every %d" % every] = "%s %s every %d" % (BASE, ALL, every)
+        # fix bfb/exchange in place of nve/sphere (it integrates the particles itself), fed
+        # the constants of benchmarks/coupling_overhead (K of the packed bed, half U_mf)
+        configs["exchange"] = EXCHANGE
         # The machine may be shared: the cost is the CPU time of the process (getrusage of
         # the child), with the setup (read_restart, init: a run of 0 steps) subtracted.
         times = {k: [] for k in configs}
@@ -117,8 +122,12 @@ def main():
 
         def cpu_of(fix, steps, wd):
             v = dict(restart=restart, steps=steps, dumpEvery=0)
-            v.update(dict(heatFix='print "plain LIGGGHTS: no heat fix"', hasTemp=0) if fix is None
-                     else dict(heatFix=fix, hasTemp=1))
+            if fix is None:
+                v.update(heatFix='print "plain LIGGGHTS: no heat fix"', hasTemp=0)
+            elif fix == EXCHANGE:
+                v.update(heatFix='print "exchange fix, no heat fix"', hasTemp=0, integrator=fix)
+            else:
+                v.update(heatFix=fix, hasTemp=1)
             before = resource.getrusage(resource.RUSAGE_CHILDREN)
             log = liggghts(a.launcher, "in.cost", wd, v)
             after = resource.getrusage(resource.RUSAGE_CHILDREN)

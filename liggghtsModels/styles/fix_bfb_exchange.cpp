@@ -269,38 +269,48 @@ void FixBfbExchange::initial_integrate(int)
     // Own integration: the exact drift from the step-start state, and nve/sphere's
     // rotation (omega += dt/2 torque/I, I = 0.4 m r^2).  After nve: nve has advanced
     // v by dt/2 f/m and x by dt v; recover the step-start state, then drift.
+    // Per-atom arrays are contiguous (n x 3, n x CACHE_SIZE): one pass over flat storage.
+    const int nlocal = atom->nlocal;
+    if (nlocal == 0) return;
     const double dt = update->dt;
-    double **x = atom->x, **v = atom->v, **f = atom->f, *rmass = atom->rmass, *radius = atom->radius;
-    double *K = scalarProperty(fixK_), **u = vectorProperty(fixU_);
-    double **vStart = vectorProperty(fixVStart_), **fStart = vectorProperty(fixFStart_);
+    double *const x = atom->x[0], *const v = atom->v[0];
+    const double *const f = atom->f[0], *const rmass = atom->rmass, *const radius = atom->radius;
+    const double *const K = scalarProperty(fixK_), *const u = vectorProperty(fixU_)[0];
+    double *const vStart = vectorProperty(fixVStart_)[0], *const fStart = vectorProperty(fixFStart_)[0];
     double **cache = vectorProperty(fixMomentumCache_);
     const int *mask = atom->mask;
-    const int nlocal = atom->nlocal;
+    const int bit = groupbit;
     if (selfIntegrate_) {
-        double **omega = atom->omega, **torque = atom->torque;
+        double *const omega = atom->omega[0];
+        const double *const torque = atom->torque[0];
         for (int i = 0; i < nlocal; ++i) {
-            if (!(mask[i] & groupbit)) continue;
+            if (!(mask[i] & bit)) continue;
             const double *c = momentumCoefficients(cache[i], K[i], rmass[i], radius[i], dt);
-            double *vs = vStart[i], *fs = fStart[i];
-            vs[0] = v[i][0]; vs[1] = v[i][1]; vs[2] = v[i][2];
-            fs[0] = f[i][0]; fs[1] = f[i][1]; fs[2] = f[i][2];
-            bfb_exchange_drift_coef(c, u[i], vs, fs, x[i], v[i]);
-            const double rot = cache[i][CACHE_ROTATION];
-            omega[i][0] += rot * torque[i][0];
-            omega[i][1] += rot * torque[i][1];
-            omega[i][2] += rot * torque[i][2];
+            double *vs = vStart + 3 * i, *fs = fStart + 3 * i, *xi = x + 3 * i, *vi = v + 3 * i;
+            const double *fi = f + 3 * i;
+            vs[0] = vi[0]; vs[1] = vi[1]; vs[2] = vi[2];
+            fs[0] = fi[0]; fs[1] = fi[1]; fs[2] = fi[2];
+            bfb_exchange_drift_coef(c, u + 3 * i, vs, fs, xi, vi);
+            const double rot = c[CACHE_ROTATION - 2];
+            const double *ti = torque + 3 * i;
+            double *wi = omega + 3 * i;
+            wi[0] += rot * ti[0];
+            wi[1] += rot * ti[1];
+            wi[2] += rot * ti[2];
         }
         return;
     }
     for (int i = 0; i < nlocal; ++i) {
-        if (!(mask[i] & groupbit)) continue;
+        if (!(mask[i] & bit)) continue;
         const double *c = momentumCoefficients(cache[i], K[i], rmass[i], radius[i], dt);
+        double *vs = vStart + 3 * i, *fs = fStart + 3 * i, *xi = x + 3 * i, *vi = v + 3 * i;
+        const double *fi = f + 3 * i;
         for (int k = 0; k < 3; ++k) {
-            x[i][k] -= dt * v[i][k];
-            vStart[i][k] = v[i][k] - c[9] * f[i][k];
-            fStart[i][k] = f[i][k];
+            xi[k] -= dt * vi[k];
+            vs[k] = vi[k] - c[9] * fi[k];
+            fs[k] = fi[k];
         }
-        bfb_exchange_drift_coef(c, u[i], vStart[i], fStart[i], x[i], v[i]);
+        bfb_exchange_drift_coef(c, u + 3 * i, vs, fs, xi, vi);
     }
 }
 
@@ -324,10 +334,13 @@ void FixBfbExchange::post_force(int)
                     impulse[i][k] += drag * dt;
                 }
             }
-        } else {
+        } else if (nlocal > 0) {
+            double *const f0 = f[0];
+            const double *const fp0 = fp[0];
+            const int bit = groupbit;
             for (int i = 0; i < nlocal; ++i)
-                if (mask[i] & groupbit)
-                    for (int k = 0; k < 3; ++k) f[i][k] += fp[i][k];
+                if (mask[i] & bit)
+                    for (int k = 0; k < 3; ++k) f0[3 * i + k] += fp0[3 * i + k];
         }
     }
     if (heat_) {
@@ -350,31 +363,39 @@ void FixBfbExchange::post_force(int)
 void FixBfbExchange::final_integrate()
 {
     // The exact end-of-step velocity (replacing nve's half kick if nve ran).
-    const double dt = update->dt;
-    double **v = atom->v, **f = atom->f, *rmass = atom->rmass, *radius = atom->radius;
-    double *K = scalarProperty(fixK_), **u = vectorProperty(fixU_);
-    double **vStart = vectorProperty(fixVStart_), **fStart = vectorProperty(fixFStart_);
-    double **impulse = vectorProperty(fixImpulse_), **cache = vectorProperty(fixMomentumCache_);
-    double **omega = atom->omega, **torque = atom->torque;
-    const int *mask = atom->mask;
     const int nlocal = atom->nlocal;
+    if (nlocal == 0) return;
+    const double dt = update->dt;
+    double *const v = atom->v[0];
+    const double *const f = atom->f[0], *const rmass = atom->rmass, *const radius = atom->radius;
+    const double *const K = scalarProperty(fixK_), *const u = vectorProperty(fixU_)[0];
+    const double *const vStart = vectorProperty(fixVStart_)[0], *const fStart = vectorProperty(fixFStart_)[0];
+    double *const impulse = vectorProperty(fixImpulse_)[0];
+    double **cache = vectorProperty(fixMomentumCache_);
+    const int *mask = atom->mask;
+    const int bit = groupbit;
     const bool rotate = selfIntegrate_;
+    double *const omega = rotate ? atom->omega[0] : nullptr;
+    const double *const torque = rotate ? atom->torque[0] : nullptr;
     double noise[3] = {0.0, 0.0, 0.0}, J[3];
     for (int i = 0; i < nlocal; ++i) {
-        if (!(mask[i] & groupbit)) continue;
+        if (!(mask[i] & bit)) continue;
         const double *c = momentumCoefficients(cache[i], K[i], rmass[i], radius[i], dt);
         if (random_) {
-            const double amplitude = cache[i][CACHE_OU];
+            const double amplitude = c[CACHE_OU - 2];
             for (int k = 0; k < 3; ++k) noise[k] = amplitude * random_->gaussian();
         }
-        bfb_exchange_kick_coef(c, dt, rmass[i], u[i], vStart[i], fStart[i], f[i], noise, v[i], J);
-        double *imp = impulse[i];
+        bfb_exchange_kick_coef(c, dt, rmass[i], u + 3 * i, vStart + 3 * i, fStart + 3 * i, f + 3 * i, noise,
+                               v + 3 * i, J);
+        double *imp = impulse + 3 * i;
         imp[0] += J[0]; imp[1] += J[1]; imp[2] += J[2];
         if (rotate) {
-            const double rot = cache[i][CACHE_ROTATION];
-            omega[i][0] += rot * torque[i][0];
-            omega[i][1] += rot * torque[i][1];
-            omega[i][2] += rot * torque[i][2];
+            const double rot = c[CACHE_ROTATION - 2];
+            const double *ti = torque + 3 * i;
+            double *wi = omega + 3 * i;
+            wi[0] += rot * ti[0];
+            wi[1] += rot * ti[1];
+            wi[2] += rot * ti[2];
         }
     }
 }

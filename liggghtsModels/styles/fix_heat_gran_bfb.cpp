@@ -27,7 +27,7 @@ namespace {
 
 const char *const kAllowed =
     "initial_temperature conduction contact_radius pgp gas_conductivity lens min_gap "
-    "radiation emissivity tenv every integration q_gp";
+    "radiation emissivity tenv every integration q_gp pgp_table";
 
 [[noreturn]] void fail(Error *error, const std::string &what)
 {
@@ -66,7 +66,8 @@ FixHeatGranBfb::FixHeatGranBfb(LAMMPS *lmp, int narg, char **arg)
       fixQpgp_(nullptr), fixQrad_(nullptr), fixQgp_(nullptr), fixContacts_(nullptr),
       fixGasConductivity_(nullptr), fixTenv_(nullptr), fixCapacity_(nullptr),
       fixConductivity_(nullptr), temp_(nullptr), heatFlux_(nullptr), heatSource_(nullptr),
-      qpp_(nullptr), qpgp_(nullptr), qrad_(nullptr), qgp_(nullptr), contacts_(nullptr)
+      qpp_(nullptr), qpgp_(nullptr), qrad_(nullptr), qgp_(nullptr), contacts_(nullptr),
+      usePgpTable_(true)
 {
     if (!atom->radius_flag || !atom->rmass_flag)
         fail(error, "needs per-particle radius and mass (atom_style granular/sphere)");
@@ -138,6 +139,8 @@ FixHeatGranBfb::FixHeatGranBfb(LAMMPS *lmp, int narg, char **arg)
             else if (!std::strcmp(arg[i + 1], "euler")) model_.exact_pair = 0;
             else fail(error, std::string("keyword 'integration' needs 'exact' or 'euler', got '") + arg[i + 1] + "'");
             i += 2;
+        } else if (!std::strcmp(key, "pgp_table")) {
+            need(1, key); usePgpTable_ = yesNo(error, arg[i + 1], key); i += 2;
         } else if (!std::strcmp(key, "q_gp")) {
             need(1, key); recordOther_ = yesNo(error, arg[i + 1], key); i += 2;
         } else {
@@ -157,6 +160,27 @@ FixHeatGranBfb::FixHeatGranBfb(LAMMPS *lmp, int narg, char **arg)
     size_vector = 4;
     global_freq = 1;
     extvector = 1;
+}
+
+FixHeatGranBfb::~FixHeatGranBfb()
+{
+    for (bfb_heat_pgp_table &t : pgpTables_) bfb_heat_pgp_table_free(&t);
+}
+
+const bfb_heat_pgp_table *FixHeatGranBfb::pgpTable(double ri, double rj)
+{
+    const double rb = std::fmax(ri, rj), rs = std::fmin(ri, rj);
+    for (const bfb_heat_pgp_table &t : pgpTables_)
+        if (t.ri == rb && t.rj == rs) return &t;
+    for (const auto &p : pgpUntabulated_)
+        if (p.first == rb && p.second == rs) return nullptr;
+    bfb_heat_pgp_table t;
+    if (pgpTables_.size() < 8 && bfb_heat_pgp_table_build(&t, rb, rs, &model_.lens, 1e-10)) {
+        pgpTables_.push_back(t);
+        return &pgpTables_.back();
+    }
+    pgpUntabulated_.emplace_back(rb, rs);
+    return nullptr;
 }
 
 int FixHeatGranBfb::setmask() { return INITIAL_INTEGRATE | PRE_FORCE | FINAL_INTEGRATE; }
@@ -247,6 +271,7 @@ void FixHeatGranBfb::init()
         }
     }
     conductivity_.assign(ntypes + 1, 0.0);
+    contactFactor_.assign((ntypes + 1) * (ntypes + 1), 0.0);
     if (conduction_) {
         fixConductivity_ = static_cast<FixPropertyGlobal *>(modify->find_fix_property(
             "thermalConductivity", "property/global", "peratomtype", ntypes, 0, style, false));
@@ -262,6 +287,9 @@ void FixHeatGranBfb::init()
                 fail(error, msg.str());
             }
         }
+        for (int a = 1; a <= ntypes; ++a)
+            for (int b = 1; b <= ntypes; ++b)
+                contactFactor_[a * (ntypes + 1) + b] = bfb_heat_contact_factor(conductivity_[a], conductivity_[b]);
     }
     fixGasConductivity_ = gasConductivityName_.empty() ? nullptr : requireProperty(gasConductivityName_, "gas_conductivity");
     fixTenv_ = tenvMode_ == TENV_ATOM ? requireProperty(tenvName_, "tenv") : nullptr;
@@ -343,57 +371,104 @@ void FixHeatGranBfb::evaluate()
         if (fixGasConductivity_) fixGasConductivity_->do_forward_comm();
         updatePointers();
         const double *kgAtom = fixGasConductivity_ ? fixGasConductivity_->vector_atom : nullptr;
-        const int nall = nlocal + (newton ? atom->nghost : 0);
-        for (int i = 0; i < nall; ++i) {
-            if (qpp_) qpp_[i] = 0.0;
-            if (qpgp_) qpgp_[i] = 0.0;
-            contacts_[i] = 0.0;
+        const int nall = nlocal + atom->nghost;
+        const int nzero = nlocal + (newton ? atom->nghost : 0);
+        double *const qpp = qpp_, *const qpgp = qpgp_, *const contacts = contacts_;
+        const double *const temp = temp_;
+        for (int i = 0; i < nzero; ++i) {
+            if (qpp) qpp[i] = 0.0;
+            if (qpgp) qpgp[i] = 0.0;
+            contacts[i] = 0.0;
         }
+        // 1/(m c_p) per atom, as bfb_heat_pair forms it (1.0 / heat_capacity).
+        inverseCapacity_.resize(nall > 0 ? nall : 1);
+        double *const invC = inverseCapacity_.data();
+        for (int a = 0; a < nall; ++a) invC[a] = 1.0 / (rmass[a] * capacity_[type[a]]);
+        const int ntp = atom->ntypes + 1;
+        const double *const kfac = contactFactor_.data();
         const double lensFactor = 1.0 + 2.0 * model_.lens.lens;
+        const bool cond = conduction_, pgp = pgp_, exact = model_.exact_pair != 0;
+        const int contactMode = model_.contact_mode;
+        // The lens table of the last size pair met (one size class: always this one).
+        const bfb_heat_pgp_table *table = nullptr;
+        double tableRi = -1.0, tableRj = -1.0;
         NeighList *list = pair_->list;
-        bfb_heat_particle p[2];
-        bfb_heat_pair_flux flux;
+        const double *const x0 = nall > 0 ? x[0] : nullptr;
         for (int ii = 0; ii < list->inum; ++ii) {
             const int i = list->ilist[ii];
             if (!(mask[i] & groupbit)) continue;
             const int *jlist = list->firstneigh[i];
-            for (int jj = 0; jj < list->numneigh[i]; ++jj) {
+            const int jnum = list->numneigh[i];
+            const double xi = x0[3 * i], yi = x0[3 * i + 1], zi = x0[3 * i + 2];
+            const double ri = radius[i], Ti = temp[i], invCi = invC[i];
+            const int ti = type[i], tagi = tag[i];
+            const double kgi = kgAtom ? kgAtom[i] : gasConductivity_;
+            // i's sums in registers, in the order the pairs add to them (bit-identical)
+            double sumPp = qpp ? qpp[i] : 0.0, sumPgp = qpgp ? qpgp[i] : 0.0, sumContacts = contacts[i];
+            for (int jj = 0; jj < jnum; ++jj) {
                 const int j = jlist[jj] & NEIGHMASK;
                 if (!(mask[j] & groupbit)) continue;
-                const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = x[i][2] - x[j][2];
+                const double dx = xi - x0[3 * j], dy = yi - x0[3 * j + 1], dz = zi - x0[3 * j + 2];
                 const double rsq = dx * dx + dy * dy + dz * dz;
-                const double ri = radius[i], rj = radius[j];
+                const double rj = radius[j];
                 double reach = ri + rj;
-                if (pgp_) reach = ri > rj ? ri * lensFactor + rj : rj * lensFactor + ri;
+                if (pgp) reach = ri > rj ? ri * lensFactor + rj : rj * lensFactor + ri;
                 if (rsq >= reach * reach) continue;
                 // The pair is evaluated in the order of the atom IDs, so that the two ranks
                 // holding it (newton off) compute bit-identical, opposite fluxes.
-                const int first = tag[i] < tag[j] ? i : j, second = first == i ? j : i;
-                const int idx[2] = {first, second};
-                for (int k = 0; k < 2; ++k) {
-                    const int a = idx[k];
-                    p[k].radius = radius[a];
-                    p[k].temperature = temp_[a];
-                    p[k].conductivity = conductivity_[type[a]];
-                    p[k].gas_conductivity = kgAtom ? kgAtom[a] : gasConductivity_;
-                    p[k].heat_capacity = rmass[a] * capacity_[type[a]];
+                const bool iFirst = tagi < tag[j];
+                const double r1 = iFirst ? ri : rj, r2 = iFirst ? rj : ri;
+                const double l = std::sqrt(rsq);
+                const bool touching = l < r1 + r2;
+                double hPp = 0.0, hPgp = 0.0; // conductances, W/K (bfb_heat_pair)
+                if (cond && touching) {
+                    const int t1 = iFirst ? ti : type[j], t2 = iFirst ? type[j] : ti;
+                    hPp = bfb_heat_contact_conductance_inline(kfac[t1 * ntp + t2], r1, r2, l, contactMode);
                 }
-                bfb_heat_pair(&model_, &p[0], &p[1], std::sqrt(rsq), h, &flux);
-                const double sign = first == i ? 1.0 : -1.0; // flux is what 'first' receives
+                if (pgp) {
+                    const double kgj = kgAtom ? kgAtom[j] : gasConductivity_;
+                    const double kg = iFirst ? 0.5 * (kgi + kgj) : 0.5 * (kgj + kgi);
+                    if (kg > 0.0) {
+                        double I;
+                        if (usePgpTable_) {
+                            if (ri != tableRi || rj != tableRj) {
+                                table = pgpTable(ri, rj);
+                                tableRi = ri;
+                                tableRj = rj;
+                            }
+                            I = table ? bfb_heat_pgp_table_integral_inline(table, l)
+                                      : bfb_heat_pgp_integral(r1, r2, l, &model_.lens);
+                        } else {
+                            I = bfb_heat_pgp_integral(r1, r2, l, &model_.lens);
+                        }
+                        hPgp = kg * I;
+                    }
+                }
+                double phi = 1.0;
+                if (exact && (hPp > 0.0 || hPgp > 0.0)) {
+                    const double lambda = (hPp + hPgp) * (iFirst ? invCi + invC[j] : invC[j] + invCi);
+                    phi = bfb_heat_exchange_factor_inline(lambda * h);
+                }
+                const double dT = iFirst ? temp[j] - Ti : Ti - temp[j];
+                const double qPp = hPp * phi * dT, qPgp = hPgp * phi * dT; // into 'first'
+                const double sign = iFirst ? 1.0 : -1.0;
                 const bool touchJ = newton || j < nlocal;
-                if (qpp_) {
-                    qpp_[i] += sign * flux.q_pp;
-                    if (touchJ) qpp_[j] -= sign * flux.q_pp;
+                if (qpp) {
+                    sumPp += sign * qPp;
+                    if (touchJ) qpp[j] -= sign * qPp;
                 }
-                if (qpgp_) {
-                    qpgp_[i] += sign * flux.q_pgp;
-                    if (touchJ) qpgp_[j] -= sign * flux.q_pgp;
+                if (qpgp) {
+                    sumPgp += sign * qPgp;
+                    if (touchJ) qpgp[j] -= sign * qPgp;
                 }
-                if (flux.touching) {
-                    contacts_[i] += 1.0;
-                    if (touchJ) contacts_[j] += 1.0;
+                if (touching) {
+                    sumContacts += 1.0;
+                    if (touchJ) contacts[j] += 1.0;
                 }
             }
+            if (qpp) qpp[i] = sumPp;
+            if (qpgp) qpgp[i] = sumPgp;
+            contacts[i] = sumContacts;
         }
         if (newton) {
             if (fixQpp_) fixQpp_->do_reverse_comm();
@@ -433,13 +508,16 @@ void FixHeatGranBfb::pre_force(int)
     updatePointers();
     const int nlocal = atom->nlocal;
     const int *mask = atom->mask;
+    double *const heatFlux = heatFlux_;
+    const double *const qpp = qpp_, *const qpgp = qpgp_, *const qrad = qrad_;
+    const int bit = groupbit;
     for (int i = 0; i < nlocal; ++i) {
-        if (!(mask[i] & groupbit)) continue;
+        if (!(mask[i] & bit)) continue;
         double q = 0.0;
-        if (qpp_) q += qpp_[i];
-        if (qpgp_) q += qpgp_[i];
-        if (qrad_) q += qrad_[i];
-        heatFlux_[i] += q;
+        if (qpp) q += qpp[i];
+        if (qpgp) q += qpgp[i];
+        if (qrad) q += qrad[i];
+        heatFlux[i] += q;
     }
 }
 
@@ -452,16 +530,21 @@ void FixHeatGranBfb::final_integrate()
     const int nlocal = atom->nlocal;
     const int *mask = atom->mask, *type = atom->type;
     const double *rmass = atom->rmass;
+    const double *const capacity = capacity_.data();
+    double *const temp = temp_, *const qgp = qgp_;
+    const double *const heatFlux = heatFlux_, *const heatSource = heatSource_;
+    const double *const qpp = qpp_, *const qpgp = qpgp_, *const qrad = qrad_;
+    const int bit = groupbit;
     for (int i = 0; i < nlocal; ++i) {
-        if (!(mask[i] & groupbit)) continue;
-        if (qgp_) {
+        if (!(mask[i] & bit)) continue;
+        if (qgp) {
             double own = 0.0;
-            if (qpp_) own += qpp_[i];
-            if (qpgp_) own += qpgp_[i];
-            if (qrad_) own += qrad_[i];
-            qgp_[i] = heatFlux_[i] - own;
+            if (qpp) own += qpp[i];
+            if (qpgp) own += qpgp[i];
+            if (qrad) own += qrad[i];
+            qgp[i] = heatFlux[i] - own;
         }
-        temp_[i] = bfb_heat_advance(temp_[i], heatFlux_[i] + heatSource_[i], rmass[i] * capacity_[type[i]], dt);
+        temp[i] = bfb_heat_advance(temp[i], heatFlux[i] + heatSource[i], rmass[i] * capacity[type[i]], dt);
     }
 }
 

@@ -7,7 +7,7 @@
  *           [lens <gas layer / d_p, 0.2>] [min_gap <min conduction distance / d_p, 1e-4>]
  *       [radiation yes|no] [emissivity <0.7 (Table 2)>]
  *           [tenv <K> | tenv atom <property/atom> | tenv mean]
- *       [every <N, 1>] [integration exact|euler] [q_gp yes|no]
+ *       [every <N, 1>] [integration exact|euler] [q_gp yes|no] [pgp_table yes|no]
  *
  * LIGGGHTS's thermal conventions (as fix heat/gran): per-atom property/atom Temp (K),
  * heatFlux (W) and heatSource (W), created here if missing; property/global
@@ -22,6 +22,12 @@
  * 'integration exact' (default) scales each pair's flux by phi(lambda N dt),
  * phi(x) = (1-e^-x)/x, lambda = H (1/C_i + 1/C_j): the exact exchange of an isolated pair
  * over the sub-cycle, so large N never overshoots; 'euler' is the plain explicit flux.
+ *
+ * 'pgp_table yes' (default): the lens integral comes from a table per size pair
+ * (bfb_heat_pgp_table: within 1e-10 of the closed form relative to max(I, 1e-3 I(contact)),
+ * checked when built; measured 1e-13 at the default lens and min_gap), built the first time
+ * a size pair is met (at most 8 pairs; others, and size ratios whose kinks the table does
+ * not resolve, use the closed form); 'no': the closed form for every pair.
  *
  * Per-atom diagnostics (dump custom f_<name>), created only for the modes switched on:
  * q_pp, q_pgp, q_rad (W, the held values), nContacts (overlapping neighbours),
@@ -38,6 +44,7 @@ extern "C" {
 }
 
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace LAMMPS_NS {
@@ -45,6 +52,7 @@ namespace LAMMPS_NS {
 class FixHeatGranBfb : public Fix {
 public:
     FixHeatGranBfb(class LAMMPS *lmp, int narg, char **arg);
+    ~FixHeatGranBfb() override;
     int setmask() override;
     void post_create() override;
     void init() override;
@@ -82,6 +90,13 @@ private:
     class FixPropertyGlobal *fixCapacity_, *fixConductivity_;
     std::vector<double> capacity_, conductivity_; // per type (index 1..ntypes)
     double *temp_, *heatFlux_, *heatSource_, *qpp_, *qpgp_, *qrad_, *qgp_, *contacts_;
+    // Pair loop: 4 k_i k_j/(k_i+k_j) per type pair, 1/(m c_p) per atom (local and ghost),
+    // and the lens tables per size pair (pgp_table yes).
+    const bfb_heat_pgp_table *pgpTable(double ri, double rj);
+    bool usePgpTable_;
+    std::vector<double> contactFactor_, inverseCapacity_;
+    std::vector<bfb_heat_pgp_table> pgpTables_;
+    std::vector<std::pair<double, double>> pgpUntabulated_; // size pairs without a table
 };
 
 } // namespace LAMMPS_NS

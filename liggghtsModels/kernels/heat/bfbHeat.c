@@ -9,29 +9,19 @@
 
 /* (a+b-l)(l+a-b)(l-a+b)(l+a+b)/(4 l^2): the squared radius of the circle where spheres of
  * radii a, b at centre distance l meet (Heron-like product form: no cancellation). */
-static double circle_radius_sq(double a, double b, double l)
-{
-    return (a + b - l) * (l + a - b) * (l - a + b) * (l + a + b) / (4.0 * l * l);
-}
+static double circle_radius_sq(double a, double b, double l) { return bfb_heat_circle_radius_sq_inline(a, b, l); }
 
 double bfb_heat_contact_radius(double ri, double rj, double l)
 {
-    if (!(l < ri + rj)) return 0.0;
     /* One centre inside the other sphere: the intersection is no longer a cap boundary;
      * take the smaller sphere's radius, as LIGGGHTS's heat/gran/conduction does. */
-    if (l < fmax(ri, rj)) return fmin(ri, rj);
-    const double rc2 = circle_radius_sq(ri, rj, l);
-    return rc2 > 0.0 ? sqrt(rc2) : 0.0;
+    return bfb_heat_contact_radius_inline(ri, rj, l);
 }
 
 double bfb_heat_contact_conductance(double ki, double kj, double ri, double rj, double l, int mode)
 {
-    if (!(ki > 0.0) || !(kj > 0.0)) return 0.0;
-    const double rc = bfb_heat_contact_radius(ri, rj, l);
-    if (rc == 0.0) return 0.0;
     /* Table 1 (Batchelor & O'Brien): 4 k_i k_j/(k_i+k_j) R_c.  LIGGGHTS uses sqrt(pi R_c^2). */
-    const double length = mode == BFB_HEAT_CONTACT_LIGGGHTS ? sqrt(M_PI * rc * rc) : rc;
-    return 4.0 * ki * kj / (ki + kj) * length;
+    return bfb_heat_contact_conductance_inline(bfb_heat_contact_factor(ki, kj), ri, rj, l, mode);
 }
 
 double bfb_heat_pgp_range(double ri, double rj, const bfb_heat_lens *lens)
@@ -107,10 +97,8 @@ double bfb_heat_pgp_integral(double ri, double rj, double l, const bfb_heat_lens
 
 double bfb_heat_exchange_factor(double x)
 {
-    if (!(x > 0.0)) return 1.0;
-    /* 1 - x/2 + x^2/6 - x^3/24; the truncation x^4/120 is below 1e-14 here. */
-    if (x < 1e-3) return 1.0 - 0.5 * x * (1.0 - x / 3.0 * (1.0 - 0.25 * x));
-    return -expm1(-x) / x;
+    /* 1 - x/2 + x^2/6 - x^3/24 below 1e-3 (truncation x^4/120 < 1e-14), else -expm1(-x)/x */
+    return bfb_heat_exchange_factor_inline(x);
 }
 
 void bfb_heat_pair(const bfb_heat_pair_model *model, const bfb_heat_particle *pi,
@@ -149,4 +137,166 @@ double bfb_heat_radiation(double emissivity, double radius, double temperature, 
 double bfb_heat_advance(double temperature, double q_total, double heat_capacity, double h)
 {
     return temperature + h * q_total / heat_capacity;
+}
+
+/* ---- tabulated lens integral (bfbHeat.h) ------------------------------------------------ */
+#include <stdlib.h>
+#include <string.h>
+
+/* Interpolant of table_f on [a, b] in the variable v (x, or y = x/s if scaled) through
+ * 8 points at the Chebyshev nodes, each moved to the v that the table computes from the
+ * l there (v = l - (ri + rj), exact, or that times 1/s), so that the table reproduces
+ * the closed form at the l it is evaluated at; solved for the monomial coefficients in
+ * t = (v - centre)/half in long double: cell = {centre, 1/half, a0..aD}. */
+static void fit_cell(const bfb_heat_pgp_table *t, double a, double b, int scaled, double *cell)
+{
+    enum { N = BFB_PGP_TABLE_DEGREE + 1 };
+    const double centre = 0.5 * (a + b), inv_half = 2.0 / (b - a);
+    long double m[N][N + 1];
+    for (int k = 0; k < N; ++k) {
+        const long double node = cosl(3.14159265358979323846264338327950288L * (k + 0.5L) / N);
+        const double v0 = (double)(centre + node / inv_half);
+        const double l = t->sum + (scaled ? v0 * t->s : v0);
+        const double x = l - t->sum;
+        const double v = scaled ? x * t->inv_s : x;
+        const double w = t->x_end - x;
+        const long double tk = ((long double)v - centre) * inv_half;
+        long double p = 1.0L;
+        for (int d = 0; d < N; ++d, p *= tk) m[k][d] = p;
+        m[k][N] = w > 0.0 ? bfb_heat_pgp_integral(t->ri, t->rj, l, &t->lens) / (long double)w : 0.0L;
+    }
+    for (int col = 0; col < N; ++col) { /* Gaussian elimination, partial pivoting */
+        int piv = col;
+        for (int r = col + 1; r < N; ++r)
+            if (fabsl(m[r][col]) > fabsl(m[piv][col])) piv = r;
+        for (int d = 0; d <= N; ++d) {
+            const long double tmp = m[col][d];
+            m[col][d] = m[piv][d];
+            m[piv][d] = tmp;
+        }
+        for (int r = col + 1; r < N; ++r) {
+            const long double f = m[r][col] / m[col][col];
+            for (int d = col; d <= N; ++d) m[r][d] -= f * m[col][d];
+        }
+    }
+    long double coef[N];
+    for (int r = N - 1; r >= 0; --r) {
+        long double sum = m[r][N];
+        for (int d = r + 1; d < N; ++d) sum -= m[r][d] * coef[d];
+        coef[r] = sum / m[r][r];
+    }
+    cell[0] = centre;
+    cell[1] = inv_half;
+    for (int d = 0; d < N; ++d) cell[2 + d] = (double)coef[d];
+}
+
+/* worst difference of the table against the closed form over one cell's range, relative
+ * to max(|I|, 1e-3 I(contact)) (I -> 0 at the end of the lens) */
+static double check_cell(const bfb_heat_pgp_table *t, double a, double b, int scaled)
+{
+    static const double where[11] = {0.0, 0.037, 0.13, 0.21, 0.33, 0.5, 0.61, 0.77, 0.86, 0.97, 1.0};
+    double worst = 0.0;
+    for (int k = 0; k < 11; ++k) {
+        double v = a + where[k] * (b - a);
+        if (k == 10) v = nextafter(b, a); /* the cell's end belongs to the next cell */
+        const double x = scaled ? v * t->s : v;
+        const double l = t->sum + x;
+        if (!(l < t->l_end)) continue;
+        const double exact = bfb_heat_pgp_integral(t->ri, t->rj, l, &t->lens);
+        const double got = bfb_heat_pgp_table_integral_inline(t, l);
+        const double scale = fmax(fmax(fabs(exact), fabs(got)), t->floor);
+        if (scale > 0.0) worst = fmax(worst, fabs(got - exact) / scale);
+        else if (got != exact) worst = INFINITY;
+    }
+    return worst;
+}
+
+void bfb_heat_pgp_table_free(bfb_heat_pgp_table *table)
+{
+    free(table->cell);
+    table->cell = NULL;
+    table->n1 = table->n2 = table->n3 = 0;
+}
+
+static double bits_to_double(unsigned long long b)
+{
+    double v;
+    memcpy(&v, &b, sizeof v);
+    return v;
+}
+
+static unsigned long long double_to_bits(double v)
+{
+    unsigned long long b;
+    memcpy(&b, &v, sizeof b);
+    return b;
+}
+
+int bfb_heat_pgp_table_build(bfb_heat_pgp_table *t, double ri, double rj, const bfb_heat_lens *lens, double tol)
+{
+    memset(t, 0, sizeof *t);
+    t->max_rel_error = INFINITY;
+    if (!(ri > 0.0) || !(rj > 0.0) || !(lens->lens > 0.0) || !(lens->min_gap > 0.0)) return 0;
+    const double rb = fmax(ri, rj), rs = fmin(ri, rj);
+    const double rl = rb + lens->lens * 2.0 * rb;
+    t->ri = ri;
+    t->rj = rj;
+    t->lens = *lens;
+    t->sum = ri + rj;
+    t->l_end = rl + rs; /* as bfb_heat_pgp_integral: I = 0 for l >= rl + rs */
+    t->s = lens->min_gap * 2.0 * rb;
+    t->inv_s = 1.0 / t->s;
+    t->x_end = t->l_end - t->sum;
+    t->x_lo = -0.1 * rs;
+    /* the segments must not contain the kinks of the deep-overlap branches (the smaller
+     * sphere wholly inside the layer, l <= rl - rs) and must have open gaps past s */
+    if (!(rl - rs < t->sum + t->x_lo) || !(t->x_end > 4.0 * t->s)) return 0;
+    /* nor the kink where the layer's circle passes the smaller sphere's equator (R_out =
+     * r_s, at l^2 = R_L^2 - r_s^2): for r_s/r_b below about 0.5 it lies in the open gaps */
+    if (!(rl * rl - rs * rs < (t->sum + t->x_lo) * (t->sum + t->x_lo))) return 0;
+    t->floor = 1e-3 * bfb_heat_pgp_integral(ri, rj, t->sum, lens);
+    const double y_end = t->x_end * t->inv_s;
+    for (int level = 0; level < 7; ++level) {
+        const int n1 = 4 << level, n2 = 1 << level, k = 1 + level; /* 2^k cells per octave */
+        t->shift = 52 - k;
+        t->base = (long long)(double_to_bits(1.0) >> t->shift);
+        const int n3 = (int)((long long)(double_to_bits(y_end) >> t->shift) - t->base) + 1;
+        free(t->cell);
+        t->cell = (double *)malloc(sizeof(double) * BFB_PGP_TABLE_STRIDE * (size_t)(n1 + n2 + n3));
+        if (!t->cell) return 0;
+        t->n1 = n1;
+        t->n2 = n2;
+        t->n3 = n3;
+        const double h1 = -t->x_lo / n1, h2 = t->s / n2;
+        t->inv_h1 = 1.0 / h1;
+        t->inv_h2 = 1.0 / h2;
+        for (int c = 0; c < n1; ++c)
+            fit_cell(t, t->x_lo + c * h1, c + 1 == n1 ? 0.0 : t->x_lo + (c + 1) * h1, 0, t->cell + (size_t)c * BFB_PGP_TABLE_STRIDE);
+        for (int c = 0; c < n2; ++c)
+            fit_cell(t, c * h2, c + 1 == n2 ? t->s : (c + 1) * h2, 0, t->cell + (size_t)(n1 + c) * BFB_PGP_TABLE_STRIDE);
+        for (int c = 0; c < n3; ++c) {
+            const double a = bits_to_double((unsigned long long)(t->base + c) << t->shift);
+            const double b = fmin(bits_to_double((unsigned long long)(t->base + c + 1) << t->shift), y_end);
+            fit_cell(t, a, b, 1, t->cell + (size_t)(n1 + n2 + c) * BFB_PGP_TABLE_STRIDE);
+        }
+        double worst = 0.0;
+        for (int c = 0; c < n1; ++c)
+            worst = fmax(worst, check_cell(t, t->x_lo + c * h1, c + 1 == n1 ? 0.0 : t->x_lo + (c + 1) * h1, 0));
+        for (int c = 0; c < n2; ++c)
+            worst = fmax(worst, check_cell(t, c * h2, c + 1 == n2 ? t->s : (c + 1) * h2, 0));
+        for (int c = 0; c < n3; ++c) {
+            const double a = bits_to_double((unsigned long long)(t->base + c) << t->shift);
+            const double b = fmin(bits_to_double((unsigned long long)(t->base + c + 1) << t->shift), y_end);
+            worst = fmax(worst, check_cell(t, a, b, 1));
+        }
+        t->max_rel_error = worst;
+        if (worst <= tol) return 1;
+    }
+    bfb_heat_pgp_table_free(t);
+    return 0;
+}
+
+double bfb_heat_pgp_table_integral(const bfb_heat_pgp_table *table, double l)
+{
+    return bfb_heat_pgp_table_integral_inline(table, l);
 }

@@ -59,6 +59,44 @@ double bfb_heat_pgp_integral(double ri, double rj, double l, const bfb_heat_lens
 /* The largest centre distance at which the lens conducts: R_L + r_s (m). */
 double bfb_heat_pgp_range(double ri, double rj, const bfb_heat_lens *lens);
 
+/* Tabulated lens integral for one size pair: the fast path of fix heat/gran/bfb (the
+ * closed form above costs a logarithm, two square roots and several divisions per pair).
+ * With x = l - (ri + rj) (the signed gap) and x_end = R_L + r_s - (ri + rj), the table
+ * holds f(x) = I/(x_end - x) (smooth and non-zero up to the end of the lens) as piecewise
+ * polynomials of degree BFB_PGP_TABLE_DEGREE (Chebyshev interpolants, stored as monomials
+ * in the cell variable t in [-1, 1]) on three segments that end at the kinks of I:
+ *   overlaps x in [x_lo, 0), x_lo = -0.1 r_s (uniform cells; deeper overlaps use the closed
+ *   form), the clamped gaps [0, s), and the open gaps [s, x_end), with cells uniform in
+ *   log2(x/s) (2^k per octave, found from the bits of x/s: no logarithm).
+ * Build doubles the resolution until the table matches the closed form within 'tol'
+ * relative to max(I, 1e-3 I(contact)) (I -> 0 at the end of the lens) at 9 points per
+ * cell (none of them an interpolation node) and at both cell ends, and returns 0 (no
+ * table: use the closed form) if it cannot, or if a kink of I would fall inside a
+ * segment (size ratios r_s/r_b below about 0.5 at lens 0.2).  The measured worst relative
+ * difference is kept in max_rel_error.  bfb_heat_pgp_table_integral returns exactly 0
+ * beyond the lens (l >= R_L + r_s), as the closed form does. */
+enum { BFB_PGP_TABLE_DEGREE = 7, BFB_PGP_TABLE_STRIDE = BFB_PGP_TABLE_DEGREE + 3 };
+typedef struct {
+    double ri, rj;       /* the size pair, as given */
+    bfb_heat_lens lens;
+    double sum;          /* ri + rj */
+    double l_end;        /* R_L + r_s */
+    double x_end, x_lo, s, inv_s;
+    int n1, n2, n3;      /* cells per segment */
+    double inv_h1, inv_h2;
+    int shift;           /* segment 3: cell = (bits(x/s) >> shift) - base */
+    long long base;
+    double *cell;        /* (n1 + n2 + n3) x STRIDE: centre, 1/half-width, coefficients a0..aD */
+    double floor;        /* 1e-3 I(contact): the error scale near the end of the lens */
+    double max_rel_error;
+} bfb_heat_pgp_table;
+
+int bfb_heat_pgp_table_build(bfb_heat_pgp_table *table, double ri, double rj, const bfb_heat_lens *lens,
+                             double tol);
+void bfb_heat_pgp_table_free(bfb_heat_pgp_table *table);
+/* I (m) from the table; the closed form for overlaps deeper than x_lo. */
+double bfb_heat_pgp_table_integral(const bfb_heat_pgp_table *table, double l);
+
 /* Exact two-body factor phi(x) = (1 - exp(-x))/x, x = lambda h >= 0 (phi(0) = 1).
  * Two bodies of heat capacities C_i, C_j joined by a conductance H relax as
  * dT/dt = -lambda dT with lambda = H (1/C_i + 1/C_j); the heat passed over a time h is
@@ -93,6 +131,79 @@ typedef struct {
 /* h: the time (s) the flux is applied for (N dt with 'every N'); only used if exact_pair. */
 void bfb_heat_pair(const bfb_heat_pair_model *model, const bfb_heat_particle *pi,
                    const bfb_heat_particle *pj, double l, double h, bfb_heat_pair_flux *out);
+
+/* Inline forms of the pair kernels above, for the pair loops of the styles; the exported
+ * functions are these, so both give bit-identical results. */
+static inline double bfb_heat_circle_radius_sq_inline(double a, double b, double l)
+{
+    return (a + b - l) * (l + a - b) * (l - a + b) * (l + a + b) / (4.0 * l * l);
+}
+
+static inline double bfb_heat_contact_radius_inline(double ri, double rj, double l)
+{
+    if (!(l < ri + rj)) return 0.0;
+    if (l < (ri > rj ? ri : rj)) return ri < rj ? ri : rj;
+    const double rc2 = bfb_heat_circle_radius_sq_inline(ri, rj, l);
+    return rc2 > 0.0 ? __builtin_sqrt(rc2) : 0.0;
+}
+
+/* 4 k_i k_j/(k_i + k_j), or 0 if either is not > 0: the conductivity factor of H_pp. */
+static inline double bfb_heat_contact_factor(double ki, double kj)
+{
+    if (!(ki > 0.0) || !(kj > 0.0)) return 0.0;
+    return 4.0 * ki * kj / (ki + kj);
+}
+
+/* H_pp = factor * L(R_c), factor = bfb_heat_contact_factor(k_i, k_j). */
+static inline double bfb_heat_contact_conductance_inline(double factor, double ri, double rj, double l, int mode)
+{
+    if (factor == 0.0) return 0.0;
+    const double rc = bfb_heat_contact_radius_inline(ri, rj, l);
+    if (rc == 0.0) return 0.0;
+    const double length = mode == BFB_HEAT_CONTACT_LIGGGHTS ? __builtin_sqrt(3.14159265358979323846 * rc * rc) : rc;
+    return factor * length;
+}
+
+static inline double bfb_heat_exchange_factor_inline(double x)
+{
+    if (!(x > 0.0)) return 1.0;
+    if (x < 1e-3) return 1.0 - 0.5 * x * (1.0 - x * (1.0 / 3.0) * (1.0 - 0.25 * x));
+    return -__builtin_expm1(-x) / x;
+}
+
+static inline double bfb_heat_pgp_table_integral_inline(const bfb_heat_pgp_table *t, double l)
+{
+    if (!(l < t->l_end)) return 0.0;
+    const double x = l - t->sum;
+    const double *c;
+    double v;
+    if (x >= t->s) {
+        const double y = x * t->inv_s;
+        unsigned long long bits;
+        __builtin_memcpy(&bits, &y, sizeof bits);
+        long long k = (long long)(bits >> t->shift) - t->base;
+        if (k >= t->n3) k = t->n3 - 1;
+        if (k < 0) k = 0;
+        c = t->cell + (long long)(t->n1 + t->n2 + k) * BFB_PGP_TABLE_STRIDE;
+        v = y;
+    } else if (x >= 0.0) {
+        int k = (int)(x * t->inv_h2);
+        if (k >= t->n2) k = t->n2 - 1;
+        c = t->cell + (long long)(t->n1 + k) * BFB_PGP_TABLE_STRIDE;
+        v = x;
+    } else if (x >= t->x_lo) {
+        int k = (int)((x - t->x_lo) * t->inv_h1);
+        if (k >= t->n1) k = t->n1 - 1;
+        c = t->cell + (long long)k * BFB_PGP_TABLE_STRIDE;
+        v = x;
+    } else {
+        return bfb_heat_pgp_integral(t->ri, t->rj, l, &t->lens);
+    }
+    const double u = (v - c[0]) * c[1];
+    double p = c[2 + BFB_PGP_TABLE_DEGREE];
+    for (int d = BFB_PGP_TABLE_DEGREE - 1; d >= 0; --d) p = p * u + c[2 + d];
+    return p * (t->x_end - x);
+}
 
 /* Radiation of Table 1, q_rad = e sigma A (T_env^4 - T^4), A = 4 pi r^2 (W). */
 double bfb_heat_radiation(double emissivity, double radius, double temperature, double t_env);

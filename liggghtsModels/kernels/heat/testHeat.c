@@ -192,6 +192,62 @@ static void test_pgp_against_quadrature(void)
     }
 }
 
+/* The tabulated lens integral (fix heat/gran/bfb's fast path): within 1e-12 of the closed
+ * form (relative to max(I, 1e-3 I(contact))) on a dense sweep through every segment, within 1e-8 of the quadrature where the
+ * closed form is checked above, exactly 0 beyond the lens, and continuous at contact. */
+static void test_pgp_table(void)
+{
+    const bfb_heat_lens lenses[3] = {{0.2, 1e-4}, {0.5, 1e-7}, {0.2, 1e-3}};
+    /* at min_gap 1e-7 the closed form itself has round-off of about 1e-11 (its clamped
+     * part is a difference over s = 1e-7 d): the table is checked to 1e-10 there */
+    const double tols[3] = {1e-12, 1e-10, 1e-12};
+    const double radii[4][2] = {{R, R}, {R, 0.8 * R}, {0.6 * R, R}, {R, 0.3 * R}};
+    const double gaps[] = {1e-6, 3e-6, 1e-5, 5e-5, 9.9e-5, 1e-4, 1.01e-4, 3e-4, 1e-3, 3e-3,
+                           1e-2, 0.03, 0.05, 0.1, 0.15, 0.19, 0.199,
+                           -1e-9, -1e-7, -1e-6, -1e-5, -1e-4, -1e-3, -1e-2, -0.03};
+    bfb_heat_pgp_table none;
+    BFB_CHECK(!bfb_heat_pgp_table_build(&none, R, 0.3 * R, &lenses[0], 1e-12)); /* kink in the gaps */
+    for (int m = 0; m < 3; ++m)
+        for (int k = 0; k < 3; ++k) {
+            const double ri = radii[k][0], rj = radii[k][1], db = 2.0 * fmax(ri, rj);
+            bfb_heat_pgp_table t;
+            const int built = bfb_heat_pgp_table_build(&t, ri, rj, &lenses[m], tols[m]);
+            if (m == 1 && k > 0) { /* lens 0.5: the equator kink lies in the gaps (closed form) */
+                BFB_CHECK(!built);
+                continue;
+            }
+            BFB_CHECK(built);
+            if (!built) continue;
+            BFB_CHECK(t.max_rel_error <= tols[m]);
+            double worst = 0.0;
+            const double lo = ri + rj - 0.2 * fmin(ri, rj), hi = bfb_heat_pgp_range(ri, rj, &lenses[m]) * 1.01;
+            for (int n = 0; n <= 200000; ++n) {
+                /* uniform in l, and geometric in the gap (the cells near s are small) */
+                const double l = n % 2 ? lo + (hi - lo) * n / 200000.0
+                                       : ri + rj + t.s * pow(1.0 + t.x_end / t.s, n / 200000.0) - t.s * 0.5;
+                const double exact = bfb_heat_pgp_integral(ri, rj, l, &lenses[m]);
+                const double got = bfb_heat_pgp_table_integral(&t, l);
+                if (exact == 0.0) { BFB_CHECK(got == 0.0); continue; }
+                worst = fmax(worst, fabs(got - exact) / fmax(exact, t.floor));
+            }
+            BFB_CHECK(worst <= tols[m]);
+            if (m == 0) {
+                for (size_t g = 0; g < sizeof gaps / sizeof gaps[0]; ++g) {
+                    const double l = ri + rj + gaps[g] * db;
+                    if (l >= bfb_heat_pgp_range(ri, rj, &lenses[m])) continue;
+                    BFB_CHECK_CLOSE(bfb_heat_pgp_table_integral(&t, l), reference_pgp(ri, rj, l, 0.2, 1e-4), 1e-8);
+                }
+                BFB_CHECK(bfb_heat_pgp_table_integral(&t, bfb_heat_pgp_range(ri, rj, &lenses[m])) == 0.0);
+                const double at = bfb_heat_pgp_table_integral(&t, ri + rj);
+                BFB_CHECK_CLOSE(bfb_heat_pgp_table_integral(&t, (ri + rj) * (1 - 1e-12)), at, 1e-6);
+                BFB_CHECK_CLOSE(bfb_heat_pgp_table_integral(&t, (ri + rj) * (1 + 1e-12)), at, 1e-6);
+            }
+            printf("pgp table r %.2f/%.2f lens %.1f min_gap %.0e: %d+%d+%d cells, build check %.1e, sweep %.1e\n",
+                   ri / R, rj / R, lenses[m].lens, lenses[m].min_gap, t.n1, t.n2, t.n3, t.max_rel_error, worst);
+            bfb_heat_pgp_table_free(&t);
+        }
+}
+
 static void test_pgp_beyond_lens_and_continuity(void)
 {
     const bfb_heat_lens lens = {0.2, 1e-4};
@@ -307,6 +363,7 @@ int main(void)
     test_contact_radius();
     test_pgp_against_quadrature();
     test_pgp_beyond_lens_and_continuity();
+    test_pgp_table();
     test_pair_and_exchange();
     test_radiation();
     return bfb_check_summary("testHeat");
