@@ -3,12 +3,15 @@
 
 Part 1 (labelling): on structured gas-fraction fields of 1e6 cells (2-D, one
 cell thick) and 1e7 cells (3-D), the labelling step of bfbBubbles (threshold +
-one raster-order union-find pass over lower-numbered neighbours, from the
-mesh's faces or, for -vertexConnectivity, from the cells around each point; the
-same C code and the same once-per-mesh topology preparation as the tool, called through ctypes from
-libbfbbubbles_label.so) and scipy.ndimage.label (threshold + label, with the
+connected components, with the lower-neighbour lists from the mesh's faces or,
+for -vertexConnectivity, from the cells around each point; the same C code and
+the same once-per-mesh topology preparation as the tool, called through ctypes
+from libbfbbubbles_label.so) and scipy.ndimage.label (threshold + label, with the
 cross structure for faces and the full 3^d structure for points) run on the
-same in-memory float64 array, alternately, REPEAT times each. Medians,
+same in-memory float64 array, alternately, REPEAT times each. On these
+blockMesh-ordered meshes bfbBubbles recognises a structured grid (once per mesh)
+and labels runs of gas cells along the rows; the general lower-neighbour pass,
+which any other mesh gets, is timed in the same loop for comparison. Medians,
 the ratio scipy/ours (>= 1: ours at least as fast) and seconds per million
 cells are reported; the labels are checked to be identical.
 
@@ -18,7 +21,7 @@ itself (reading its fields, labelling, properties, statistics, tracking:
 /perTime/elapsed) and its setup (mesh reading and topology: the setup_time
 attribute); the per-time cost should grow linearly with the cell count.
 
-usage: run_benchmark.py [--build /tmp/build-bubbles] [--out DIR] [--repeat 5] [--quick]
+usage: run_benchmark.py [--build /tmp/build-bubbles] [--out DIR] [--repeat 5] [--quick] [--label-only]
 Results: DIR/bubbles_speed.json and DIR/bubbles_speed.md
 (default DIR: benchmarks/results of this repository).
 """
@@ -86,6 +89,11 @@ def load_lib(build):
     lib.bfb_api_lower.restype = ctypes.c_long
     lib.bfb_api_label.argtypes = [ctypes.c_long, P, P, P, P, ctypes.c_double, P, P, P]
     lib.bfb_api_label.restype = ctypes.c_long
+    lib.bfb_api_grid_new.argtypes = [ctypes.c_long, P, P, P, P]
+    lib.bfb_api_grid_new.restype = P
+    lib.bfb_api_grid_label.argtypes = [P, P, ctypes.c_double, P, P, P]
+    lib.bfb_api_grid_label.restype = ctypes.c_long
+    lib.bfb_api_grid_free.argtypes = [P]
     return lib
 
 
@@ -111,39 +119,59 @@ def bench_label(lib, shape, repeat):
         lo_dom = np.empty(n, np.int32)
         k = lib.bfb_api_lower(mode, n, na, ptr(a), ptr(b), ptr(lo_off), ptr(lo_adj), ptr(lo_dom), cap)
         assert k >= 0
-        lower[conn] = (lo_off, lo_adj[:k].copy(), lo_dom if mode == 1 else None)
-        del lo_adj
+        lo_adj = lo_adj[:k].copy()
+        dom = lo_dom if mode == 1 else None
+        # the structured-grid recognition bfbBubbles does once per mesh
+        dims = np.zeros(4, np.int64)
+        grid = lib.bfb_api_grid_new(n, ptr(lo_off), ptr(lo_adj), ptr(dom) if dom is not None else None, ptr(dims))
+        lower[conn] = (lo_off, lo_adj, dom, grid, dims[:3].tolist())
     del owner, neighbour, cp_off, cp
     nd = len(shape) if shape[0] > 1 else 2
     arr = eps if shape[0] > 1 else eps[0]
     out = {}
     for conn in ("face", "vertex"):
         structure = ndimage.generate_binary_structure(nd, 1 if conn == "face" else nd)
-        lo_off, lo_adj, lo_dom = lower[conn]
+        lo_off, lo_adj, lo_dom, grid, dims = lower[conn]
         dom_ptr = ptr(lo_dom) if lo_dom is not None else None
 
-        def ours():
+        def general():
             return lib.bfb_api_label(n, ptr(lo_off), ptr(lo_adj), dom_ptr, ptr(flat), THR, ptr(label), ptr(mask),
                                      ptr(work))
+
+        def structured():
+            # bfbBubbles passes no byte mask on this path (it needs only the labels)
+            return lib.bfb_api_grid_label(grid, ptr(flat), THR, ptr(label), None, ptr(work))
+
+        ours = structured if grid else general
 
         def theirs():
             return ndimage.label(arr > THR, structure=structure)
 
-        ours(); theirs()                        # warm up: page in the buffers
-        t_ours, t_scipy = [], []
-        for _ in range(repeat):               # alternate, so that both see the same machine state
+        ours(); general(); theirs()             # warm up: page in the buffers
+        t_ours, t_gen, t_scipy = [], [], []
+        for _ in range(repeat):               # alternate, so that all see the same machine state
             t0 = time.perf_counter(); nc = ours(); t_ours.append(time.perf_counter() - t0)
+            lab_ours = label.copy()
+            t0 = time.perf_counter(); ng = general(); t_gen.append(time.perf_counter() - t0)
             t0 = time.perf_counter(); L, ns = theirs(); t_scipy.append(time.perf_counter() - t0)
         ref = L.ravel().astype(np.int64) - 1
-        identical = bool(nc == ns and np.array_equal(ref, label))
-        mo, ms = float(np.median(t_ours)), float(np.median(t_scipy))
+        identical = bool(nc == ns and np.array_equal(ref, lab_ours))
+        identical_gen = bool(ng == ns and np.array_equal(ref, label))
+        mo, mg, ms = float(np.median(t_ours)), float(np.median(t_gen)), float(np.median(t_scipy))
         out[conn] = dict(cells=n, components=int(nc), gas_fraction=float(mask.mean()), identical_labels=identical,
+                         path="structured %dx%dx%d" % tuple(dims) if grid else "general",
                          ours_median_s=mo, scipy_median_s=ms, ratio_scipy_over_ours=ms / mo,
                          ours_min_s=min(t_ours), scipy_min_s=min(t_scipy), ratio_of_minima=min(t_scipy) / min(t_ours),
                          ours_s_per_Mcell=mo / (n / 1e6), scipy_s_per_Mcell=ms / (n / 1e6),
-                         ours_all_s=t_ours, scipy_all_s=t_scipy)
-        print("  %-6s %9d cells: ours %.4f s, scipy %.4f s, ratio %.2f, ours %.4f s/Mcell, labels identical: %s"
-              % (conn, n, mo, ms, ms / mo, mo / (n / 1e6), identical), flush=True)
+                         general_median_s=mg, ratio_scipy_over_general=ms / mg,
+                         general_identical_labels=identical_gen,
+                         ours_all_s=t_ours, general_all_s=t_gen, scipy_all_s=t_scipy)
+        print("  %-6s %9d cells: ours %.4f s (%s), scipy %.4f s, ratio %.2f, ours %.4f s/Mcell, labels identical: %s;"
+              " general path %.4f s, ratio %.2f, identical: %s"
+              % (conn, n, mo, out[conn]["path"], ms, ms / mo, mo / (n / 1e6), identical, mg, ms / mg, identical_gen),
+              flush=True)
+        if grid:
+            lib.bfb_api_grid_free(grid)
     return out
 
 
@@ -189,6 +217,7 @@ def main():
     ap.add_argument("--out", default=os.path.join(REPO, "benchmarks", "results"))
     ap.add_argument("--repeat", type=int, default=5)
     ap.add_argument("--quick", action="store_true", help="small sizes, for a smoke test")
+    ap.add_argument("--label-only", action="store_true", help="part 1 only, print the table, write nothing")
     args = ap.parse_args()
     tool = os.path.join(args.build, "bin", "bfbBubbles")
     lib = load_lib(args.build)
@@ -201,6 +230,8 @@ def main():
     print("labelling step (threshold %.2f), median of %d runs" % (THR, args.repeat), flush=True)
     # the 2-D case is cheap: three times the repeats, for a steadier median on a shared machine
     res["labelling"] = {k: bench_label(lib, s, args.repeat * (3 if k == "2d" else 1)) for k, s in shapes.items()}
+    if args.label_only:
+        return
     sizes = [250, 500, 1000, 1414] if not args.quick else [50, 100]
     print("whole tool, per time directory", flush=True)
     work = tempfile.mkdtemp(prefix="bubbles_speed_")
@@ -225,15 +256,20 @@ def main():
           "Machine: %s, %d CPUs; numpy %s, scipy %s. Median of %d runs (3-D; 2-D: %d); threshold eps_g > %.2f." % (
               res["machine"]["platform"], res["machine"]["cpus"], np.__version__, scipy.__version__, args.repeat,
               3 * args.repeat, THR), "",
-          "## Labelling step: bfbBubbles (union-find) against scipy.ndimage.label, same array", "",
-          "| field | connectivity | cells | components | ours median (s) | scipy median (s) | ratio scipy/ours | ours s/Mcell | scipy s/Mcell | ratio of minima | identical labels |",
-          "|---|---|---|---|---|---|---|---|---|---|---|"]
+          "## Labelling step: bfbBubbles against scipy.ndimage.label, same array", "",
+          "`ours` is what bfbBubbles runs on these meshes: the structured-grid path (the mesh is recognised once as a",
+          "raster-ordered block; runs of gas cells per row, joined to the overlapping runs of the neighbouring earlier",
+          "rows). `general` is the path for any other mesh (one union-find pass over each cell's lower neighbours),",
+          "timed in the same interleaved loop.", "",
+          "| field | connectivity | cells | components | ours median (s) | scipy median (s) | ratio scipy/ours | ours s/Mcell | scipy s/Mcell | ratio of minima | identical labels | general median (s) | ratio scipy/general | general identical |",
+          "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for k, d in res["labelling"].items():
         for conn, x in d.items():
-            md.append("| %s | %s | %d | %d | %.4f | %.4f | %.2f | %.4f | %.4f | %.2f | %s |" % (
+            md.append("| %s | %s | %d | %d | %.4f | %.4f | %.2f | %.4f | %.4f | %.2f | %s | %.4f | %.2f | %s |" % (
                 k, conn, x["cells"], x["components"], x["ours_median_s"], x["scipy_median_s"],
                 x["ratio_scipy_over_ours"], x["ours_s_per_Mcell"], x["scipy_s_per_Mcell"], x["ratio_of_minima"],
-                x["identical_labels"]))
+                x["identical_labels"], x["general_median_s"], x["ratio_scipy_over_general"],
+                x["general_identical_labels"]))
     md += ["", "## Whole tool per time directory (parsing, labelling, properties, statistics)", "",
            "| format | cells | whole run, %d times (s) | mesh + setup (s) | per time directory (s) | per time s/Mcell |" % NT,
            "|---|---|---|---|---|---|"]

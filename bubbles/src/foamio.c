@@ -286,7 +286,8 @@ int foam_expect_eof(foam_stream *s)
 }
 
 /* Skip a balanced group whose opening punctuation has been read. */
-static int skip_group(foam_stream *s, char open);
+static int skip_group_at(foam_stream *s, char open, int level);
+#define skip_group(s, open) skip_group_at((s), (open), 1)
 
 /* List<T> element sizes in binary streams. */
 static int binary_elem_size(const foam_stream *s, const char *type)
@@ -331,11 +332,11 @@ static int skip_binary_list(foam_stream *s, const char *type)
     return foam_fail(s, &t, "'(' or '{' after the list size");
 }
 
-static int skip_group(foam_stream *s, char open)
+/* level: nesting depth of this group (the recursion is bounded by it). */
+static int skip_group_at(foam_stream *s, char open, int level)
 {
     char close = open == '(' ? ')' : open == '{' ? '}' : ']';
     foam_token t;
-    int depth = 0;
     for (;;) {
         if (foam_next(s, &t) < 0) return -1;
         if (t.type == FT_EOF) {
@@ -348,9 +349,8 @@ static int skip_group(foam_stream *s, char open)
         }
         if (t.type != FT_PUNCT) continue;
         if (t.punct == '(' || t.punct == '{' || t.punct == '[') {
-            if (++depth > 64) return foam_failf(s, "nesting deeper than 64");
-            if (skip_group(s, t.punct) < 0) return -1;
-            depth--;
+            if (level >= 64) return foam_failf(s, "nesting deeper than 64");
+            if (skip_group_at(s, t.punct, level + 1) < 0) return -1;
         } else if (t.punct == ')' || t.punct == '}' || t.punct == ']') {
             if (t.punct != close) {
                 char e[40]; snprintf(e, sizeof e, "'%c'", close);

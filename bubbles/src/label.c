@@ -148,6 +148,240 @@ long bfb_label_lower(long ncells, const int32_t *restrict lo_off, const int32_t 
     return compact(ncells, mask, label, p);
 }
 
+/* ------------------------------------------------------------ structured grids */
+
+/* Is q among the lower neighbours of c? */
+static int has_lower(const int32_t *off, const int32_t *adj, const int32_t *dom, long c, long q)
+{
+    if (dom && dom[c] == q) return 1;
+    for (int32_t j = off[c]; j < off[c + 1]; j++) if (adj[j] == q) return 1;
+    return 0;
+}
+
+/* Exactly the lower neighbours of an n[0] x n[1] x n[2] raster-ordered grid? */
+static int grid_matches(const int32_t *off, const int32_t *adj, const int32_t *dom, const long n[3], int vertex)
+{
+    const long a = n[0], b = n[1], ab = a * b;
+    long c = 0;
+    for (long k = 0; k < n[2]; k++)
+        for (long j = 0; j < b; j++)
+            for (long i = 0; i < a; i++, c++) {
+                int32_t want[13];
+                int ne = 0;
+                /* q = c - (di, dj, dk), lower in raster order */
+                for (int dk = 0; dk <= 1; dk++)
+                    for (int dj = -1; dj <= 1; dj++)
+                        for (int di = -1; di <= 1; di++) {
+                            if (dk == 0 && (dj < 0 || (dj == 0 && di <= 0))) continue;
+                            if (!vertex && (di != 0) + (dj != 0) + dk != 1) continue;
+                            if (i - di < 0 || i - di >= a || j - dj < 0 || j - dj >= b || k - dk < 0) continue;
+                            want[ne++] = (int32_t)(c - di - dj * a - dk * ab);
+                        }
+                int have = (int)(off[c + 1] - off[c]) + (dom && dom[c] >= 0);
+                if (have != ne) return 0;
+                uint32_t seen = 0;
+                for (int32_t jj = off[c] - (dom && dom[c] >= 0); jj < off[c + 1]; jj++) {
+                    int32_t q = jj < off[c] ? dom[c] : adj[jj];
+                    int t = 0;
+                    while (t < ne && want[t] != q) t++;
+                    if (t == ne) return 0;
+                    seen |= 1u << t;
+                }
+                if (__builtin_popcount(seen) != ne) return 0;
+            }
+    return 1;
+}
+
+void bfb_grid_free(bfb_grid *g)
+{
+    free(g->runs); free(g->rowrun); free(g->bits);
+    memset(g, 0, sizeof *g);
+}
+
+int bfb_grid_detect(long ncells, const int32_t *off, const int32_t *adj, const int32_t *dom, bfb_grid *g)
+{
+    memset(g, 0, sizeof *g);
+    if (ncells < 1 || ncells >= INT32_MAX / 2) return 0;
+    /* candidate dimensions: the first cell without its predecessor as a
+     * neighbour starts the second row, the first row start without the cell
+     * one row back starts the second layer */
+    long n[3];
+    int vertex = -1;
+    /* with point connectivity and rows of two cells the first test finds no
+     * row start (the cell two back is always also a neighbour): try 2 then */
+    for (int attempt = 0; attempt < 2 && vertex < 0; attempt++) {
+        n[0] = ncells;
+        if (attempt == 1) n[0] = 2;
+        else for (long c = 1; c < ncells; c++) if (!has_lower(off, adj, dom, c, c - 1)) { n[0] = c; break; }
+        if (ncells % n[0] || (attempt == 1 && n[0] == ncells)) continue;
+        n[1] = ncells / n[0];
+        for (long r = 1; r * n[0] < ncells; r++)
+            if (!has_lower(off, adj, dom, r * n[0], (r - 1) * n[0])) { n[1] = r; break; }
+        if (ncells % (n[0] * n[1])) continue;
+        n[2] = ncells / (n[0] * n[1]);
+        if (grid_matches(off, adj, dom, n, 0)) vertex = 0;
+        else if (grid_matches(off, adj, dom, n, 1)) vertex = 1;
+    }
+    if (vertex < 0) return 0;
+    long rows = n[1] * n[2], nw = (n[0] + 63) / 64;
+    g->runs = malloc(sizeof(int32_t) * (size_t)(ncells + rows + 2));
+    g->rowrun = malloc(sizeof(int32_t) * (size_t)(rows + 1));
+    g->bits = malloc(sizeof(uint64_t) * (size_t)(nw + 1 + 256));
+    if (!g->runs || !g->rowrun || !g->bits) { bfb_grid_free(g); return -1; }
+    uint64_t *expand = g->bits + nw + 1;
+    for (int v = 0; v < 256; v++) {
+        uint64_t x = 0;
+        for (int k = 0; k < 8; k++) if (v & (1 << k)) x |= (uint64_t)1 << (8 * k);
+        expand[v] = x;
+    }
+    memcpy(g->n, n, sizeof n);
+    g->vertex = vertex;
+    return 1;
+}
+
+/* One row of eps > thr as bits (bits past nx zero), and as bytes when mask is set. */
+static inline void row_bits(const double *restrict e, long nx, double thr, uint64_t *restrict bits,
+                            uint8_t *restrict mask, const uint64_t *restrict expand)
+{
+    long w = 0, c = 0;
+#if defined(__SSE2__)
+    const __m128d t = _mm_set1_pd(thr);
+    for (; c + 64 <= nx; c += 64, w++) {
+        uint64_t x = 0;
+        for (int b = 0; b < 64; b += 8) {
+            const double *q = e + c + b;
+            unsigned m8 = (unsigned)(_mm_movemask_pd(_mm_cmpgt_pd(_mm_loadu_pd(q), t))
+                        | _mm_movemask_pd(_mm_cmpgt_pd(_mm_loadu_pd(q + 2), t)) << 2
+                        | _mm_movemask_pd(_mm_cmpgt_pd(_mm_loadu_pd(q + 4), t)) << 4
+                        | _mm_movemask_pd(_mm_cmpgt_pd(_mm_loadu_pd(q + 6), t)) << 6);
+            x |= (uint64_t)m8 << b;
+            if (mask) memcpy(mask + c + b, &expand[m8], 8);
+        }
+        bits[w] = x;
+    }
+#else
+    (void)expand;
+#endif
+    for (; c < nx; c += 64, w++) {
+        uint64_t x = 0;
+        long lim = nx - c < 64 ? nx - c : 64;
+        for (long b = 0; b < lim; b++) {
+            uint64_t v = e[c + b] > thr;
+            x |= v << b;
+            if (mask) mask[c + b] = (uint8_t)v;
+        }
+        bits[w] = x;
+    }
+    bits[w] = 0;
+}
+
+static inline void uf_unite(int32_t *p, int32_t a, int32_t b)
+{
+    a = uf_find(p, a);
+    b = uf_find(p, b);
+    if (a < b) p[b] = a;
+    else if (b < a) p[a] = b;
+}
+
+/* Join the runs i0..i1 of this row with the overlapping runs q0..q1 of an
+ * earlier row. Runs k = [B[2k], B[2k+1]) in columns; ext = 1 widens by one
+ * cell (diagonal contact). Both lists are sorted and disjoint with gaps, so
+ * the one that ends first can be dropped after each test. */
+static inline void join_rows(const int32_t *restrict B, int32_t *restrict p, int32_t i, int32_t i1, int32_t q,
+                             int32_t q1, int ext)
+{
+    while (i < i1 && q < q1) {
+        int32_t s = B[2 * i], e = B[2 * i + 1] + ext, qs = B[2 * q], qe = B[2 * q + 1] + ext;
+        if (qe <= s) { q++; continue; }
+        if (qs >= e) { i++; continue; }
+        uf_unite(p, i, q);
+        if (qe < e) q++;
+        else i++;
+    }
+}
+
+/* L[a..b) = v; unless exact, by 16-byte stores that may write up to eight cells past b. */
+static inline void fill_row(int32_t *restrict L, int32_t a, int32_t b, int32_t v, int exact)
+{
+#if defined(__SSE2__)
+    if (!exact) {
+        const __m128i x = _mm_set1_epi32(v);
+        _mm_storeu_si128((__m128i *)(L + a), x);          /* most runs are short: no loop test */
+        _mm_storeu_si128((__m128i *)(L + a + 4), x);
+        for (int32_t c = a + 8; c < b; c += 4) _mm_storeu_si128((__m128i *)(L + c), x);
+        return;
+    }
+#endif
+    (void)exact;
+    for (int32_t c = a; c < b; c++) L[c] = v;
+}
+
+long bfb_label_grid(const bfb_grid *g, const double *restrict eps, double thr, uint8_t *restrict mask,
+                    int32_t *restrict label, int32_t *restrict p)
+{
+    const long nx = g->n[0], ny = g->n[1], nz = g->n[2], nw = (nx + 63) / 64;
+    int32_t *restrict B = g->runs, *restrict rr = g->rowrun;
+    uint64_t *restrict bits = g->bits;
+    const uint64_t *expand = g->bits + nw + 1;
+    const int ext = g->vertex;
+    int32_t nr = 0;
+    long row = 0;
+    for (long k = 0; k < nz; k++)
+        for (long j = 0; j < ny; j++, row++) {
+            row_bits(eps + row * nx, nx, thr, bits, mask ? mask + row * nx : NULL, expand);
+            /* run boundaries: the bits that differ from the bit before */
+            int32_t m = 2 * nr;
+            uint64_t carry = 0;
+            for (long w = 0; w < nw; w++) {
+                uint64_t x = bits[w], t = x ^ ((x << 1) | carry);
+                carry = x >> 63;
+                while (t) {
+                    B[m++] = (int32_t)(64 * w + __builtin_ctzll(t));
+                    t &= t - 1;
+                }
+            }
+            if (m & 1) B[m++] = (int32_t)nx;
+            int32_t r0 = nr, r1 = m / 2;
+            rr[row] = r0;
+            for (int32_t i = r0; i < r1; i++) p[i] = i;
+            nr = r1;
+            if (r0 == r1) continue;
+            if (j > 0) join_rows(B, p, r0, r1, rr[row - 1], r0, ext);
+            if (k > 0) {
+                long b = row - ny;
+                join_rows(B, p, r0, r1, rr[b], rr[b + 1], ext);
+                if (ext) {
+                    if (j > 0) join_rows(B, p, r0, r1, rr[b - 1], rr[b], 1);
+                    if (j + 1 < ny) join_rows(B, p, r0, r1, rr[b + 1], rr[b + 2], 1);
+                }
+            }
+        }
+    rr[row] = nr;
+    /* Number the sets in run order (= order of their lowest cell): p[k] < k
+     * for a non-root, whose root already holds its number. Then write the
+     * rows, gaps (-1) and runs in turn, in whole 16-byte stores: a store may
+     * run past the end of its gap or run into what is written next, except
+     * within eight cells of the end of the array, written cell by cell. */
+    long ncomp = 0;
+    const long nrows = ny * nz;
+    for (long r = 0; r < nrows; r++) {
+        int32_t *restrict L = label + r * nx;
+        int32_t pos = 0;
+        const int last = (r + 1) * nx + 8 > nrows * nx;     /* a store past the row could leave the array */
+        for (int32_t i = rr[r]; i < rr[r + 1]; i++) {
+            int32_t q = p[i];
+            int32_t v = q == i ? (int32_t)ncomp++ : p[q];
+            p[i] = v;
+            int32_t s = B[2 * i], e = B[2 * i + 1];
+            fill_row(L, pos, s, -1, last);
+            fill_row(L, s, e, v, last);
+            pos = e;
+        }
+        fill_row(L, pos, (int32_t)nx, -1, last);
+    }
+    return ncomp;
+}
+
 int bfb_lower_from_faces(long ncells, long ninternal, const int32_t *owner, const int32_t *neighbour,
                          int32_t **lo_off, int32_t **lo_adj)
 {

@@ -9,7 +9,9 @@
  * cells, as scipy.ndimage.label does on an array: each gas cell looks only at
  * its lower-numbered neighbours, given once per mesh as a CSR ("lower
  * adjacency"), built from the faces (face connectivity) or from the cells
- * around every point (-vertexConnectivity, the Fig. 1 stencil). */
+ * around every point (-vertexConnectivity, the Fig. 1 stencil). On a mesh
+ * recognised as a structured grid (bfb_grid_detect) bfb_label_grid gives the
+ * same result from runs of gas cells along the rows. */
 #ifndef BFB_LABEL_H
 #define BFB_LABEL_H
 
@@ -31,6 +33,29 @@ int bfb_lower_from_points(long ncells, long npoints, const int32_t *cp_off, cons
  * lo_dom: from bfb_lower_from_points, or NULL (faces). Returns the number of components. */
 long bfb_label_lower(long ncells, const int32_t *lo_off, const int32_t *lo_adj, const int32_t *lo_dom,
                      const double *eps, double threshold, uint8_t *mask, int32_t *label, int32_t *work);
+
+/* Structured grids. bfb_grid_detect checks, once per mesh, whether a lower
+ * adjacency (lo_dom may be NULL) is exactly that of an n[0] x n[1] x n[2] block
+ * of cells numbered in raster order, n[0] fastest (blockMesh's numbering of a
+ * single block; a one-cell-thick 2-D mesh has n[2] = 1), with face (6/4
+ * neighbours) or point (26/8 neighbours) connectivity. If so it fills g (and
+ * allocates its run buffers) and returns 1; 0 if not (g zeroed, use
+ * bfb_label_lower), -1 on allocation failure. */
+typedef struct {
+    long n[3];
+    int vertex;           /* 1: point connectivity, 0: face */
+    void *runs;           /* (start, end) columns of every run, worst case (ncells + rows) / 2 */
+    int32_t *rowrun;      /* first run of each row, rows + 1 */
+    uint64_t *bits;       /* one row of the mask, bit-packed, plus a zero word */
+} bfb_grid;
+int bfb_grid_detect(long ncells, const int32_t *lo_off, const int32_t *lo_adj, const int32_t *lo_dom, bfb_grid *g);
+void bfb_grid_free(bfb_grid *g);
+/* Same result as bfb_label_lower with the adjacency g was detected from, by
+ * runs of gas cells along the rows: a run joins the runs of the neighbouring
+ * earlier rows that overlap it (widened by one cell for point connectivity).
+ * work: ncells int32 (run parents). mask may be NULL (not written). */
+long bfb_label_grid(const bfb_grid *g, const double *eps, double threshold, uint8_t *mask, int32_t *label,
+                    int32_t *work);
 
 /* Reference labellings straight from the mesh (mask bytes must be 0 or 1; used by the tests to check the
  * fast path): union over internal faces whose two cells are gas, or over the

@@ -42,3 +42,27 @@ long bfb_api_label(long ncells, const int32_t *lo_off, const int32_t *lo_adj, co
 {
     return bfb_label_lower(ncells, lo_off, lo_adj, lo_dom, eps, thr, mask, label, work);
 }
+
+/* Structured-grid labelling (what bfbBubbles uses when bfb_grid_detect
+ * recognises the mesh): returns a handle, or NULL when the lower adjacency is
+ * not that of a raster-ordered structured grid (or on allocation failure).
+ * dims (4 longs, may be NULL): n[0], n[1], n[2] and 1 for point connectivity. */
+void *bfb_api_grid_new(long ncells, const int32_t *lo_off, const int32_t *lo_adj, const int32_t *lo_dom, long *dims)
+{
+    bfb_grid *g = malloc(sizeof *g);
+    if (!g) return NULL;
+    if (bfb_grid_detect(ncells, lo_off, lo_adj, lo_dom, g) != 1) { free(g); return NULL; }
+    if (dims) { dims[0] = g->n[0]; dims[1] = g->n[1]; dims[2] = g->n[2]; dims[3] = g->vertex; }
+    return g;
+}
+
+long bfb_api_grid_label(void *g, const double *eps, double thr, int32_t *label, uint8_t *mask, int32_t *work)
+{
+    return bfb_label_grid(g, eps, thr, mask, label, work);
+}
+
+void bfb_api_grid_free(void *g)
+{
+    if (g) bfb_grid_free(g);
+    free(g);
+}

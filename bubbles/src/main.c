@@ -351,6 +351,7 @@ typedef struct {
     uint8_t *mask;
     int32_t *label, *work, *prev_label;
     int32_t *lo_off, *lo_adj, *lo_dom; /* lower adjacency for the chosen connectivity, built once */
+    bfb_grid grid;        /* n[0] > 0: the mesh is a raster-ordered structured grid, labelled by runs */
     long prev_nb, prev_first;
     double prev_time;
     int next_track;
@@ -502,6 +503,8 @@ static int setup(ctx *C)
     C->prev_label = xcalloc((size_t)nc, sizeof(int32_t));
     if ((o->vertex ? bfb_lower_from_points(nc, m->npoints, m->cp_off, m->cp_pts, &C->lo_off, &C->lo_adj, &C->lo_dom)
                    : bfb_lower_from_faces(nc, m->ninternal, m->owner, m->neighbour, &C->lo_off, &C->lo_adj)) < 0)
+        return fail("out of memory building the cell adjacency");
+    if (bfb_grid_detect(nc, C->lo_off, C->lo_adj, C->lo_dom, &C->grid) < 0)
         return fail("out of memory building the cell adjacency");
     C->prev_nb = -1;
     return 0;
@@ -763,7 +766,9 @@ static int analyse_time(ctx *C, int ti, const time_dir *td)
     free(sec);
 
     /* Labelling. */
-    long ncomp = bfb_label_lower(nc, C->lo_off, C->lo_adj, C->lo_dom, eps, o->threshold, C->mask, C->label, C->work);
+    long ncomp = C->grid.n[0] ? bfb_label_grid(&C->grid, eps, o->threshold, NULL, C->label, C->work)
+                              : bfb_label_lower(nc, C->lo_off, C->lo_adj, C->lo_dom, eps, o->threshold, C->mask, C->label,
+                                                C->work);
 
     /* Per-component sums over the gas cells. */
     bfb_bubble *B = xcalloc((size_t)(ncomp ? ncomp : 1), sizeof *B);
@@ -936,6 +941,10 @@ static int write_outputs(ctx *C)
     r |= h5o_attr_str(f, "field_kind", o->solid ? "solid fraction (eps_g = 1 - value)" : "gas fraction");
     r |= h5o_attr_double(f, "threshold", o->threshold);
     r |= h5o_attr_str(f, "connectivity", o->vertex ? "vertex" : "face");
+    char lpath[96] = "general (lower-neighbour union-find)";
+    if (C->grid.n[0])
+        snprintf(lpath, sizeof lpath, "structured %ldx%ldx%ld (row runs)", C->grid.n[0], C->grid.n[1], C->grid.n[2]);
+    r |= h5o_attr_str(f, "labelling", lpath);
     r |= h5o_attr_str(f, "freeboard_rule", o->freeboard == FB_OUTLET ? "outlet" : o->freeboard == FB_HEIGHT ? "height" : "none");
     r |= h5o_attr_double(f, "bed_voidage", o->bed_voidage);
     r |= h5o_attr_str(f, "bed_surface_rule", o->bed_from_top ? "top" : "first");
@@ -1294,7 +1303,7 @@ int main(int argc, char **argv)
     free(times);
     if (o.plot && run_plot(&o) < 0) return 1;
     free(C.h); free(C.acell); free(C.bin); free(C.wallc); free(C.outc); free(C.bin_vol); free(C.eps_prof_sum);
-    free(C.mask); free(C.label); free(C.work); free(C.prev_label); free(C.lo_off); free(C.lo_adj); free(C.lo_dom); free(C.all.v); free(C.ev.v); free(C.ts);
+    free(C.mask); free(C.label); free(C.work); free(C.prev_label); free(C.lo_off); free(C.lo_adj); free(C.lo_dom); bfb_grid_free(&C.grid); free(C.all.v); free(C.ev.v); free(C.ts);
     bfb_mesh_free(&C.m);
     return 0;
 }

@@ -12,6 +12,19 @@
 #include <stdlib.h>
 #include <string.h>
 
+/* A mesh recognised as a structured grid must label by runs exactly as the general path. */
+static void check_grid(long n, const int32_t *lo, const int32_t *la, const int32_t *ld, const double *eps, long nl,
+                       const int32_t *lab)
+{
+    bfb_grid g;
+    if (bfb_grid_detect(n, lo, la, ld, &g) != 1) return;
+    int32_t *l2 = malloc(sizeof(int32_t) * (size_t)n), *w2 = malloc(sizeof(int32_t) * (size_t)n);
+    if (l2 && w2 && (bfb_label_grid(&g, eps, 0.8, NULL, l2, w2) != nl || memcmp(l2, lab, sizeof(int32_t) * (size_t)n)))
+        abort();
+    free(l2); free(w2);
+    bfb_grid_free(&g);
+}
+
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 {
     if (size < 1) return 0;
@@ -55,13 +68,15 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         for (long c = 0; c < m.ncells; c++) eps[c] = (c * 7919 % 5) > 1 ? 0.9 : 0.5;
         int32_t *lo, *la;
         if (bfb_lower_from_faces(m.ncells, m.ninternal, m.owner, m.neighbour, &lo, &la) == 0) {
-            bfb_label_lower(m.ncells, lo, la, NULL, eps, 0.8, mask, lab, w);
+            long nl = bfb_label_lower(m.ncells, lo, la, NULL, eps, 0.8, mask, lab, w);
+            check_grid(m.ncells, lo, la, NULL, eps, nl, lab);
             free(lo); free(la);
         }
         int32_t *ld;
         if (bfb_mesh_build_cell_points(&m, e2, sizeof e2) == 0 &&
             bfb_lower_from_points(m.ncells, m.npoints, m.cp_off, m.cp_pts, &lo, &la, &ld) == 0) {
-            bfb_label_lower(m.ncells, lo, la, ld, eps, 0.8, mask, lab, w);
+            long nl = bfb_label_lower(m.ncells, lo, la, ld, eps, 0.8, mask, lab, w);
+            check_grid(m.ncells, lo, la, ld, eps, nl, lab);
             free(lo); free(la); free(ld);
         }
         free(eps); free(mask); free(lab); free(w);

@@ -232,6 +232,92 @@ static void test_lower_vs_reference(void)
     free(eps); free(mask); free(l1); free(l2); free(w); free(rep);
 }
 
+/* Structured grids: recognised from the lower adjacency (faces listed in any
+ * order), labelled by runs (bfb_label_grid) exactly as the reference unions;
+ * a renumbered or incomplete grid is not recognised. */
+static int grid_case(int nx, int ny, int nz, int perturb)
+{
+    const long n = (long)nx * ny * nz;
+    const int px = nx + 1, py = ny + 1, pz = nz + 1;
+    const long npt = (long)px * py * pz;
+    int32_t *own = malloc(sizeof(int32_t) * 3 * n + 4), *nei = malloc(sizeof(int32_t) * 3 * n + 4);
+    int32_t *cpo = malloc(sizeof(int32_t) * (n + 1)), *cpp = malloc(sizeof(int32_t) * 8 * n);
+    int32_t *perm = malloc(sizeof(int32_t) * n);
+    for (long c = 0; c < n; c++) perm[c] = (int32_t)c;
+    if (perturb == 1 && n > 3) { perm[1] = 2; perm[2] = 1; }          /* two cells renumbered */
+    long nf = 0;
+    for (long c = 0; c < n; c++) {
+        int i = c % nx, j = (c / nx) % ny, k = c / ((long)nx * ny);
+        if (i + 1 < nx) { own[nf] = perm[c]; nei[nf++] = perm[c + 1]; }
+        if (j + 1 < ny) { own[nf] = perm[c]; nei[nf++] = perm[c + nx]; }
+        if (k + 1 < nz) { own[nf] = perm[c]; nei[nf++] = perm[c + (long)nx * ny]; }
+        long b = i + (long)px * (j + (long)py * k);
+        long d[8] = {0, 1, px, px + 1, (long)px * py, (long)px * py + 1, (long)px * py + px, (long)px * py + px + 1};
+        cpo[perm[c]] = 0;
+        for (int q = 0; q < 8; q++) cpp[8 * perm[c] + q] = (int32_t)(b + d[q]);
+    }
+    for (long c = 0; c <= n; c++) cpo[c] = (int32_t)(8 * c);
+    if (perturb == 2 && nf > 0) nf--;                                    /* one face missing */
+    srand(7);
+    for (long f = nf - 1; f > 0; f--) {
+        long g = rand() % (f + 1);
+        int32_t a = own[f], b = nei[f];
+        own[f] = own[g]; nei[f] = nei[g]; own[g] = a; nei[g] = b;
+        if (rand() & 1) { a = own[f]; own[f] = nei[f]; nei[f] = a; }
+    }
+    int32_t *lf, *la, *ro, *rp, *pf, *pa, *pd;
+    CHECK(bfb_lower_from_faces(n, nf, own, nei, &lf, &la) == 0, "lower from faces");
+    CHECK(bfb_reduce_cell_points(n, npt, cpo, cpp, &ro, &rp) == 0, "reduce points");
+    CHECK(bfb_lower_from_points(n, npt, ro, rp, &pf, &pa, &pd) == 0, "lower from points");
+    bfb_grid gf, gp;
+    int df = bfb_grid_detect(n, lf, la, NULL, &gf), dp = bfb_grid_detect(n, pf, pa, pd, &gp);
+    double *eps = malloc(sizeof(double) * n);
+    uint8_t *m1 = malloc(n), *m2 = malloc(n);
+    int32_t *l1 = malloc(4 * n), *l2 = malloc(4 * n), *w = malloc(4 * n), *rep = malloc(4 * npt);
+    int ok = 1;
+    for (int trial = 0; trial < 12 && (df == 1 || dp == 1); trial++) {
+        double fill = trial / 11.0;
+        for (long c = 0; c < n; c++) eps[c] = (rand() / (double)RAND_MAX < fill) ? 0.9 : 0.5;
+        for (long c = 0; c < n; c++) m2[c] = eps[c] > 0.8;
+        if (df == 1) {
+            long a = bfb_label_grid(&gf, eps, 0.8, m1, l1, w);
+            long b = bfb_label_faces(n, nf, own, nei, m2, l2, w);
+            if (!(a == b && !memcmp(l1, l2, 4 * n) && !memcmp(m1, m2, n))) ok = 0;
+            CHECK(a == b && !memcmp(l1, l2, 4 * n) && !memcmp(m1, m2, n), "grid %dx%dx%d faces: fill %.2f: %ld vs %ld",
+                  nx, ny, nz, fill, a, b);
+        }
+        if (dp == 1) {
+            long a = bfb_label_grid(&gp, eps, 0.8, NULL, l1, w);
+            long b = bfb_label_points(n, npt, cpo, cpp, m2, l2, w, rep);
+            if (!(a == b && !memcmp(l1, l2, 4 * n))) ok = 0;
+            CHECK(a == b && !memcmp(l1, l2, 4 * n), "grid %dx%dx%d points: fill %.2f: %ld vs %ld", nx, ny, nz, fill, a, b);
+        }
+    }
+    /* renumbered: neither recognised; a face missing: the face graph not (the points still are a grid) */
+    int res = perturb == 1 ? (df != 0 || dp != 0 ? -1 : 0)
+            : perturb == 2 ? (df != 0 ? -1 : 0) : (df == 1 && dp == 1 ? ok : -1);
+    if (df == 1) bfb_grid_free(&gf);
+    if (dp == 1) bfb_grid_free(&gp);
+    free(own); free(nei); free(cpo); free(cpp); free(perm); free(lf); free(la); free(ro); free(rp); free(pf); free(pa);
+    free(pd); free(eps); free(m1); free(m2); free(l1); free(l2); free(w); free(rep);
+    return res;
+}
+
+static void test_grid(void)
+{
+    /* one-cell-thick 2-D meshes (nz = 1) and 3-D blocks; rows shorter, equal
+     * to and longer than a 64-bit word; single rows and columns */
+    const int dims[][3] = {{1, 1, 1}, {5, 1, 1}, {1, 6, 1}, {3, 3, 1}, {64, 9, 1}, {65, 7, 1}, {130, 5, 1}, {63, 40, 1},
+                           {17, 13, 11}, {4, 3, 5}, {1, 4, 5}, {7, 1, 6}, {66, 3, 4}, {2, 5, 3}};
+    for (size_t t = 0; t < sizeof dims / sizeof dims[0]; t++) {
+        int r = grid_case(dims[t][0], dims[t][1], dims[t][2], 0);
+        CHECK(r == 1, "grid %dx%dx%d: recognised and labelled (%d)", dims[t][0], dims[t][1], dims[t][2], r);
+    }
+    CHECK(grid_case(17, 13, 11, 1) == 0, "renumbered grid not recognised");
+    CHECK(grid_case(40, 30, 1, 1) == 0, "renumbered 2-D grid not recognised");
+    CHECK(grid_case(17, 13, 11, 2) == 0, "grid with a face missing not recognised");
+}
+
 static void test_correlations(void)
 {
     /* Wen-Yu for the paper's base case: 125 um, 1680 kg/m3 in gas at 673 K */
@@ -266,6 +352,7 @@ int main(void)
     test_geometry();
     test_fig1();
     test_lower_vs_reference();
+    test_grid();
     test_correlations();
     if (failures) { printf("%d failure(s)\n", failures); return 1; }
     printf("all core tests passed\n");

@@ -103,6 +103,9 @@ for conn, structure in (([], ndimage.generate_binary_structure(2, 1)), (["-verte
     out = os.path.join(case, "postProcessing", "bubbles_" + name)
     fc.run(["-case", case, "-quiet", "-field", "alpha.air", "-noZero", "-writeLabels", "-output", out] + conn)
     res = fc.load(case, out)
+    lp = res["attrs"]["labelling"]
+    lp = lp.decode() if isinstance(lp, bytes) else str(lp)
+    check(lp.startswith("structured %dx%dx1" % (nx, ny)), "%s: the blockMesh mesh is labelled as a structured grid ('%s')" % (name, lp))
     B = res["bubbles"]
     total = 0
     for ti, tname in enumerate(times):

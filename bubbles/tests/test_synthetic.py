@@ -35,6 +35,10 @@ def run_case(name, mesh, discs, dim, cell, extra_disc=None, tol_vol=0.01):
     fc.write_field(case, 0, "voidfraction", eps, mesh)
     fc.run(["-case", case, "-quiet"])
     res = fc.load(case)
+    lp = res["attrs"]["labelling"]
+    lp = lp.decode() if isinstance(lp, bytes) else str(lp)
+    # hexahedral blocks are recognised as structured grids (labelled by row runs), the prism mesh is not
+    check(lp.startswith("general" if name.startswith("unstructured") else "structured"), "%s: labelling path '%s'" % (name, lp))
     B = res["bubbles"]
     nb = len(B["d_b"])
     check(nb == len(discs), "%s: %d bubbles found, %d expected (erupting one merged with the freeboard and excluded)" % (name, nb, len(discs)))
