@@ -58,10 +58,11 @@ bfb_run_coupled()
     grep -h "^ExecutionTime" log.bfbReactingDEMFoam | tail -1
 }
 
-# Bubbles and phases of the written times (bfbBubbles, postProcessing/bubbles/)
+# Bubbles and phases of the written times, with their plots (bfbBubbles -plot,
+# postProcessing/bubbles/)
 bfb_bubbles()
 {
     bfbBubbles -case . -noZero -U "$Ug" -dp "$dp" -rhop 1680 -rhog 0.27 -mug 3.15e-5 \
-        -bedSurface top > log.bfbBubbles 2>&1 \
+        -bedSurface top -plot > log.bfbBubbles 2>&1 \
         || echo "$name: bfbBubbles failed (log.bfbBubbles)" >&2
 }
