@@ -18,6 +18,7 @@
  * (uniform lists "N{v}"): far above any mesh this tool will see, and small
  * enough that a corrupt size cannot exhaust memory. */
 #define FOAM_MAX_UNIFORM 400000000L
+#define FOAM_MAX_LIST_BYTES 1073741824.0  /* 1 GiB per list */
 
 static void set_path(foam_stream *s, const char *name)
 {
@@ -508,6 +509,12 @@ static int read_list(foam_stream *s, long expected, int ncomp, char kind, void *
         return foam_fail(s, &t, n >= 0 ? "'(' or '{' after the list size" : "a list size or '('");
     size_t esz = kind == 's' ? sizeof(double) : sizeof(int32_t);
     const char *what = kind == 's' ? "a number" : "an integer label";
+    /* A size the file merely claims (mesh lists have no expected size to check it
+     * against) must not decide the allocation alone: cap the list at 1 GiB, far above
+     * any mesh this tool is for (1e7 cells need 0.24 GB of points). */
+    if (n > 0 && (double)n * ncomp * esz > FOAM_MAX_LIST_BYTES)
+        return foam_failf(s, "a list of %ld entries (%.1f GB) exceeds the reader's limit of %.1f GB", n,
+                          (double)n * ncomp * esz / 1e9, FOAM_MAX_LIST_BYTES / 1e9);
     if (t.punct == '{') {                                   /* uniform list N{v} */
         void *a = malloc((size_t)(n ? n : 1) * ncomp * esz);
         if (!a) return foam_failf(s, "out of memory for %ld entries", n);
