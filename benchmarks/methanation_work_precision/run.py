@@ -47,7 +47,7 @@ ROOT = os.path.abspath(os.path.join(HERE, "..", ".."))
 RESULTS = os.path.join(ROOT, "benchmarks", "results")
 NAME = "methanation_work_precision"
 sys.path.insert(0, os.path.join(ROOT, "tutorials", "methanationBFB"))
-from plotMethanation import MOLAR_MASS, SPECIES  # noqa: E402  (the tutorial's molar masses)
+from plotMethanation import MOLAR_MASS, SPECIES, read_table  # noqa: E402  (the tutorial's molar masses, its table reader)
 
 T_START = 0.2
 DT_CFD = 2e-5
@@ -158,21 +158,6 @@ def prepare(base, case, s, end_time):
     assert n == 1, "rtol not found in constant/fvOptions"
     open(fo_path, "w").write(fo)
     return t_col, dt_dem
-
-
-def read_table(pattern):
-    rows = []
-    for f in sorted(glob.glob(pattern)):
-        header = None
-        for line in open(f):
-            if line.startswith("#"):
-                cols = line[1:].split()
-                if cols and cols[0] == "Time":
-                    header = cols
-                continue
-            if line.strip():
-                rows.append([float(v) for v in line.split()])
-    return header, np.array(rows)
 
 
 def cpu_loop(log, steps):
