@@ -54,6 +54,12 @@ if(BFB_BUILD_FOAM_TESTS)
   bfb_add_test(NAME coupled_stiff_extremes LABEL integration
     COMMAND bash -c "${BFB_FOAM_ENV} exec ${BFB_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/verification/stiffExtremes.py")
 endif()
+if(BFB_BUILD_FOAM_TESTS)
+  # tutorials/methanationBFB: Table 3's cases 2-7 (-case N) and per-case heat modes off
+  # (convection only with Gunn; no convection), short 2-rank runs, 3-5 minutes.
+  bfb_add_test(NAME tutorial_methanation_cases LABEL integration TIMEOUT 1800
+    COMMAND bash -c "${BFB_FOAM_ENV} exec ${BFB_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/tutorials/methanationCases.py")
+endif()
 if(BFB_BUILD_FOAM_TESTS AND TARGET bfbWriteParticlesH5Test)
   # particles.h5 from the real writer in a case's time folders: OpenFOAM's utilities
   # (foamListTimes, foamToVTK, decomposePar, reconstructPar) work and leave it intact;

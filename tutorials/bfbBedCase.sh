@@ -5,19 +5,25 @@
 # Open MPI refuses root unless told (CI containers run as root)
 [ "$(id -u)" = 0 ] && export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 
-# system/caseSettings: the case's numbers (tutorials/bfbCaseSettings.py); a change
-# invalidates the mesh and the settled bed
+# system/caseSettings: the case's numbers (tutorials/bfbCaseSettings.py).  A change of
+# the geometry or of the particles invalidates the mesh and the settled bed; T0, U_g
+# and the run's times do not (Table 3's cases 1-5 share one settled bed).
+bfb_bed_keys="width height depth cellsX cellsY radius nParticles kn dtDem"
+bfb_bed_signature()
+{
+    local k
+    for k in $bfb_bed_keys; do sed -n "s/^$k *\([^;]*\);/$k \1/p" "$1"; done
+}
 bfb_case_settings()
 {
     /usr/bin/python3 "$BFB_PROJECT_DIR/tutorials/bfbCaseSettings.py" --T0 "$T0" --Ug "$Ug" \
         --dp "$dp" $( [ "$full" = 1 ] && echo --full ) ${endTime:+--endTime "$endTime"} \
         > system/caseSettings.new
-    if ! cmp -s system/caseSettings.new system/caseSettings; then
-        mv system/caseSettings.new system/caseSettings
+    if [ ! -f system/caseSettings ] \
+        || [ "$(bfb_bed_signature system/caseSettings.new)" != "$(bfb_bed_signature system/caseSettings)" ]; then
         rm -f DEM/restart.settled constant/polyMesh/owner
-    else
-        rm system/caseSettings.new
     fi
+    mv system/caseSettings.new system/caseSettings
 }
 
 bfb_get() { sed -n "s/^$1 *\([^;]*\);/\1/p" system/caseSettings; }

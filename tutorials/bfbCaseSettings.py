@@ -30,6 +30,9 @@ def main():
         width, height, bed, kn, dt_cfd, t_end, dt_write, every = 0.015, 0.090, 0.012, 1000.0, 1e-5, 15.0, 0.1, 10
     else:
         width, height, bed, kn, dt_cfd, t_end, dt_write, every = 0.005, 0.030, 0.003, 10.0, 2e-5, 0.4, 0.02, 5
+    t_end = a.endTime if a.endTime else t_end
+    # a run shorter than one write interval still writes its end
+    dt_write = min(dt_write, t_end)
     vp = math.pi / 6 * a.dp**3
     n = int(round(bed * width * DEPTH * PACKING / vp))
     m_eff = 0.5 * RHO_P * vp
@@ -41,7 +44,7 @@ def main():
                  ("cellsX", int(round(width / CELL))), ("cellsY", int(round(height / CELL))),
                  ("radius", a.dp / 2), ("nParticles", n), ("bedHeight", bed), ("kn", kn),
                  ("dtCfd", dt_cfd), ("dtDem", dt_cfd / sub),
-                 ("endTime", a.endTime if a.endTime else t_end),
+                 ("endTime", t_end),
                  ("writeInterval", dt_write), ("sampleEvery", 5), ("heatEvery", every),
                  ("T0", a.T0), ("Ug", a.Ug), ("collisionTime", t_col), ("dtFraction", 50)]:
         print("%-14s %.10g;" % (k, v))

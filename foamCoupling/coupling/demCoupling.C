@@ -153,6 +153,8 @@ Foam::bfb::demCoupling::demCoupling(const fvMesh& mesh)
     uRef_(mesh.nCells(), Zero),
     Vsolid_(mesh.nCells(), Zero),
     heat_(false),
+    envKappa_(false),
+    envTenv_(false),
     nusselt_(BFB_NU_RANZ_MARSHALL),
     writeParticles_(true),
     heatTotal_(0),
@@ -271,10 +273,15 @@ Foam::bfb::demCoupling::demCoupling(const fvMesh& mesh)
             << " has 'heat no': add 'heat yes' (and fix heat/gran/bfb) or remove heatTransfer"
             << exit(FatalIOError);
     }
+    envKappa_ = dem_->hasScalarProperty("bfbGasConductivity");
+    envTenv_ = dem_->hasScalarProperty("bfbEnvironmentTemperature");
     if (heat_)
     {
         heatA_.setSize(mesh.nCells(), 0);
         heatB_.setSize(mesh.nCells(), 0);
+    }
+    if (envTenv_)
+    {
         // Cell neighbours for Table 1's environment temperature
         const labelListList& cc = mesh.cellCells();
         nbrOffsets_.assign(1, 0);
@@ -588,12 +595,20 @@ void Foam::bfb::demCoupling::evolve
         for (direction k = 0; k < 3; ++k) pressureForceTotal_[k] += Fp_[3*i + k];
     }
 
+    const bool environment = (envKappa_ || envTenv_) && T && kappa;
+    if (nSteps_ == 0 && (envKappa_ || envTenv_) && !environment)
+    {
+        WarningInFunction
+            << "the DEM script's per-atom bfbGasConductivity/bfbEnvironmentTemperature keep "
+            << "their script values: the gas has no energy equation to fill them from" << endl;
+    }
+    if (heat_ || (environment && envTenv_)) gatherHeat();
     if (heat_)
     {
-        gatherHeat();
         setParticleHeat(U, rho, mu, *T, *kappa, *cp);
         TRef_ = T->primitiveField();
     }
+    if (environment) setParticleEnvironment(*T, *kappa);
 
     // LIGGGHTS may reorder and migrate its atoms during the run; their per-atom
     // properties move with them.  Remember K, hA, ... and the start cell by atom id.
@@ -791,7 +806,7 @@ void Foam::bfb::demCoupling::setParticleHeat
     Re_.assign(n, 0.0);
     Nu_.assign(n, 0.0);
     slip_.assign(n, 0.0);
-    std::vector<double> Tg(n, 0.0), kg(n, 0.0), Tenv;
+    std::vector<double> Tg(n, 0.0);
     for (size_t i = 0; i < n; ++i)
     {
         const label c = cell_[i];
@@ -814,13 +829,43 @@ void Foam::bfb::demCoupling::setParticleHeat
         Nu_[i] = Nu;
         hA_[i] = bfb_heat_transfer_hA(Nu, kappa[c], dp);
         Tg[i] = T[c];
-        kg[i] = kappa[c];
     }
-    const bool wantKappa = dem_->hasScalarProperty("bfbGasConductivity");
-    const bool wantTenv = dem_->hasScalarProperty("bfbEnvironmentTemperature");
-    if (wantTenv)
+    for (std::vector<double>* a : {&hA_, &Re_, &Nu_, &slip_, &Tg})
     {
-        // Table 1's environment of a particle, over its cell and the face neighbours
+        if (n > 0)
+        {
+            MPI_Allreduce(MPI_IN_PLACE, a->data(), int(n), MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
+        }
+    }
+    // A particle outside the mesh keeps no gas contact: hA = 0 (and T_g irrelevant)
+    dem_->setScalarProperty("bfbHeatTransferCoefficient", localSlice(hA_));
+    dem_->setScalarProperty("bfbGasTemperature", localSlice(Tg));
+}
+
+
+void Foam::bfb::demCoupling::setParticleEnvironment
+(
+    const volScalarField& T,
+    const volScalarField& kappa
+)
+{
+    // kappa_g of the particle's cell (pgp) and Table 1's environment temperature over
+    // the cell and its face neighbours (radiation), for the particles in this rank's
+    // cells, summed over ranks.  Independent of the convective exchange, so that a case
+    // with 'heat no' in fix bfb/exchange still sees the gas it sits in.
+    const size_t n = id_.size();
+    if (envKappa_)
+    {
+        std::vector<double> kg(n, 0.0);
+        for (size_t i = 0; i < n; ++i)
+        {
+            if (cell_[i] >= 0) kg[i] = kappa[cell_[i]];
+        }
+        if (n > 0) MPI_Allreduce(MPI_IN_PLACE, kg.data(), int(n), MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
+        dem_->setScalarProperty("bfbGasConductivity", localSlice(kg));
+    }
+    if (envTenv_)
+    {
         scalarField TenvCell(mesh_.nCells());
         std::vector<double> work(2*mesh_.nCells());
         bfb_environment_temperature
@@ -829,29 +874,25 @@ void Foam::bfb::demCoupling::setParticleHeat
             voidfraction_.primitiveField().cdata(), T.primitiveField().cdata(),
             n, cell_.data(), Tp_.data(), work.data(), TenvCell.data()
         );
-        Tenv.assign(n, 0.0);
+        std::vector<double> Tenv(n, 0.0);
         for (size_t i = 0; i < n; ++i)
         {
             if (cell_[i] >= 0) Tenv[i] = TenvCell[cell_[i]];
         }
+        if (n > 0) MPI_Allreduce(MPI_IN_PLACE, Tenv.data(), int(n), MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
+        dem_->setScalarProperty("bfbEnvironmentTemperature", localSlice(Tenv));
     }
-    for (std::vector<double>* a : {&hA_, &Re_, &Nu_, &slip_, &Tg, &kg, &Tenv})
-    {
-        if (a->size() == n && n > 0)
-        {
-            MPI_Allreduce(MPI_IN_PLACE, a->data(), int(n), MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
-        }
-    }
-    // A particle outside the mesh keeps no gas contact: hA = 0 (and T_g irrelevant)
-    const size_t o = localOffset_, m = nLocalDem_;
-    auto slice = [&](const std::vector<double>& a)
-    {
-        return std::vector<double>(a.begin() + o, a.begin() + o + m);
-    };
-    dem_->setScalarProperty("bfbHeatTransferCoefficient", slice(hA_));
-    dem_->setScalarProperty("bfbGasTemperature", slice(Tg));
-    if (wantKappa) dem_->setScalarProperty("bfbGasConductivity", slice(kg));
-    if (wantTenv) dem_->setScalarProperty("bfbEnvironmentTemperature", slice(Tenv));
+}
+
+
+std::vector<double>
+Foam::bfb::demCoupling::localSlice(const std::vector<double>& all) const
+{
+    // This rank's LIGGGHTS atoms are its slice of the gathered arrays
+    return std::vector<double>
+    (
+        all.begin() + localOffset_, all.begin() + localOffset_ + nLocalDem_
+    );
 }
 
 

@@ -138,6 +138,10 @@ private:
 
     // Heat exchange
     bool heat_;                 // fix bfb/exchange has 'heat yes' and the gas has energy
+    // The DEM script defines the per-atom bfbGasConductivity / bfbEnvironmentTemperature
+    // (fix heat/gran/bfb's pgp and radiation): filled from the gas whenever it has an
+    // energy equation, with or without the convective exchange
+    bool envKappa_, envTenv_;
     bfb_nusselt_model nusselt_;
     bool writeParticles_;
     scalarField heatA_;         // A_c = sum hA/V_c, W/(m3 K)
@@ -183,6 +187,8 @@ private:
             const volVectorField& U, const volScalarField& rho, const volScalarField& mu,
             const volScalarField& T, const volScalarField& kappa, const volScalarField& cp
         );
+        void setParticleEnvironment(const volScalarField& T, const volScalarField& kappa);
+        std::vector<double> localSlice(const std::vector<double>& all) const;
 
 public:
 

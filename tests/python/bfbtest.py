@@ -4,6 +4,7 @@
 Each driver reports 'PASS ...'/'FAIL ...' lines and ends with the plain
 'N passed, N failed' line that CI reads."""
 import argparse
+import collections
 import math
 import os
 import re
@@ -102,3 +103,43 @@ class CATALYST:
 def ergun_gradient(U, eps, d=CATALYST.d, mu=FEED_GAS.mu, rho=FEED_GAS.rho):
     """Ergun (1952): pressure gradient (Pa/m) of a packed bed at superficial velocity U."""
     return 150 * mu * U * (1 - eps) ** 2 / (eps**3 * d**2) + 1.75 * rho * U**2 * (1 - eps) / (eps**3 * d)
+
+
+def gunn_cbrt_pr(nu, re_p, eps):
+    """Pr^(1/3) that makes Gunn's Nu(eps, Re, Pr) equal nu (bfbHeatTransfer.h)."""
+    a = 7 - 10 * eps + 5 * eps**2
+    b = 1.33 - 2.4 * eps + 1.2 * eps**2
+    return (nu - a) / (0.7 * a * re_p**0.2 + b * re_p**0.7)
+
+
+def ranz_marshall_cbrt_pr(nu, re_p, eps):
+    """Pr^(1/3) that makes Ranz-Marshall's Nu(Re, Pr) equal nu."""
+    return (nu - 2) / (0.6 * np.sqrt(re_p))
+
+
+def one_prandtl_per_cell(P, cbrt_pr):
+    """Pr is a gas property, one per cell: inverting the Nusselt correlation (cbrt_pr)
+    for each moving particle of a particles.h5 (P: dict of its datasets) must give one
+    Pr per cell.  Re_p and Nu_p in the file are those of the last coupling step's
+    start, gas_fraction and cell those of its end (foamCoupling/README.md), so a particle
+    whose cell or eps_g changed in that step may stray: the check is statistical.
+    Returns the fraction of the particles (in cells with >= 3 of Re_p spread > 10%)
+    whose implied Pr lies within 1% of their cell's median, their count, and the
+    implied Pr's 5th and 95th percentiles over them."""
+    moving = P["Re_p"] > 1e-3
+    pr = cbrt_pr(P["Nu_p"], P["Re_p"], P["gas_fraction"])**3
+    by_cell = collections.defaultdict(list)
+    for i in np.nonzero(moving)[0]:
+        by_cell[P["cell"][i]].append(i)
+    agree = total = 0
+    kept = []
+    for idx in by_cell.values():
+        re_p = P["Re_p"][idx]
+        if len(idx) < 3 or re_p.max() < 1.1 * re_p.min():
+            continue
+        med = np.median(pr[idx])
+        total += len(idx)
+        agree += int(np.sum(np.abs(pr[idx] - med) <= 0.01 * abs(med)))
+        kept.extend(idx)
+    q = np.percentile(pr[kept], [5, 95]) if kept else (np.nan, np.nan)
+    return (agree / total if total else 0.0), total, q

@@ -10,7 +10,12 @@ receive from their environment.  Summed over the run:
 checked as |accumulation + net outflow - conduction in - radiation in| within 1% of the
 heat of reaction released over the run (R1, R2 of the reactionRates function object
 times the reaction enthalpies at 298 K from the case's thermo, which is what the fvOption
-adds to the sensible enthalpy).  usage: methanationEnergyBalance.py [--keep DIR] [--endTime s]"""
+adds to the sensible enthalpy).
+The same run goes through the tutorial's post-processing and its outputs are checked:
+outletComposition (every specie, mass fractions summing to 1), reactionRates,
+bedTemperature, methanation_summary.txt, methanation.png, the bubble analysis, and
+<end>/particles.h5 (all particles, Ranz-Marshall's Nu_p: one Prandtl number per cell).
+usage: methanationEnergyBalance.py [--keep DIR] [--endTime s]"""
 import argparse
 import glob
 import os
@@ -23,7 +28,8 @@ import tempfile
 import numpy as np
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "python"))
-from bfbtest import check, finish  # noqa: E402
+import h5py  # noqa: E402
+from bfbtest import check, finish, one_prandtl_per_cell, ranz_marshall_cbrt_pr  # noqa: E402
 
 TUTORIAL = os.path.join(os.environ["BFB_PROJECT_DIR"], "tutorials", "methanationBFB")
 # Reaction enthalpies at 298.15 K, J/kmol (GRI-Mech 3.0 heats of formation, as in the
@@ -41,8 +47,9 @@ def main():
     if not os.path.isdir(case):
         shutil.copytree(TUTORIAL, case, ignore=shutil.ignore_patterns(
             "processor*", "[1-9]*", "0.[0-9]*", "postProcessing", "log.*", "time.*"))
-    p = subprocess.run(["./Allrun", "-np", "2", "-endTime", a.endTime, "-noPost"], cwd=case)
-    check(p.returncode == 0, "the quick methanation case ran (-endTime %s, 2 ranks)" % a.endTime)
+    p = subprocess.run(["./Allrun", "-np", "2", "-endTime", a.endTime], cwd=case)
+    check(p.returncode == 0, "the quick methanation case ran with its post-processing (-endTime %s, 2 ranks)"
+          % a.endTime)
     if p.returncode != 0:
         finish()
     A = O = C = R = 0.0
@@ -66,7 +73,66 @@ def main():
     check(n > 0 and Q > 0, "the log has %d energy balance lines and the reaction released %.3e J" % (n, Q))
     check(abs(I) <= 0.01 * Q, "inflow + reaction heat - outflow - wall heat = accumulation within 1%% of the "
           "reaction heat: imbalance %.3e J = %.3g%%" % (I, 100 * abs(I) / Q))
+    check_outputs(case, a.endTime)
     finish()
+
+
+def table(case, fo, name):
+    f = sorted(glob.glob(os.path.join(case, "postProcessing", fo, "*", name)))
+    if not f:
+        return None, None
+    header = [line[1:].split() for line in open(f[0]) if line.startswith("# Time")]
+    return (header[0] if header else None), np.loadtxt(f[0], comments="#", ndmin=2)
+
+
+def check_outputs(case, end):
+    """The tutorial's outputs (README.md, 'Outputs') after the run and its post-processing."""
+    steps = int(round(float(end) / 2e-5))
+    h, out = table(case, "outletComposition", "surfaceFieldValue.dat")
+    species = ["CO", "H2", "CH4", "H2O", "CO2", "AR"]
+    cols = h and [h.index("weightedAverage(%s)" % s) if "weightedAverage(%s)" % s in h else -1 for s in species]
+    ok = out is not None and cols and min(cols) >= 0 and len(out) >= steps // 5
+    check(ok, "outletComposition: %s rows of the mass-flow averaged %s and T" % (None if out is None else len(out),
+                                                                                 " ".join(species)))
+    if ok:
+        Ysum = out[:, cols].sum(axis=1)
+        check(np.all(np.abs(Ysum - 1) < 1e-8) and np.all(out[:, cols] >= 0),
+              "outlet mass fractions >= 0, sum 1 within %.1e" % np.abs(Ysum - 1).max())
+    _, rates = table(case, "reactionRates", "volFieldValue.dat")
+    check(rates is not None and len(rates) >= steps // 5 and rates[-1, 1] > 0 and np.all(np.isfinite(rates)),
+          "reactionRates: R1, R2 over the reactor, last R1 %.3e kmol/s" % (rates[-1, 1] if rates is not None else 0))
+    _, bedT = table(case, "bedTemperature", "bedTemperature.dat")
+    check(bedT is not None and len(bedT) >= steps // 5 and np.all((bedT[:, 1:] > 600) & (bedT[:, 1:] < 800)),
+          "bedTemperature: %s rows, particles %.3f K, gas %.3f K at the end"
+          % (None if bedT is None else len(bedT), bedT[-1, 1] if bedT is not None else 0,
+             bedT[-1, 2] if bedT is not None else 0))
+    pp = os.path.join(case, "postProcessing")
+    summary = open(os.path.join(pp, "methanation_summary.txt")).read() \
+        if os.path.exists(os.path.join(pp, "methanation_summary.txt")) else ""
+    m = re.search(r"outlet mole fractions: (.*)", summary)
+    X = m and [float(v) for v in m.group(1).split()[1::2]]
+    check(X and len(X) == 6 and abs(sum(X) - 1) < 1e-4 and "bed temperature" in summary
+          and "total reaction rates" in summary, "methanation_summary.txt: %s" % summary.replace("\n", "; "))
+    png = os.path.join(pp, "methanation.png")
+    head = open(png, "rb").read(8) if os.path.exists(png) else b""
+    check(head == b"\x89PNG\r\n\x1a\n" and os.path.getsize(png) > 20000,
+          "methanation.png written (%d bytes)" % (os.path.getsize(png) if head else 0))
+    bub = os.path.join(pp, "bubbles")
+    pngs = glob.glob(os.path.join(bub, "*.png"))
+    check(os.path.exists(os.path.join(bub, "bubbles.h5")) and os.path.exists(os.path.join(bub, "bubbles_summary.csv"))
+          and len(pngs) >= 3, "bubble analysis: bubbles.h5, bubbles_summary.csv and %d plots" % len(pngs))
+    f = os.path.join(case, end, "particles.h5")
+    if not check(os.path.exists(f), "%s/particles.h5 written" % end):
+        return
+    with h5py.File(f, "r") as hf:
+        P = {k: hf[k][()] for k in hf}
+        version = hf.attrs.get("format_version")
+    ok = version == 1 and all(np.all(np.isfinite(P[k])) for k in P) and len(P["id"]) == 4400
+    check(ok, "particles.h5: format_version 1, %d particles, every dataset finite" % len(P["id"]))
+    g, ng, pr = one_prandtl_per_cell(P, ranz_marshall_cbrt_pr)
+    check(ng >= 10 and g >= 0.8 and 0.3 < pr[0] and pr[1] < 1.0,
+          "particles.h5: Nu_p is Ranz-Marshall's of its Re_p (within 1%% of one Pr per cell: %.0f%% of %d particles), Pr %.3f .. %.3f"
+          % (100 * g, ng, pr[0], pr[1]))
 
 
 if __name__ == "__main__":

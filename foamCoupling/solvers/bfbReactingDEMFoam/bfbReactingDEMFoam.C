@@ -35,6 +35,7 @@ Description
 #include "gasTransport.H"
 #include "multivariateScheme.H"
 #include "pimpleControl.H"
+#include "fixedFluxPressureFvPatchScalarField.H"
 #include "demCoupling.H"
 
 int main(int argc, char *argv[])

@@ -15,7 +15,8 @@
     volVectorField HbyA(constrainHbyA(rAU*UEqn.H(), U, p));
 
     // Gravity on the gas, eps rho g, as a face flux; none through faces where U is
-    // fixed (walls, inlets): there the pressure's zero gradient carries no flux either.
+    // fixed (walls, inlets): there the pressure's zero gradient carries no flux either
+    // (fixedFluxPressure inlets below take it back).
     surfaceScalarField phig("phig", aRf*alphaRhof*(g & mesh.Sf()));
     forAll(U.boundaryField(), patchi)
     {
@@ -26,6 +27,34 @@
     }
 
     surfaceScalarField phiHbyA("phiHbyA", alphaRhof*fvc::flux(HbyA) + phig);
+
+    // A fixed-velocity inlet under a bed, with p 'fixedFluxPressure': the face gets the
+    // pressure gradient that the adjacent cell's momentum balance (drag, gravity,
+    // inertia: its HbyA and 1/A) needs to carry the prescribed flux, the same momentum
+    // interpolation as on internal faces.  With zeroGradient the first half cell above
+    // the distributor has no pressure drop: its particles lose their pressure support
+    // and rest on the floor, and a fluidized bed's pressure drop falls short of its
+    // weight by about half a cell over the bed height.
+    forAll(p.boundaryField(), patchi)
+    {
+        if (isA<fixedFluxPressureFvPatchScalarField>(p.boundaryField()[patchi]))
+        {
+            const fvPatch& patch = mesh.boundary()[patchi];
+            const scalarField& alphaRhob = alphaRhof.boundaryField()[patchi];
+            phiHbyA.boundaryFieldRef()[patchi] =
+                alphaRhob*(HbyA.boundaryField()[patchi].patchInternalField() & patch.Sf())
+              + aRf.boundaryField()[patchi]*alphaRhob*(g.value() & patch.Sf());
+            refCast<fixedFluxPressureFvPatchScalarField>(p.boundaryFieldRef()[patchi])
+               .updateSnGrad
+                (
+                    (
+                        phiHbyA.boundaryField()[patchi]
+                      - alphaRhob*(U.boundaryField()[patchi] & patch.Sf())
+                    )
+                   /(patch.magSf()*(alphaf.boundaryField()[patchi]*aRf.boundaryField()[patchi]))
+                );
+        }
+    }
 
     fvScalarMatrix pDDtEqn
     (
