@@ -41,7 +41,7 @@ if(BFB_BUILD_FOAM_TESTS)
     COMMAND bash -c "${BFB_FOAM_ENV} exec ${BFB_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/verification/thermalRelaxation.py")
   bfb_add_test(NAME coupled_methanation_energy_balance LABEL integration TIMEOUT 900
     COMMAND bash -c "${BFB_FOAM_ENV} exec ${BFB_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/verification/methanationEnergyBalance.py")
-  bfb_add_test(NAME coupled_fluidization_curve LABEL long
+  bfb_add_test(NAME coupled_fluidization_curve LABEL integration TIMEOUT 1200
     COMMAND bash -c "${BFB_FOAM_ENV} exec ${BFB_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/verification/fluidizationCurve.py")
 endif()
 if(BFB_BUILD_FOAM_TESTS)

@@ -165,6 +165,8 @@ Foam::bfb::demCoupling::demCoupling(const fvMesh& mesh)
     loopStart_(0),
     impulseTotal_(Zero),
     pressureForceTotal_(Zero),
+    pressureForceMoved_(Zero),
+    pressureForceStranded_(Zero),
     gasMomentumTotal_(Zero),
     gasMomentumAtRef_(Zero)
 {
@@ -280,15 +282,15 @@ Foam::bfb::demCoupling::demCoupling(const fvMesh& mesh)
         heatA_.setSize(mesh.nCells(), 0);
         heatB_.setSize(mesh.nCells(), 0);
     }
-    if (envTenv_)
     {
-        // Cell neighbours for Table 1's environment temperature
+        // Cell face neighbours (CSR): where the solids' pressure force of particle-free
+        // cells goes, and Table 1's environment of a particle
         const labelListList& cc = mesh.cellCells();
-        nbrOffsets_.assign(1, 0);
+        cellNbrOffsets_.assign(1, 0);
         forAll(cc, celli)
         {
-            for (const label j : cc[celli]) nbrs_.push_back(j);
-            nbrOffsets_.push_back(int32_t(nbrs_.size()));
+            for (const label j : cc[celli]) cellNbrs_.push_back(j);
+            cellNbrOffsets_.push_back(int32_t(cellNbrs_.size()));
         }
     }
 
@@ -536,6 +538,28 @@ void Foam::bfb::demCoupling::evolve
             fvc::interpolate(1 - voidfraction_)*fvc::snGrad(p)*mesh_.magSf()
         )
     );
+    // Per cell, N; what face values put into particle-free cells goes to the
+    // neighbours that hold particles (bfb_solids_force_to_particle_cells)
+    std::vector<double> solidsForce(3*mesh_.nCells());
+    forAll(solidsPressureForce, c)
+    {
+        for (direction k = 0; k < 3; ++k)
+        {
+            solidsForce[3*c + k] = -solidsPressureForce[c][k]*mesh_.V()[c];
+        }
+    }
+    {
+        double moved[3], stranded[3];
+        bfb_solids_force_to_particle_cells
+        (
+            mesh_.nCells(), cellNbrOffsets_.data(), cellNbrs_.data(), Vsolid_.cdata(),
+            solidsForce.data(), moved, stranded
+        );
+        pressureForceMoved_ = vector(moved[0], moved[1], moved[2]);
+        pressureForceStranded_ = vector(stranded[0], stranded[1], stranded[2]);
+        reduce(pressureForceMoved_, sumOp<vector>());
+        reduce(pressureForceStranded_, sumOp<vector>());
+    }
     autoPtr<interpolationCellPoint<vector>> Uinterp;
     if (sampling_ == velocitySampling::interpolated)
     {
@@ -578,7 +602,7 @@ void Foam::bfb::demCoupling::evolve
         // Eq. (9), model A: -grad(p) V_p, as the cell's solids share
         const vector Fp =
             Vsolid_[c] > 0
-          ? -solidsPressureForce[c]*mesh_.V()[c]*Vp/Vsolid_[c]
+          ? vector(solidsForce[3*c], solidsForce[3*c + 1], solidsForce[3*c + 2])*Vp/Vsolid_[c]
           : vector(Zero);
         for (direction k = 0; k < 3; ++k)
         {
@@ -757,7 +781,13 @@ void Foam::bfb::demCoupling::evolve
         << " .. " << gMax(voidfraction_) << ", " << nClipped_ << " cells clipped, "
         << returnReduce(nLost_, sumOp<label>()) << " particles outside the mesh; "
         << "gas-particle impulse " << impulseTotal_ << " N s, pressure force "
-        << pressureForceTotal_ << " N";
+        << pressureForceTotal_ << " N (" << pressureForceMoved_
+        << " N from cells without particles";
+    if (mag(pressureForceStranded_) > 0)
+    {
+        Info<< ", " << pressureForceStranded_ << " N stranded";
+    }
+    Info<< ")";
     if (heat_) Info<< ", heat " << heatTotal_ << " J";
     Info<< endl;
 }
@@ -870,7 +900,7 @@ void Foam::bfb::demCoupling::setParticleEnvironment
         std::vector<double> work(2*mesh_.nCells());
         bfb_environment_temperature
         (
-            mesh_.nCells(), nbrOffsets_.data(), nbrs_.data(), mesh_.V().cdata(),
+            mesh_.nCells(), cellNbrOffsets_.data(), cellNbrs_.data(), mesh_.V().cdata(),
             voidfraction_.primitiveField().cdata(), T.primitiveField().cdata(),
             n, cell_.data(), Tp_.data(), work.data(), TenvCell.data()
         );

@@ -152,7 +152,7 @@ private:
     scalar heatTotal_;          // sum Q_i over the last step, J
     scalar heatCorrectionTotal_;// what correctHeat handed to the particles, J
     std::vector<int32_t> startCell_; // each gathered particle's cell at the interval start
-    std::vector<int32_t> nbrOffsets_, nbrs_; // cell neighbours (CSR), for T_env
+    std::vector<int32_t> cellNbrOffsets_, cellNbrs_; // cell face neighbours (CSR)
     autoPtr<OFstream> bedTemperatureFile_;
 
     // Diagnostics
@@ -169,6 +169,8 @@ private:
     double loopStart_;          // wall clock at the first evolve(), s
     vector impulseTotal_;       // sum of J over the last step, N s
     vector pressureForceTotal_; // sum of the particles' -grad(p) V_p of the last step, N
+    vector pressureForceMoved_; // of it, moved from particle-free cells to neighbours, N
+    vector pressureForceStranded_; // left in particle-free cells without such neighbours, N
     vector gasMomentumTotal_;   // momentum given to the gas over the last step, N s
     vector gasMomentumAtRef_;   // the same at the gas velocity the particles saw, N s
 

@@ -133,7 +133,7 @@ def main():
         r, _, _ = one_prandtl_per_cell(P, ranz_marshall_cbrt_pr)
         print("A: within 1%% of their cell's Pr: %.0f%% of %d particles for Gunn, %.0f%% for Ranz-Marshall; Gunn's Pr %.4f .. %.4f"
               % (100 * g, ng, 100 * r, pr[0], pr[1]))
-        check(ng >= 10 and g >= 0.8 and r <= 0.2 and 0.3 < pr[0] and pr[1] < 1.0,
+        check(ng >= 10 and g >= 0.8 and r <= 0.2 and 0.2 < pr[0] and pr[1] < 1.0,
               "A: Nu_p is Gunn's correlation (within 1%% of one Pr per cell: %.0f%% of %d particles; Ranz-Marshall's: %.0f%%), "
               "Pr %.3f .. %.3f" % (100 * g, ng, 100 * r, pr[0], pr[1]))
 

@@ -11,17 +11,15 @@ periodic sideways, fluidized by a slow ramp of the superficial velocity U to abo
     just below U_mf); the Wen-Yu correlation is printed beside it.
 usage: fluidizationCurve.py [--case DIR]  (DIR: an already run case, to re-check)
 
-Status (LABEL long, not yet passing): the bed starts to move at 86% of its weight per
-area, the plateau lies 6.6% below the weight, and U_mf comes out 24% above Ergun's.
-A bed three times wider (3 x 1 mm, 5280 particles) gives the same (-6.5%, +24%), so
-it is not a narrow-column effect.  Over the plateau the drag carries 39% of the
-weight; the rest must come from the particles' pressure force.  The coupling now
-logs that sum ('pressure force' in the bfbCoupling line): in tutorials/coldBFB (quick,
-0.1-0.2 s) drag 4.27e-5 N + pressure force 2.83e-5 N = 7.09e-5 N while dP A =
-7.15e-5 N: the gas side is consistent (dP A equals the gas's total force on the
-particles within 1%), and both lie 4% below the weight (7.42e-5 N).  So the missing
-part of the weight sits in the particles' contacts (floor, lid, walls), not in the
-coupling.  Next: log the wall fixes' forces to confirm, and ramp more slowly."""
+Measured (2026-12-12): plateau +0.7% of the bed weight, U_mf +7.7% against Ergun at
+eps_mf = 0.408 (2.6 min, serial).  The bed is 6 cells high, so its edge cells decide:
+with a linear face mean of eps rho/A the faces where the bed meets particle-free gas
+carried the flux at almost no pressure difference, the bed's first and last half
+cells had no pressure drop, and the plateau lay 8% below the weight (U_mf +23%).  The
+solver now takes the harmonic mean (series resistance) on faces and rebuilds the cell
+velocity from the face velocities (pEqn.H), and the coupling hands the solids'
+pressure force of particle-free cells to their neighbours with particles
+(bfb_solids_force_to_particle_cells)."""
 import argparse
 import math
 import os
@@ -54,6 +52,9 @@ def main():
         work = tempfile.mkdtemp(prefix="bfb_fluidization_")
         case = os.path.join(work, "fluidizationCurve")
         shutil.copytree(CASE, case)
+        # its Allrun settles the bed with ../packedBed/DEM/in.settle
+        shutil.copytree(os.path.join(os.path.dirname(CASE), "packedBed", "DEM"),
+                        os.path.join(work, "packedBed", "DEM"))
         subprocess.run(["./Allclean"], cwd=case, check=True)
         if subprocess.run(["./Allrun"], cwd=case).returncode != 0:
             raise SystemExit("FAIL: the case did not run")

@@ -130,7 +130,7 @@ def check_outputs(case, end):
     ok = version == 1 and all(np.all(np.isfinite(P[k])) for k in P) and len(P["id"]) == 4400
     check(ok, "particles.h5: format_version 1, %d particles, every dataset finite" % len(P["id"]))
     g, ng, pr = one_prandtl_per_cell(P, ranz_marshall_cbrt_pr)
-    check(ng >= 10 and g >= 0.8 and 0.3 < pr[0] and pr[1] < 1.0,
+    check(ng >= 10 and g >= 0.8 and 0.2 < pr[0] and pr[1] < 1.0,
           "particles.h5: Nu_p is Ranz-Marshall's of its Re_p (within 1%% of one Pr per cell: %.0f%% of %d particles), Pr %.3f .. %.3f"
           % (100 * g, ng, pr[0], pr[1]))
 

@@ -92,6 +92,20 @@ int bfb_exchange_mean_particle_velocity(size_t n_p, const double *K, const doubl
                                         const double *u_at_particle, double dt,
                                         double *vbar);
 
+/* The solids' share of the pressure force per cell (F [3 n_cells], N), assembled from
+ * face values, also lands in cells that hold no particles: a face between a bed cell
+ * and a particle-free cell (the bed's top, a floor above the inlet) gives half of its
+ * (1 - eps)_f grad(p) to the empty side, where no particle would receive it (a
+ * fluidized bed's pressure drop then falls short of its weight by about half a cell
+ * over the bed height).  This moves the force of every cell with V_solid = 0 to its
+ * neighbours (CSR: nbr[nbr_offsets[c] .. nbr_offsets[c+1]-1]) that hold solids, in
+ * proportion to their solid volume (m3), so that the sum over the cells is kept.  A
+ * particle-free cell without such neighbours keeps its force.  moved, stranded (may be
+ * NULL): the total force moved and the total left in particle-free cells, N [3]. */
+int bfb_solids_force_to_particle_cells(size_t n_cells, const bfb_label *nbr_offsets,
+                                       const bfb_label *nbr, const double *V_solid,
+                                       double *F, double moved[3], double stranded[3]);
+
 #ifdef __cplusplus
 }
 #endif

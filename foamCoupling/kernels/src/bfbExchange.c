@@ -161,3 +161,40 @@ int bfb_exchange_mean_particle_velocity(size_t n_p, const double *K, const doubl
                 K[i] > 0.0 ? u[3 * i + a] - J[3 * i + a] / (K[i] * dt) : u[3 * i + a];
     return BFB_OK;
 }
+
+int bfb_solids_force_to_particle_cells(size_t n_cells, const bfb_label *nbr_offsets,
+                                       const bfb_label *nbr, const double *V_solid,
+                                       double *F, double moved[3], double stranded[3])
+{
+    if (n_cells > 0 && (!nbr_offsets || !nbr || !V_solid || !F)) return BFB_EINVAL;
+    double m[3] = {0, 0, 0}, s[3] = {0, 0, 0};
+    for (size_t c = 0; c < n_cells; ++c) {
+        if (V_solid[c] > 0.0) continue;
+        double *Fc = F + 3 * c;
+        if (Fc[0] == 0.0 && Fc[1] == 0.0 && Fc[2] == 0.0) continue;
+        double Vs = 0.0;
+        for (bfb_label k = nbr_offsets[c]; k < nbr_offsets[c + 1]; ++k) {
+            const bfb_label n = nbr[k];
+            if (n < 0 || (size_t)n >= n_cells) return BFB_EINVAL;
+            if (V_solid[n] > 0.0) Vs += V_solid[n];
+        }
+        if (!(Vs > 0.0)) {
+            for (int d = 0; d < 3; ++d) s[d] += Fc[d];
+            continue;
+        }
+        /* Only cells with solids receive, and they never give: one pass suffices. */
+        for (bfb_label k = nbr_offsets[c]; k < nbr_offsets[c + 1]; ++k) {
+            const bfb_label n = nbr[k];
+            if (!(V_solid[n] > 0.0)) continue;
+            const double w = V_solid[n] / Vs;
+            for (int d = 0; d < 3; ++d) F[3 * (size_t)n + d] += w * Fc[d];
+        }
+        for (int d = 0; d < 3; ++d) {
+            m[d] += Fc[d];
+            Fc[d] = 0.0;
+        }
+    }
+    if (moved) memcpy(moved, m, sizeof m);
+    if (stranded) memcpy(stranded, s, sizeof s);
+    return BFB_OK;
+}

@@ -2,6 +2,7 @@
 #include "bfbExchange.h"
 #include "bfbTestAssert.h"
 
+#include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -236,6 +237,52 @@ static void test_stiff_0d(void)
     CHECK(explicit_blew_up);
 }
 
+static void test_solids_force_to_particle_cells(void)
+{
+    /* A column of 5 cells 0-1-2-3-4; solids in 1 (1e-12 m3) and 2 (3e-12 m3) only.
+     * Cell 0 (below the bed) gives all to 1; cell 3 (above) all to 2; cell 4 has no
+     * neighbour with solids: stranded.  Totals are kept. */
+    bfb_label off[6] = {0, 1, 3, 5, 7, 8};
+    bfb_label nbr[8] = {1, 0, 2, 1, 3, 2, 4, 3};
+    double Vs[5] = {0, 1e-12, 3e-12, 0, 0};
+    double F[15] = {0, 2, 0,  0, 10, 0,  0, 20, 0,  1, 4, 0,  0, 0.5, 0};
+    double moved[3], stranded[3];
+    CHECK(bfb_solids_force_to_particle_cells(5, off, nbr, Vs, F, moved, stranded) == BFB_OK);
+    CHECK(F[1] == 0 && F[4] == 12 && F[7] == 24 && F[6] == 1 && F[9] == 0 && F[10] == 0);
+    CHECK(F[13] == 0.5 && stranded[1] == 0.5 && moved[0] == 1 && moved[1] == 6);
+    /* A particle-free cell between two bed cells splits by solid volume. */
+    double F2[15] = {0, 0, 0,  0, 0, 0,  0, 0, 0,  0, 0, 0,  0, 0, 0};
+    double Vs2[5] = {0, 1e-12, 0, 3e-12, 0};
+    F2[7] = 8;
+    CHECK(bfb_solids_force_to_particle_cells(5, off, nbr, Vs2, F2, NULL, NULL) == BFB_OK);
+    CHECK_REL(F2[4], 2.0, 1e-15);
+    CHECK_REL(F2[10], 6.0, 1e-15);
+    CHECK(F2[7] == 0);
+    /* Random columns: the sum over cells is kept to round-off. */
+    for (int trial = 0; trial < 100; ++trial) {
+        enum { N = 50 };
+        bfb_label o[N + 1], nb[2 * N];
+        double V[N], G[3 * N], before[3] = {0, 0, 0}, after[3] = {0, 0, 0}, st[3];
+        size_t k = 0;
+        for (int c = 0; c < N; ++c) {
+            o[c] = (bfb_label)k;
+            if (c > 0) nb[k++] = c - 1;
+            if (c < N - 1) nb[k++] = c + 1;
+            V[c] = urand() < 0.4 ? 0.0 : urand() * 1e-12;
+            for (int d = 0; d < 3; ++d) {
+                G[3 * c + d] = urand() - 0.5;
+                before[d] += G[3 * c + d];
+            }
+        }
+        o[N] = (bfb_label)k;
+        CHECK(bfb_solids_force_to_particle_cells(N, o, nb, V, G, NULL, st) == BFB_OK);
+        for (int c = 0; c < N; ++c)
+            for (int d = 0; d < 3; ++d) after[d] += G[3 * c + d];
+        for (int d = 0; d < 3; ++d) CHECK(fabs(after[d] - before[d]) < 1e-13);
+    }
+    CHECK(bfb_solids_force_to_particle_cells(1, NULL, nbr, Vs, F, NULL, NULL) == BFB_EINVAL);
+}
+
 int main(void)
 {
     test_hand();
@@ -243,5 +290,6 @@ int main(void)
     test_weighted();
     test_carry();
     test_stiff_0d();
+    test_solids_force_to_particle_cells();
     return bfb_test_report("coupling_exchange");
 }

@@ -36,6 +36,7 @@ Description
 #include "multivariateScheme.H"
 #include "pimpleControl.H"
 #include "fixedFluxPressureFvPatchScalarField.H"
+#include "harmonic.H"
 #include "demCoupling.H"
 
 int main(int argc, char *argv[])

@@ -10,9 +10,15 @@
     const volScalarField rAU("rAU", 1.0/UEqn.A());
     const surfaceScalarField alphaf("alphaf", fvc::interpolate(alpha));
     const surfaceScalarField alphaRhof("alphaRhof", fvc::interpolate(alpha*rho));
-    // (eps rho / A) on faces: turns a face force density into a face mass flux
-    const surfaceScalarField aRf("aRf", fvc::interpolate(alpha*rho*rAU));
-    volVectorField HbyA(constrainHbyA(rAU*UEqn.H(), U, p));
+    // (eps rho / A) on faces: turns a face force density into a face mass flux.  The
+    // harmonic mean (reverse-linear of 1/x) is the series resistance of the two half
+    // cells: where a bed meets particle-free gas, 1/A jumps by one to two orders of
+    // magnitude, and the linear mean lets the face carry the flux at almost no
+    // pressure difference -- the bed's first and last half cells then have no pressure
+    // drop, their particles lose their support and a fluidized bed's pressure drop
+    // falls short of its weight (verification case 3).  Uniform fields: as linear.
+    const surfaceScalarField aRf("aRf", harmonic(mesh).interpolate(alpha*rho*rAU));
+    const volVectorField H("H", UEqn.H());
 
     // Gravity on the gas, eps rho g, as a face flux; none through faces where U is
     // fixed (walls, inlets): there the pressure's zero gradient carries no flux either
@@ -26,12 +32,24 @@
         }
     }
 
-    surfaceScalarField phiHbyA("phiHbyA", alphaRhof*fvc::flux(HbyA) + phig);
+    // The face's share of H with the same face coefficient as the pressure term
+    // (phi = aRf (H - eps grad(p) + eps rho g) . S); fixed-velocity patches get their
+    // prescribed flux (what constrainHbyA does in OpenFOAM's solvers).
+    surfaceScalarField phiHbyA("phiHbyA", aRf*fvc::flux(H) + phig);
+    forAll(U.boundaryField(), patchi)
+    {
+        if (!U.boundaryField()[patchi].coupled() && U.boundaryField()[patchi].fixesValue())
+        {
+            phiHbyA.boundaryFieldRef()[patchi] =
+                alphaRhof.boundaryField()[patchi]
+               *(U.boundaryField()[patchi] & mesh.Sf().boundaryField()[patchi]);
+        }
+    }
 
     // A fixed-velocity inlet under a bed, with p 'fixedFluxPressure': the face gets the
     // pressure gradient that the adjacent cell's momentum balance (drag, gravity,
-    // inertia: its HbyA and 1/A) needs to carry the prescribed flux, the same momentum
-    // interpolation as on internal faces.  With zeroGradient the first half cell above
+    // inertia: its H and the face eps rho/A) needs to carry the prescribed flux, the
+    // same momentum interpolation as on internal faces.  With zeroGradient the first half cell above
     // the distributor has no pressure drop: its particles lose their pressure support
     // and rest on the floor, and a fluidized bed's pressure drop falls short of its
     // weight by about half a cell over the bed height.
@@ -42,8 +60,11 @@
             const fvPatch& patch = mesh.boundary()[patchi];
             const scalarField& alphaRhob = alphaRhof.boundaryField()[patchi];
             phiHbyA.boundaryFieldRef()[patchi] =
-                alphaRhob*(HbyA.boundaryField()[patchi].patchInternalField() & patch.Sf())
-              + aRf.boundaryField()[patchi]*alphaRhob*(g.value() & patch.Sf());
+                aRf.boundaryField()[patchi]
+               *(
+                    (H.boundaryField()[patchi].patchInternalField() & patch.Sf())
+                  + alphaRhob*(g.value() & patch.Sf())
+                );
             refCast<fixedFluxPressureFvPatchScalarField>(p.boundaryFieldRef()[patchi])
                .updateSnGrad
                 (
@@ -69,8 +90,11 @@
         if (pimple.finalNonOrthogonalIter())
         {
             phi = phiHbyA + pEqn.flux();
-            // Cell velocity from the same face forces as the flux
-            U = HbyA + rAU*fvc::reconstruct((phig + pEqn.flux())/aRf);
+            // Cell velocity from the face velocities of the new flux (not H/A plus the
+            // cell's 1/A times the face forces: at a bed's edge the face carries the
+            // bed's pressure gradient, which the particle-free cell's large rAU would
+            // turn into a spurious jet); in uniform fields the two are the same.
+            U = fvc::reconstruct(phi/alphaRhof);
             U.correctBoundaryConditions();
         }
     }
