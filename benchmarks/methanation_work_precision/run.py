@@ -372,9 +372,9 @@ def report(a, table, total_wall, ranks):
     lines += [
         "",
         "'above noise': |change| > 2 x the noise floor. Wall times: one run each, the coupling's time-loop "
-        "wall time; CPU time: OpenFOAM's ExecutionTime (process CPU time of rank 0) over the loop. Other jobs "
-        "shared the 2 cores (load average 3-8 during the benchmark): wall/CPU > 1.1 marks a run slowed by them, "
-        "and for those the CPU time is the better measure of cost. The two bit-identical finest runs on %d "
+        "wall time; CPU time: OpenFOAM's ExecutionTime (process CPU time of rank 0) over the loop. Where other "
+        "jobs share the cores, wall/CPU > 1.1 marks a run slowed by them, and for those the CPU time is the "
+        "better measure of cost. The two bit-identical finest runs on %d "
         "rank(s) took %.1f and %.1f s wall, %.1f and %.1f s CPU." % (
             ranks, fin["wall_loop"], by["finest_repeat"]["wall_loop"], fin["cpu_loop"],
             by["finest_repeat"]["cpu_loop"]),
@@ -402,9 +402,10 @@ def report(a, table, total_wall, ranks):
         "perturbation of its own; all runs here start from the same restart, so it does not enter the changes). (2) The tutorial run's own data over the window (2 ranks, the build it was made with, samples "
         "every 5 CFD steps) against the tutorial setting restarted here: X_CH4 %.6f vs %.6f here (%+.1e), X_CO2 "
         "%.6f vs %.6f, T_p %.4f vs %.4f K. That gap opens from the first steps (outlet Y_CH4 %+.1e after 10 "
-        "steps, %+.1e at the end of the window), far beyond the noise floor and the restart's own error: most likely the "
-        "changes to the solver and the LIGGGHTS styles built since the tutorial run (other work rebuilt them "
-        "during this session), not chaos." % (
+        "steps, %+.1e at the end of the window), far beyond the noise floor and the restart's own error. With "
+        "the tutorial run made by the same build, this is a state a restart of the reacting case does not "
+        "restore (the cold-flow restarts are exact: tests coupled_packed_bed_ergun, coupled_fluidized_restart; "
+        "the cause is not yet found); the runs here share one restart, so their changes are unaffected." % (
             rc["dY_CH4_rel"], rc["dT_p"], rc["dT_g"], ref["X_CH4"], b["X_CH4"], (b["X_CH4"] - ref["X_CH4"]) / ref["X_CH4"],
             ref["X_CO2"], b["X_CO2"], ref["T_particles"], b["T_particles"], gap[0], gap[1]),
         "",
