@@ -657,11 +657,7 @@ void Foam::bfb::demCoupling::evolve
 
     // This rank's LIGGGHTS atoms are its slice of the gathered arrays
     {
-        const size_t o = localOffset_, m = nLocalDem_;
-        const std::vector<double> K(K_.begin() + o, K_.begin() + o + m);
-        const std::vector<double> u(uStar_.begin() + 3*o, uStar_.begin() + 3*(o + m));
-        const std::vector<double> f(Fp_.begin() + 3*o, Fp_.begin() + 3*(o + m));
-        dem_->setExchange(K, u, f);
+        dem_->setExchange(localSlice(K_), localSlice(uStar_, 3), localSlice(Fp_, 3));
     }
     t1 = now();
     step_.drag += t1 - t0;
@@ -916,12 +912,13 @@ void Foam::bfb::demCoupling::setParticleEnvironment
 
 
 std::vector<double>
-Foam::bfb::demCoupling::localSlice(const std::vector<double>& all) const
+Foam::bfb::demCoupling::localSlice(const std::vector<double>& all, size_t nComponents) const
 {
     // This rank's LIGGGHTS atoms are its slice of the gathered arrays
     return std::vector<double>
     (
-        all.begin() + localOffset_, all.begin() + localOffset_ + nLocalDem_
+        all.begin() + nComponents*localOffset_,
+        all.begin() + nComponents*(localOffset_ + nLocalDem_)
     );
 }
 
@@ -968,8 +965,7 @@ void Foam::bfb::demCoupling::correctHeat(const volScalarField& he)
     {
         MPI_Allreduce(MPI_IN_PLACE, Dp.data(), int(n), MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
     }
-    const size_t o = localOffset_, m = nLocalDem_;
-    dem_->addHeat(std::vector<double>(Dp.begin() + o, Dp.begin() + o + m));
+    dem_->addHeat(localSlice(Dp));
     for (size_t i = 0; i < n; ++i) heatCorrectionTotal_ += Dp[i];
 }
 

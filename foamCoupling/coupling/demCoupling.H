@@ -190,7 +190,11 @@ private:
             const volScalarField& T, const volScalarField& kappa, const volScalarField& cp
         );
         void setParticleEnvironment(const volScalarField& T, const volScalarField& kappa);
-        std::vector<double> localSlice(const std::vector<double>& all) const;
+        //- This rank's atoms of a gathered per-particle array (nComponents per atom)
+        std::vector<double> localSlice
+        (
+            const std::vector<double>& all, size_t nComponents = 1
+        ) const;
 
 public:
 

@@ -55,6 +55,16 @@ bool yesNo(Error *error, const char *value, const char *key)
     return false;
 }
 
+// Half a step of the free rotation, omega += dt/(2 I) torque (cached as c[CACHE_ROTATION - 2]);
+// the same in initial_integrate and final_integrate, as fix nve/sphere does.
+inline void halfStepRotation(const double *c, const double *torque, double *omega)
+{
+    const double rot = c[CACHE_ROTATION - 2];
+    omega[0] += rot * torque[0];
+    omega[1] += rot * torque[1];
+    omega[2] += rot * torque[2];
+}
+
 } // namespace
 
 FixBfbExchange::FixBfbExchange(LAMMPS *lmp, int narg, char **arg)
@@ -291,12 +301,7 @@ void FixBfbExchange::initial_integrate(int)
             vs[0] = vi[0]; vs[1] = vi[1]; vs[2] = vi[2];
             fs[0] = fi[0]; fs[1] = fi[1]; fs[2] = fi[2];
             bfb_exchange_drift_coef(c, u + 3 * i, vs, fs, xi, vi);
-            const double rot = c[CACHE_ROTATION - 2];
-            const double *ti = torque + 3 * i;
-            double *wi = omega + 3 * i;
-            wi[0] += rot * ti[0];
-            wi[1] += rot * ti[1];
-            wi[2] += rot * ti[2];
+            halfStepRotation(c, torque + 3 * i, omega + 3 * i);
         }
         return;
     }
@@ -389,14 +394,7 @@ void FixBfbExchange::final_integrate()
                                v + 3 * i, J);
         double *imp = impulse + 3 * i;
         imp[0] += J[0]; imp[1] += J[1]; imp[2] += J[2];
-        if (rotate) {
-            const double rot = c[CACHE_ROTATION - 2];
-            const double *ti = torque + 3 * i;
-            double *wi = omega + 3 * i;
-            wi[0] += rot * ti[0];
-            wi[1] += rot * ti[1];
-            wi[2] += rot * ti[2];
-        }
+        if (rotate) halfStepRotation(c, torque + 3 * i, omega + 3 * i);
     }
 }
 
