@@ -59,6 +59,8 @@ if(BFB_BUILD_FOAM_TESTS)
   # (convection only with Gunn; no convection), short 2-rank runs, 3-5 minutes.
   bfb_add_test(NAME tutorial_methanation_cases LABEL integration TIMEOUT 1800
     COMMAND bash -c "${BFB_FOAM_ENV} exec ${BFB_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/tutorials/methanationCases.py")
+  bfb_add_test(NAME tutorial_coldBFB_bubbles LABEL integration TIMEOUT 900
+    COMMAND bash -c "${BFB_FOAM_ENV} exec ${BFB_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/tutorials/coldBubbles.py")
 endif()
 if(BFB_BUILD_FOAM_TESTS AND TARGET bfbWriteParticlesH5Test)
   # particles.h5 from the real writer in a case's time folders: OpenFOAM's utilities

@@ -1,6 +1,6 @@
 # Shell functions shared by the bubbling-bed tutorials' Allrun scripts (methanationBFB,
 # coldBFB); source it after setting: name (for messages), full (0|1), np, T0, Ug, dp,
-# endTime (may be empty).  Each stage skips what is up to date.
+# endTime and writeInterval (may be empty).  Each stage skips what is up to date.
 
 # Open MPI refuses root unless told (CI containers run as root)
 [ "$(id -u)" = 0 ] && export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
@@ -18,7 +18,7 @@ bfb_case_settings()
 {
     /usr/bin/python3 "$BFB_PROJECT_DIR/tutorials/bfbCaseSettings.py" --T0 "$T0" --Ug "$Ug" \
         --dp "$dp" $( [ "$full" = 1 ] && echo --full ) ${endTime:+--endTime "$endTime"} \
-        > system/caseSettings.new
+        ${writeInterval:+--writeInterval "$writeInterval"} > system/caseSettings.new
     if [ ! -f system/caseSettings ] \
         || [ "$(bfb_bed_signature system/caseSettings.new)" != "$(bfb_bed_signature system/caseSettings)" ]; then
         rm -f DEM/restart.settled constant/polyMesh/owner

@@ -25,12 +25,16 @@ def main():
     ap.add_argument("--dp", type=float, required=True)
     ap.add_argument("--full", action="store_true")
     ap.add_argument("--endTime", type=float, default=None)
+    ap.add_argument("--writeInterval", type=float, default=None)
     a = ap.parse_args()
+    if a.writeInterval is not None and not a.writeInterval > 0:
+        ap.error("--writeInterval must be > 0 s (got %g)" % a.writeInterval)
     if a.full:
         width, height, bed, kn, dt_cfd, t_end, dt_write, every = 0.015, 0.090, 0.012, 1000.0, 1e-5, 15.0, 0.1, 10
     else:
         width, height, bed, kn, dt_cfd, t_end, dt_write, every = 0.005, 0.030, 0.003, 10.0, 2e-5, 0.4, 0.02, 5
     t_end = a.endTime if a.endTime else t_end
+    dt_write = a.writeInterval if a.writeInterval else dt_write
     # a run shorter than one write interval still writes its end
     dt_write = min(dt_write, t_end)
     vp = math.pi / 6 * a.dp**3

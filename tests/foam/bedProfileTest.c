@@ -17,6 +17,38 @@ int main(void)
     /* crossing between the centres 6.5 mm (0.7) and 7.5 mm (1.0): 6.5 + 0.1/0.3 mm */
     BFB_CHECK_CLOSE(height, (6.5 + 0.1 / 0.3) * 1e-3, 1e-12);
 
+    /* the same profile from the top: the same crossing */
+    double top_height;
+    BFB_CHECK(bfb_bed_surface_from_top(10, 0.0, 0.01, bin_v, bin_g, 0.8, &top_height) == BFB_BED_OK);
+    BFB_CHECK_CLOSE(top_height, height, 1e-12);
+
+    /* a slug: dense 0-1 mm, gas 1-4 mm across the whole section, the lifted bed 4-7 mm
+     * (0.45), freeboard above.  "first" stops in the slug, "top" finds the surface
+     * between the centres 6.5 mm (0.45) and 7.5 mm (1.0) */
+    {
+        double hs[10], vs[10], es[10], sv[10] = {0}, sg[10] = {0}, first, top;
+        for (int i = 0; i < 10; ++i) {
+            hs[i] = (i + 0.5) * 1e-3;
+            vs[i] = 1e-9;
+            es[i] = i < 1 ? 0.4 : (i < 4 ? 0.95 : (i < 7 ? 0.45 : 1.0));
+        }
+        BFB_CHECK(bfb_bed_profile_accumulate(10, hs, vs, es, 0.0, 0.01, 10, sv, sg) == BFB_BED_OK);
+        BFB_CHECK(bfb_bed_expansion_height(10, 0.0, 0.01, sv, sg, 0.8, NULL, &first) == BFB_BED_OK);
+        BFB_CHECK_CLOSE(first, (0.5 + 0.4 / 0.55) * 1e-3, 1e-12);
+        BFB_CHECK(bfb_bed_surface_from_top(10, 0.0, 0.01, sv, sg, 0.8, &top) == BFB_BED_OK);
+        BFB_CHECK_CLOSE(top, (6.5 + 0.35 / 0.55) * 1e-3, 1e-12);
+        /* all dilute: the bottom; dense at the top: the top and "not reached" */
+        for (int i = 0; i < 10; ++i) sg[i] = 0.9 * sv[i];
+        BFB_CHECK(bfb_bed_surface_from_top(10, 0.0, 0.01, sv, sg, 0.8, &top) == BFB_BED_OK && top == 0.0);
+        sg[9] = 0.5 * sv[9];
+        BFB_CHECK(bfb_bed_surface_from_top(10, 0.0, 0.01, sv, sg, 0.8, &top) == BFB_BED_NOT_REACHED &&
+                  top == 0.01);
+        /* empty top sections are skipped */
+        sv[9] = sg[9] = 0.0;
+        BFB_CHECK(bfb_bed_surface_from_top(10, 0.0, 0.01, sv, sg, 0.8, &top) == BFB_BED_OK && top == 0.0);
+        BFB_CHECK(bfb_bed_surface_from_top(0, 0.0, 0.01, sv, sg, 0.8, &top) == BFB_BED_BAD_INPUT);
+    }
+
     /* never reaching the threshold: the top of the range, and a status that says so */
     for (int i = 0; i < 10; ++i) bin_g[i] = 0.5 * bin_v[i];
     BFB_CHECK(bfb_bed_expansion_height(10, 0.0, 0.01, bin_v, bin_g, 0.8, NULL, &height) == BFB_BED_NOT_REACHED);

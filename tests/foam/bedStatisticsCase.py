@@ -3,7 +3,9 @@
 Debian's standard postProcess through 'libs' in controlDict, on a tiny column case:
 serial, and decomposed on 2 ranks.  The bed height has a closed form here: the section
 mean is 0.45 below layer L and 1 above, so the 0.8 crossing, interpolated between the
-centres of the two 1 mm sections, lies at (L - 0.5 + (0.8-0.45)/(1-0.45)) mm."""
+centres of the two 1 mm sections, lies at (L - 0.5 + (0.8-0.45)/(1-0.45)) mm.  Then a
+slug (a gas layer across the column under a lifted bed): 'surface first' stops in the
+slug, 'surface top' finds the surface of the lifted particles."""
 import os
 import shutil
 import subprocess
@@ -34,9 +36,11 @@ def sh(cmd, cwd):
     return p.stdout
 
 
-def write_field(case, time, layers):
+def write_field(case, time, layers, slug=None):
+    """eps 0.45 below 'layers' sections and 1 above; slug = (lo, hi): eps 0.95 there"""
     os.makedirs(os.path.join(case, time), exist_ok=True)
-    values = [0.45 if j < layers else 1.0 for j in range(NY) for i in range(NX)]
+    values = [0.95 if slug and slug[0] <= j < slug[1] else (0.45 if j < layers else 1.0)
+              for j in range(NY) for i in range(NX)]
     with open(os.path.join(case, time, "voidfraction"), "w") as f:
         f.write("FoamFile { version 2.0; format ascii; class volScalarField; object voidfraction; }\n"
                 "dimensions [0 0 0 0 0 0 0];\n"
@@ -85,8 +89,29 @@ def main():
     rows_par = read_output(case)
     check(rows_par == rows, "2 ranks give the serial result exactly: %s" % rows_par)
 
-    # A bad dictionary entry is a FatalIOError naming the keyword.
+    # A slug: dense 0-2 mm, gas 2-5 mm, lifted bed 5-12 mm, freeboard above.
     cd = os.path.join(case, "system", "controlDict")
+    original = open(cd).read()
+    slug = os.path.join(work, "slug")
+    shutil.copytree(case, slug, ignore=shutil.ignore_patterns("processor*", "postProcessing", "1"))
+    write_field(slug, "0", 12, slug=(2, 5))
+    first = (1.5 + (0.8 - 0.45) / (0.95 - 0.45)) * 1e-3
+    top = (11.5 + (0.8 - 0.45) / (1 - 0.45)) * 1e-3
+    for rule, expected in [("first", first), ("top", top)]:
+        open(os.path.join(slug, "system", "controlDict"), "w").write(
+            original.replace("threshold       0.8;", "threshold       0.8;\n        surface %s;" % rule))
+        shutil.rmtree(os.path.join(slug, "postProcessing"), ignore_errors=True)
+        sh("postProcess -time 0", slug)
+        h = read_output(slug)[0][4]
+        check(abs(h - expected) < 1e-9, "slug, surface %s: bed height %.6e m, expected %.6e m" % (rule, h, expected))
+    open(os.path.join(slug, "system", "controlDict"), "w").write(
+        original.replace("threshold       0.8;", "threshold       0.8;\n        surface highest;"))
+    p = subprocess.run("postProcess -time 0", cwd=slug, shell=True, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+                       universal_newlines=True, errors="replace")
+    check(p.returncode != 0 and "surface highest is not a bed surface rule; allowed: first, top" in p.stdout
+          and "controlDict" in p.stdout, "surface highest is a fatal error naming the file and the allowed values")
+
+    # A bad dictionary entry is a FatalIOError naming the keyword.
     text = open(cd).read().replace("threshold       0.8;", "threshold       1.5;")
     open(cd, "w").write(text)
     p = subprocess.run("postProcess", cwd=case, shell=True, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,

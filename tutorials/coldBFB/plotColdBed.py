@@ -42,7 +42,7 @@ def main():
     ratio = (dp[late].mean() - head) / weight
     lines = ["# coldBFB: averages over t = %.4g .. %.4g s" % (t[late][0], t[-1]),
              "bed pressure drop %.3f Pa, bed weight per area %.3f Pa, ratio %.4f" % (dp[late].mean() - head, weight, ratio),
-             "bed height %.5f m (section-mean gas fraction 0.8)" % bed[bed[:, 0] >= t[-1] / 2, 4].mean()]
+             "bed height %.5f m (bedStatistics: surface of the particles, gas fraction 0.8)" % bed[bed[:, 0] >= t[-1] / 2, 4].mean()]
     open(os.path.join(pp, "coldBFB_summary.txt"), "w").write("\n".join(lines) + "\n")
     print("\n".join(lines))
     import matplotlib

@@ -22,6 +22,7 @@ void Foam::functionObjects::bedStatistics::writeFileHeader(Ostream& os)
 {
     writeHeader(os, "Bed statistics of " + fieldName_);
     writeHeaderValue(os, "threshold", threshold_);
+    writeHeaderValue(os, "surface", word(surfaceFromTop_ ? "top" : "first"));
     writeHeaderValue(os, "direction", direction_);
     writeCommented(os, "Time");
     writeTabbed(os, "min(" + fieldName_ + ")");
@@ -44,6 +45,7 @@ Foam::functionObjects::bedStatistics::bedStatistics
     fieldName_("voidfraction"),
     direction_(0, 1, 0),
     threshold_(0.8),
+    surfaceFromTop_(false),
     nBins_(100),
     rangeGiven_(false),
     rangeMin_(0),
@@ -90,6 +92,15 @@ bool Foam::functionObjects::bedStatistics::read(const dictionary& dict)
             << "threshold must lie in (0, 1), got " << threshold_
             << exit(FatalIOError);
     }
+
+    const word surface = dict.lookupOrDefault<word>("surface", "first");
+    if (surface != "first" && surface != "top")
+    {
+        FatalIOErrorInFunction(dict)
+            << "surface " << surface << " is not a bed surface rule; allowed: first, top"
+            << exit(FatalIOError);
+    }
+    surfaceFromTop_ = (surface == "top");
 
     nBins_ = dict.lookupOrDefault<label>("nBins", 100);
     if (nBins_ < 1)
@@ -173,11 +184,22 @@ bool Foam::functionObjects::bedStatistics::execute()
     Pstream::listCombineGather(binGasVolume, plusEqOp<scalar>());
     Pstream::listCombineScatter(binGasVolume);
 
-    bfb_bed_expansion_height
-    (
-        nBins_, hMin, hMax, binVolume.cdata(), binGasVolume.cdata(),
-        threshold_, nullptr, &bedHeight_
-    );
+    if (surfaceFromTop_)
+    {
+        bfb_bed_surface_from_top
+        (
+            nBins_, hMin, hMax, binVolume.cdata(), binGasVolume.cdata(),
+            threshold_, &bedHeight_
+        );
+    }
+    else
+    {
+        bfb_bed_expansion_height
+        (
+            nBins_, hMin, hMax, binVolume.cdata(), binGasVolume.cdata(),
+            threshold_, nullptr, &bedHeight_
+        );
+    }
     minValue_ = gMin(eps);
     maxValue_ = gMax(eps);
     meanValue_ = gSum(eps*V)/gSum(V);

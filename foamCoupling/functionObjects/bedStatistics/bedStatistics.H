@@ -7,8 +7,11 @@ Group
 
 Description
     Writes, per time step, the bed-averaged gas fraction, its extremes, and the bed
-    expansion height: the height at which the section-mean gas fraction (Eq. (31) of
-    the model paper) first reaches a threshold going up (0.8 in the paper).
+    expansion height from the section-mean gas fraction (Eq. (31) of the model
+    paper): by default where it first reaches a threshold going up (0.8 in the
+    paper); with "surface top", the lowest height above which it stays at or above
+    the threshold, which is the surface of a bed lifted by a slug (bfbBubbles
+    -bedSurface top).
 
 Usage
     \verbatim
@@ -19,6 +22,7 @@ Usage
         field           voidfraction;   // gas fraction field (default)
         direction       (0 1 0);        // upwards (default: minus gravity if set, else y)
         threshold       0.8;            // bed surface (default 0.8; 0 < threshold < 1)
+        surface         first;          // first (default) | top
         nBins           180;            // height sections (default 100)
         heightRange     (0.001 0.09);   // m, the sections' span (default: the mesh's);
                                         // start it at the distributor or the bed floor
@@ -59,6 +63,9 @@ class bedStatistics
         word fieldName_;
         vector direction_;
         scalar threshold_;
+
+        //- Bed surface rule: false = first crossing going up, true = from the top
+        bool surfaceFromTop_;
         label nBins_;
         bool rangeGiven_;
         scalar rangeMin_, rangeMax_;  // m

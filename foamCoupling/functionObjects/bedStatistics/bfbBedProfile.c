@@ -48,3 +48,32 @@ int bfb_bed_expansion_height(int n_bins, double height_min, double height_max,
     }
     return status;
 }
+
+int bfb_bed_surface_from_top(int n_bins, double height_min, double height_max,
+                             const double *bin_volume, const double *bin_gas_volume,
+                             double threshold, double *bed_height)
+{
+    if (n_bins < 1 || !(height_max > height_min)) return BFB_BED_BAD_INPUT;
+    const double width = (height_max - height_min) / n_bins;
+    /* the dilute section met last while going down, i.e. the lowest of the run of
+     * sections at or above the threshold that reaches the top */
+    double above_mean = NAN, above_centre = height_max;
+    for (int b = n_bins - 1; b >= 0; --b) {
+        if (!(bin_volume[b] > 0.0)) continue;
+        const double mean = bin_gas_volume[b] / bin_volume[b];
+        const double centre = height_min + (b + 0.5) * width;
+        if (mean < threshold) {
+            if (isnan(above_mean)) {
+                *bed_height = height_max; /* dense up to the top: no surface in range */
+                return BFB_BED_NOT_REACHED;
+            }
+            const double f = (threshold - mean) / (above_mean - mean);
+            *bed_height = centre + f * (above_centre - centre);
+            return BFB_BED_OK;
+        }
+        above_mean = mean;
+        above_centre = centre;
+    }
+    *bed_height = height_min; /* every section is that dilute */
+    return BFB_BED_OK;
+}

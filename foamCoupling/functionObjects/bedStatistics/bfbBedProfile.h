@@ -1,6 +1,10 @@
 /* Section-mean gas fraction over the bed height, Eq. (31) of the model paper, and the
- * bed expansion height: the height where the section mean first reaches a threshold
- * (0.8 in the paper) going up.
+ * bed expansion height by one of two rules:
+ *   first: where the section mean first reaches a threshold (0.8 in the paper) going up;
+ *   top:   the lowest height above which the section mean stays at or above the
+ *          threshold.  A slug that spans a narrow column (or a wide gas layer under a
+ *          lifted bed) stops the "first" scan at the slug; "top" finds the surface of
+ *          the particles above it.  Both agree for a bed without such voids.
  *
  * The work is split so that a parallel caller can sum the per-bin totals over its
  * ranks between the two steps: accumulate on each rank, reduce, then evaluate. */
@@ -35,6 +39,14 @@ int bfb_bed_profile_accumulate(size_t n_cells, const double *height, const doubl
 int bfb_bed_expansion_height(int n_bins, double height_min, double height_max,
                              const double *bin_volume, const double *bin_gas_volume,
                              double threshold, double *section_mean, double *bed_height);
+
+/* The "top" rule on the same totals: scanning down from the top, the crossing below the
+ * highest section whose mean is under the threshold (interpolated like the above).
+ * Every section at or above the threshold: height_min.  The highest non-empty section
+ * under it: height_max and BFB_BED_NOT_REACHED. */
+int bfb_bed_surface_from_top(int n_bins, double height_min, double height_max,
+                             const double *bin_volume, const double *bin_gas_volume,
+                             double threshold, double *bed_height);
 
 #ifdef __cplusplus
 }
