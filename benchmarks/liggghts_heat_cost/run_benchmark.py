@@ -1,19 +1,19 @@
 #!/usr/bin/python3
 """benchmarks/liggghts_heat_cost: DEM step cost of fix heat/gran/bfb, and its sub-cycling error.
 
-usage: run_benchmark.py --launcher PATH [--repeat 3] [--steps 1000] [--heat-steps 200000]
+usage: run_benchmark.py --launcher PATH [--repeat 9] [--steps 100] [--heat-steps 200000]
                         [--error-ycut 1.0] [--skip-bed] [--skip-cost] [--skip-error]
 
 1. bed: in.bed packs the paper's bed (5.2e4 particles of 0.125 mm, 15 x 11 x 0.5 mm, fcc
    of touching spheres, then 2000 steps of settling under gravity) into bed/restart.bed (cached;
    --skip-bed reuses it).
 2. cost: in.cost from that restart, 'steps' DEM steps per measurement, serial, for plain
-   LIGGGHTS (no heat fix) and each heat mode / all modes at every 1 and every 10; the
-   configurations are interleaved in 'repeat' rounds.  The cost is the CPU time of the
-   process (so that a shared machine does not distort it) less that of a 0-step run of
-   the same configuration (read_restart and setup); the median is reported as a ratio to
-   the median of plain LIGGGHTS.  Also 'exchange': fix bfb/exchange (momentum, constant K and
-   u_g) in place of nve/sphere, no heat fix.
+   LIGGGHTS (no heat fix) and each heat mode / all modes at every 1 and every 10, and
+   'exchange': fix bfb/exchange (momentum, constant K and u_g) in place of nve/sphere, no
+   heat fix.  Each configuration in one process (in.paired): 'repeat' pairs of 'steps'
+   plain steps and 'steps' steps with the configuration; the cost is the median over the
+   pairs of the ratio of their LIGGGHTS loop times (the host is shared: drifts slower
+   than a pair cancel).
 3. error: all modes at every 1, 10 and 100 for 'heat-steps' steps (0.01 s at dt = 5e-8 s),
    side by side, on the slab y < error-ycut of the bed (default: all of it); Temp dumped
    every heat-steps/4; the every-10 and every-100 temperatures against every 1.
@@ -23,7 +23,6 @@ import argparse
 import json
 import os
 import re
-import resource
 import statistics
 import subprocess
 import sys
@@ -49,7 +48,7 @@ def env():
 
 
 def liggghts(launcher, infile, workdir, variables, ranks=1):
-    cmd = [launcher, "-in", os.path.join(HERE, infile), "-log", "log.liggghts", "-screen", "none"]
+    cmd = [launcher, "-in", os.path.join(HERE, infile), "-log", "log.liggghts", "-screen", "none", "-var", "here", HERE]
     for k, v in variables.items():
         cmd += ["-var", k, str(v)]
     if ranks > 1:
@@ -92,6 +91,9 @@ def main():
     ap.add_argument("--skip-bed", action="store_true")
     ap.add_argument("--skip-cost", action="store_true")
     ap.add_argument("--skip-error", action="store_true")
+    ap.add_argument("--only", default=None,
+                    help="comma-separated configurations (e.g. 'exchange,all every 10'): a closer look at a "
+                         "few, kept beside the full table as 'cost_focus'")
     a = ap.parse_args()
     os.makedirs(RESULTS, exist_ok=True)
     out_json = os.path.join(RESULTS, "liggghts_heat_cost.json")
@@ -115,37 +117,46 @@ def main():
         # fix bfb/exchange in place of nve/sphere (it integrates the particles itself), fed
         # the constants of benchmarks/coupling_overhead (K of the packed bed, half U_mf)
         configs["exchange"] = EXCHANGE
-        # The machine may be shared: the cost is the CPU time of the process (getrusage of
-        # the child), with the setup (read_restart, init: a run of 0 steps) subtracted.
-        times = {k: [] for k in configs}
-        walls = {k: [] for k in configs}
-
-        def cpu_of(fix, steps, wd):
-            v = dict(restart=restart, steps=steps, dumpEvery=0)
-            if fix is None:
-                v.update(heatFix='print "plain LIGGGHTS: no heat fix"', hasTemp=0)
-            elif fix == EXCHANGE:
-                v.update(heatFix='print "exchange fix, no heat fix"', hasTemp=0, integrator=fix)
+        # The host is shared (other tenants: plain LIGGGHTS's step time was seen to vary by
+        # 9-18 ms between runs a minute apart on a machine otherwise idle), so each
+        # configuration is measured in one process against plain steps seconds apart
+        # (in.paired: 'repeat' pairs of 'steps' plain steps, then 'steps' with the
+        # configuration): the ratio of each pair's LIGGGHTS loop times (setup excluded),
+        # median over the pairs.
+        def paired(name, fix):
+            if fix == EXCHANGE:
+                test = 'if "1 > 0" then "unfix integrate" "%s"' % fix
+                undo = 'if "1 > 0" then "unfix exchange" "fix integrate all nve/sphere"'
             else:
-                v.update(heatFix=fix, hasTemp=1)
-            before = resource.getrusage(resource.RUSAGE_CHILDREN)
-            log = liggghts(a.launcher, "in.cost", wd, v)
-            after = resource.getrusage(resource.RUSAGE_CHILDREN)
-            cpu = (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
-            return cpu, (loop_time(log) if steps > 0 else 0.0)
+                test = 'if "1 > 0" then "%s" "run 0" "set region hot property/atom Temp 673"' % fix
+                undo = 'if "1 > 0" then "unfix heat" "neigh_modify contact_distance_factor 1.0"'
+            v = dict(restart=restart, steps=a.steps, rounds=a.repeat, dumpEvery=0, hasTemp=0,
+                     heatFix='print "paired measurement: %s"' % name, testFix=test, undoFix=undo)
+            log = liggghts(a.launcher, "in.paired", os.path.join(HERE, "runs", "cost", name.replace(" ", "_")), v)
+            loops = [float(t) / int(n) for t, n in re.findall(r"Loop time of (\S+) on \d+ procs for (\d+) steps", log)
+                     if int(n) == a.steps]
+            if len(loops) != 2 * a.repeat:
+                sys.exit("%s: expected %d measured runs, found %d" % (name, 2 * a.repeat, len(loops)))
+            return loops[0::2], loops[1::2]
 
-        for r in range(a.repeat):
-            for name, fix in configs.items():
-                wd = os.path.join(HERE, "runs", "cost", name.replace(" ", "_"))
-                setup, _ = cpu_of(fix, 0, wd)
-                total, wall = cpu_of(fix, a.steps, wd)
-                times[name].append((total - setup) / a.steps)
-                walls[name].append(wall)
-                print("round %d %-22s %.4e s/step CPU (wall %.4e)" % (r + 1, name, times[name][-1], wall), flush=True)
-        plain = statistics.median(times["plain"])
-        result["cost"] = {"steps": a.steps, "repeat": a.repeat, "seconds_per_step": times,
-                          "wall_seconds_per_step": walls,
-                          "median_ratio": {k: statistics.median(v) / plain for k, v in times.items()}}
+        names = [k for k in configs if k != "plain"]
+        if a.only:
+            wanted = [w.strip() for w in a.only.split(",")]
+            unknown = [w for w in wanted if w not in names]
+            if unknown:
+                sys.exit("--only: unknown configuration(s) %s; allowed: %s" % (unknown, ", ".join(names)))
+            names = wanted
+        ratios, times, plains = {}, {}, {}
+        for name in names:
+            plain_t, test_t = paired(name, configs[name])
+            ratios[name] = [t / p for t, p in zip(test_t, plain_t)]
+            times[name], plains[name] = test_t, plain_t
+            print("%-22s ratio median %.3f (pairs %s); plain %.3e .. %.3e s/step"
+                  % (name, statistics.median(ratios[name]), " ".join("%.3f" % r for r in ratios[name]),
+                     min(plain_t), max(plain_t)), flush=True)
+        result["cost_focus" if a.only else "cost"] = {"steps": a.steps, "repeat": a.repeat, "method": "paired in one process (in.paired)",
+                          "seconds_per_step": times, "plain_seconds_per_step": plains, "ratios": ratios,
+                          "median_ratio": {k: statistics.median(v) for k, v in ratios.items()}}
         json.dump(result, open(out_json, "w"), indent=1)
 
     if not a.skip_error:
@@ -157,7 +168,8 @@ def main():
             os.makedirs(wd, exist_ok=True)
             v = dict(restart=restart, steps=a.heat_steps, dumpEvery=a.heat_steps // 4, hasTemp=1, yCut=a.error_ycut,
                      heatFix="%s %s every %d" % (BASE, ALL, every))
-            cmd = [a.launcher, "-in", os.path.join(HERE, "in.cost"), "-log", "log.liggghts", "-screen", "none"]
+            cmd = [a.launcher, "-in", os.path.join(HERE, "in.cost"), "-log", "log.liggghts", "-screen", "none",
+                   "-var", "here", HERE]
             for k, val in v.items():
                 cmd += ["-var", k, str(val)]
             procs[every] = (wd, subprocess.Popen(cmd, cwd=wd, env=env(), stdout=subprocess.DEVNULL,
@@ -194,13 +206,21 @@ def main():
     md = ["# liggghts_heat_cost", "",
           "Bed: %s atoms (in.bed: fcc of touching spheres, settled 2000 steps = 0.1 ms), 15 x 11 x 0.5 mm." % result["bed"]["atoms"],
           ""]
-    if "cost" in result:
-        c = result["cost"]
-        md += ["## DEM step cost, serial, %d steps, median of %d (ratio to plain LIGGGHTS)" % (c["steps"], c["repeat"]),
-               "", "CPU time of the process per step, setup (a run of 0 steps) subtracted.", "",
-               "| configuration | CPU s/step (median) | ratio |", "|---|---|---|"]
-        for k, v in c["seconds_per_step"].items():
-            md.append("| %s | %.4e | %.3f |" % (k, statistics.median(v), c["median_ratio"][k]))
+    for key in ("cost", "cost_focus"):
+        if key not in result:
+            continue
+        c = result[key]
+        md += ["## %sDEM step cost, serial, %d pairs of %d steps per configuration (ratio to plain LIGGGHTS)"
+               % ("A closer look: " if key == "cost_focus" else "", c["repeat"], c["steps"]),
+               "", "In one process per configuration (in.paired): %d steps of plain LIGGGHTS, then %d with the "
+               "configuration, %d times; ratio of each pair's loop times (setup excluded). Median and range over "
+               "the pairs." % (c["steps"], c["steps"], c["repeat"]), "",
+               "| configuration | plain s/step (median) | s/step (median) | ratio (median) | ratio range |",
+               "|---|---|---|---|---|"]
+        for k, v in c["ratios"].items():
+            md.append("| %s | %.4e | %.4e | %.3f | %.3f-%.3f |" % (
+                k, statistics.median(c["plain_seconds_per_step"][k]), statistics.median(c["seconds_per_step"][k]),
+                c["median_ratio"][k], min(v), max(v)))
         md.append("")
     if "error" in result:
         e = result["error"]

@@ -20,9 +20,23 @@
 using namespace LAMMPS_NS;
 using namespace FixConst;
 
-// Per-atom cache row: K, dt, the step's coefficients (bfb_exchange_coefficients), the
-// OU amplitude, nve/sphere's rotation factor dt/2 / (0.4 m r^2).
-enum { CACHE_OU = 2 + BFB_EXCHANGE_NCOEF, CACHE_ROTATION, CACHE_SIZE };
+// Per-atom cache row, for the row's K and the fix's current dt: the few numbers from which
+// the step's coefficients (bfb_exchange_coefficients) follow by multiplications, so that a
+// row is one 64-byte line, not 14 doubles (on a bed of 5e4 atoms the two passes per step
+// are bound by memory traffic); nve/sphere's rotation factor dt/2 / (0.4 m r^2); with
+// noise, the OU amplitude.
+enum {
+    CACHE_K,        // kg/s, the key
+    CACHE_PHI,      // phi(z), z = K dt/m
+    CACHE_C2,       // dt^2/m psi(z)
+    CACHE_E_HALF,   // exp(-z/2)
+    CACHE_C5,       // dt/(2m) phi(z/2)
+    CACHE_E,        // exp(-z)
+    CACHE_C9,       // dt/(2m)
+    CACHE_ROTATION, // dt/(2 I), I = 0.4 m r^2
+    CACHE_OU,       // OU amplitude (m/s), only with noise
+    CACHE_SIZE
+};
 
 const char *const FixBfbExchange::dragCoefficientName = "bfbDragCoefficient";
 const char *const FixBfbExchange::gasVelocityName = "bfbGasVelocity";
@@ -55,11 +69,11 @@ bool yesNo(Error *error, const char *value, const char *key)
     return false;
 }
 
-// Half a step of the free rotation, omega += dt/(2 I) torque (cached as c[CACHE_ROTATION - 2]);
-// the same in initial_integrate and final_integrate, as fix nve/sphere does.
-inline void halfStepRotation(const double *c, const double *torque, double *omega)
+// Half a step of the free rotation, omega += dt/(2 I) torque (row[CACHE_ROTATION]); the
+// same in initial_integrate and final_integrate, as fix nve/sphere does.
+inline void halfStepRotation(const double *row, const double *torque, double *omega)
 {
-    const double rot = c[CACHE_ROTATION - 2];
+    const double rot = row[CACHE_ROTATION];
     omega[0] += rot * torque[0];
     omega[1] += rot * torque[1];
     omega[2] += rot * torque[2];
@@ -77,6 +91,7 @@ FixBfbExchange::FixBfbExchange(LAMMPS *lmp, int narg, char **arg)
       fixMomentumCache_(nullptr), fixHeatCache_(nullptr), fixTemp_(nullptr), fixHeatFlux_(nullptr), fixCapacity_(nullptr), totalsValid_(false)
 {
     for (int k = 0; k < 3; ++k) gasVelocity_[k] = pressureForce_[k] = 0.0;
+    cacheDt_ = -1.0;
     if (!atom->rmass_flag) error->all(FLERR, "fix bfb/exchange needs per-atom mass (atom_style granular/sphere)");
     int i = 3;
     auto need = [&](int n, const char *key) {
@@ -188,8 +203,8 @@ void FixBfbExchange::post_create()
         if (!explicit_ && !fixedParticles_) {
             fixVStart_ = addProperty("bfbStepStartVelocity", 3, zero);
             fixFStart_ = addProperty("bfbStepStartForce", 3, zero);
-            double unsetMomentum[CACHE_SIZE] = {-1.0, -1.0}; // K and dt never match
-            fixMomentumCache_ = addProperty("bfbRelaxationCache", CACHE_SIZE, unsetMomentum);
+            double unsetMomentum[CACHE_SIZE] = {-1.0}; // K never matches
+            fixMomentumCache_ = addProperty("bfbRelaxationCache", random_ ? CACHE_SIZE : CACHE_OU, unsetMomentum);
         }
     }
     if (heat_) {
@@ -205,6 +220,7 @@ double **FixBfbExchange::vectorProperty(FixPropertyAtom *fix) const { return fix
 
 void FixBfbExchange::init()
 {
+    cacheDt_ = -1.0; // the cache rows are recomputed at the first step of every run
     // Fixes run in the order they are defined; the exact step corrects nve's step and
     // the heat flow must see the other fixes' contributions to heatFlux.
     int me = -1;
@@ -248,17 +264,37 @@ void FixBfbExchange::init()
     }
 }
 
-inline const double *FixBfbExchange::momentumCoefficients(double *cache, double K, double mass,
-                                                          double radius, double dt)
+inline const double *FixBfbExchange::momentumFactors(double *row, double K, double mass, double radius,
+                                                     double dt)
 {
-    if (cache[0] != K || cache[1] != dt) {
-        cache[0] = K;
-        cache[1] = dt;
-        bfb_exchange_coefficients(dt, mass, K, cache + 2);
-        cache[CACHE_OU] = random_ ? bfb_ou_amplitude(noiseVariance_, K * dt / mass) : 0.0;
-        cache[CACHE_ROTATION] = radius > 0.0 ? 0.5 * dt / (0.4 * mass * radius * radius) : 0.0;
+    if (row[CACHE_K] != K) {
+        // the expressions of bfb_exchange_coefficients, so that the step is the same to the bit
+        const double z = K * dt / mass;
+        double e, phi, psi, eHalf, phiHalf, psiHalf;
+        bfb_relaxation_factors(z, &e, &phi, &psi);
+        bfb_relaxation_factors(0.5 * z, &eHalf, &phiHalf, &psiHalf);
+        row[CACHE_K] = K;
+        row[CACHE_PHI] = phi;
+        row[CACHE_C2] = dt * dt / mass * psi;
+        row[CACHE_E_HALF] = eHalf;
+        row[CACHE_C5] = 0.5 * dt / mass * phiHalf;
+        row[CACHE_E] = e;
+        row[CACHE_C9] = 0.5 * dt / mass;
+        row[CACHE_ROTATION] = radius > 0.0 ? 0.5 * dt / (0.4 * mass * radius * radius) : 0.0;
+        if (random_) row[CACHE_OU] = bfb_ou_amplitude(noiseVariance_, z);
     }
-    return cache + 2;
+    return row;
+}
+
+void FixBfbExchange::checkCacheStep()
+{
+    // The rows hold one dt: a new dt (or a new run: rows may come from before it)
+    // invalidates them all.
+    const double dt = update->dt;
+    if (dt == cacheDt_) return;
+    double **cache = vectorProperty(fixMomentumCache_);
+    for (int i = 0; i < atom->nlocal; ++i) cache[i][CACHE_K] = -1.0;
+    cacheDt_ = dt;
 }
 
 double FixBfbExchange::heatPhi(int i, double hA, double capacity, double dt)
@@ -281,6 +317,7 @@ void FixBfbExchange::initial_integrate(int)
     // v by dt/2 f/m and x by dt v; recover the step-start state, then drift.
     // Per-atom arrays are contiguous (n x 3, n x CACHE_SIZE): one pass over flat storage.
     const int nlocal = atom->nlocal;
+    checkCacheStep();
     if (nlocal == 0) return;
     const double dt = update->dt;
     double *const x = atom->x[0], *const v = atom->v[0];
@@ -295,24 +332,28 @@ void FixBfbExchange::initial_integrate(int)
         const double *const torque = atom->torque[0];
         for (int i = 0; i < nlocal; ++i) {
             if (!(mask[i] & bit)) continue;
-            const double *c = momentumCoefficients(cache[i], K[i], rmass[i], radius[i], dt);
+            const double *row = momentumFactors(cache[i], K[i], rmass[i], radius[i], dt);
+            const double c[6] = {dt * row[CACHE_PHI], dt * (1.0 - row[CACHE_PHI]), row[CACHE_C2],
+                                 row[CACHE_E_HALF], 1.0 - row[CACHE_E_HALF], row[CACHE_C5]};
             double *vs = vStart + 3 * i, *fs = fStart + 3 * i, *xi = x + 3 * i, *vi = v + 3 * i;
             const double *fi = f + 3 * i;
             vs[0] = vi[0]; vs[1] = vi[1]; vs[2] = vi[2];
             fs[0] = fi[0]; fs[1] = fi[1]; fs[2] = fi[2];
             bfb_exchange_drift_coef(c, u + 3 * i, vs, fs, xi, vi);
-            halfStepRotation(c, torque + 3 * i, omega + 3 * i);
+            halfStepRotation(row, torque + 3 * i, omega + 3 * i);
         }
         return;
     }
     for (int i = 0; i < nlocal; ++i) {
         if (!(mask[i] & bit)) continue;
-        const double *c = momentumCoefficients(cache[i], K[i], rmass[i], radius[i], dt);
+        const double *row = momentumFactors(cache[i], K[i], rmass[i], radius[i], dt);
+        const double c[6] = {dt * row[CACHE_PHI], dt * (1.0 - row[CACHE_PHI]), row[CACHE_C2],
+                             row[CACHE_E_HALF], 1.0 - row[CACHE_E_HALF], row[CACHE_C5]};
         double *vs = vStart + 3 * i, *fs = fStart + 3 * i, *xi = x + 3 * i, *vi = v + 3 * i;
         const double *fi = f + 3 * i;
         for (int k = 0; k < 3; ++k) {
             xi[k] -= dt * vi[k];
-            vs[k] = vi[k] - c[9] * fi[k];
+            vs[k] = vi[k] - row[CACHE_C9] * fi[k];
             fs[k] = fi[k];
         }
         bfb_exchange_drift_coef(c, u + 3 * i, vs, fs, xi, vi);
@@ -369,6 +410,7 @@ void FixBfbExchange::final_integrate()
 {
     // The exact end-of-step velocity (replacing nve's half kick if nve ran).
     const int nlocal = atom->nlocal;
+    checkCacheStep();
     if (nlocal == 0) return;
     const double dt = update->dt;
     double *const v = atom->v[0];
@@ -385,16 +427,19 @@ void FixBfbExchange::final_integrate()
     double noise[3] = {0.0, 0.0, 0.0}, J[3];
     for (int i = 0; i < nlocal; ++i) {
         if (!(mask[i] & bit)) continue;
-        const double *c = momentumCoefficients(cache[i], K[i], rmass[i], radius[i], dt);
+        const double *row = momentumFactors(cache[i], K[i], rmass[i], radius[i], dt);
         if (random_) {
-            const double amplitude = c[CACHE_OU - 2];
+            const double amplitude = row[CACHE_OU];
             for (int k = 0; k < 3; ++k) noise[k] = amplitude * random_->gaussian();
         }
+        // bfb_exchange_kick_coef reads c[6..8]
+        const double c[9] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+                             row[CACHE_E], 1.0 - row[CACHE_E], row[CACHE_C9] * row[CACHE_PHI]};
         bfb_exchange_kick_coef(c, dt, rmass[i], u + 3 * i, vStart + 3 * i, fStart + 3 * i, f + 3 * i, noise,
                                v + 3 * i, J);
         double *imp = impulse + 3 * i;
         imp[0] += J[0]; imp[1] += J[1]; imp[2] += J[2];
-        if (rotate) halfStepRotation(c, torque + 3 * i, omega + 3 * i);
+        if (rotate) halfStepRotation(row, torque + 3 * i, omega + 3 * i);
     }
 }
 

@@ -72,7 +72,9 @@ private:
     class FixPropertyAtom *addProperty(const char *name, int nValues, const double *defaults);
     // The relaxation factors of atom i for its current K (or hA) and dt, recomputed
     // only when those change (once per coupling interval), not every step.
-    const double *momentumCoefficients(double *cacheRow, double K, double mass, double radius, double dt);
+    const double *momentumFactors(double *cacheRow, double K, double mass, double radius, double dt);
+    void checkCacheStep();
+    double cacheDt_; // s, the dt the momentum cache rows hold
     double heatPhi(int i, double hA, double capacity, double dt);
     double *scalarProperty(class FixPropertyAtom *fix) const;
     double **vectorProperty(class FixPropertyAtom *fix) const;

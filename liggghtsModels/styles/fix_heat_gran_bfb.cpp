@@ -67,7 +67,8 @@ FixHeatGranBfb::FixHeatGranBfb(LAMMPS *lmp, int narg, char **arg)
       fixGasConductivity_(nullptr), fixTenv_(nullptr), fixCapacity_(nullptr),
       fixConductivity_(nullptr), temp_(nullptr), heatFlux_(nullptr), heatSource_(nullptr),
       qpp_(nullptr), qpgp_(nullptr), qrad_(nullptr), qgp_(nullptr), contacts_(nullptr),
-      usePgpTable_(true)
+      usePgpTable_(true), heldFluxesBeforePostForce_(true), packed_(nullptr), accumulators_(nullptr),
+      pairBufferSize_(0)
 {
     if (!atom->radius_flag || !atom->rmass_flag)
         fail(error, "needs per-particle radius and mass (atom_style granular/sphere)");
@@ -165,6 +166,24 @@ FixHeatGranBfb::FixHeatGranBfb(LAMMPS *lmp, int narg, char **arg)
 FixHeatGranBfb::~FixHeatGranBfb()
 {
     for (bfb_heat_pgp_table &t : pgpTables_) bfb_heat_pgp_table_free(&t);
+    std::free(packed_);
+    std::free(accumulators_);
+}
+
+void FixHeatGranBfb::reservePairBuffers(int n)
+{
+    if (n <= pairBufferSize_) return;
+    const int size = n + n / 4 + 64; // room for atoms arriving later
+    std::free(packed_);
+    std::free(accumulators_);
+    packed_ = nullptr;
+    accumulators_ = nullptr;
+    void *a = nullptr, *b = nullptr;
+    if (posix_memalign(&a, 64, sizeof(HeatAtom) * size) || posix_memalign(&b, 64, sizeof(HeatAccumulator) * size))
+        fail(error, "out of memory for the pair loop's buffers");
+    packed_ = static_cast<HeatAtom *>(a);
+    accumulators_ = static_cast<HeatAccumulator *>(b);
+    pairBufferSize_ = size;
 }
 
 const bfb_heat_pgp_table *FixHeatGranBfb::pgpTable(double ri, double rj)
@@ -316,6 +335,10 @@ void FixHeatGranBfb::init()
     }
     // Each run starts with a fresh evaluation; 'every' counts from there.
     nextEvaluation_ = -1;
+    // fix bfb/exchange (heat yes) reads heatFlux in post_force as the other heat flows
+    heldFluxesBeforePostForce_ = false;
+    for (int f = 0; f < modify->nfix; ++f)
+        if (!std::strncmp(modify->fix[f]->style, "bfb/exchange", 12)) heldFluxesBeforePostForce_ = true;
 }
 
 void FixHeatGranBfb::updatePointers()
@@ -356,6 +379,101 @@ double FixHeatGranBfb::environmentMeanTemperature()
     return global[1] > 0.0 ? global[0] / global[1] : 0.0;
 }
 
+// The pair loop reads, for each neighbour j, one 64-byte record (one cache line) instead
+// of eight scattered per-atom arrays, and adds into one 32-byte accumulator: on a bed of
+// 5e4 atoms the arrays outgrow the cache and the scattered reads, not the arithmetic,
+// set the cost.  ORDERED (newton off with ghost atoms): each pair is evaluated in the
+// order of the atom IDs, so that the two ranks holding it compute bit-identical,
+// opposite fluxes; without ghosts (or newton on) a pair is met once and the order is free.
+template <bool COND, bool PGP, bool ORDERED>
+void FixHeatGranBfb::pairLoop(double h, int nlocal, bool newton)
+{
+    static_assert(sizeof(HeatAtom) == 64, "one pair-loop record per cache line");
+    const HeatAtom *const a = packed_;
+    HeatAccumulator *const acc = accumulators_;
+    const int ntp = atom->ntypes + 1;
+    const double *const kfac = contactFactor_.data();
+    const double lensFactor = 1.0 + 2.0 * model_.lens.lens;
+    const bool exact = model_.exact_pair != 0;
+    const int contactMode = model_.contact_mode;
+    // The lens table of the last size pair met (one size class: always this one).
+    const bfb_heat_pgp_table *table = nullptr;
+    double tableRi = -1.0, tableRj = -1.0;
+    NeighList *list = pair_->list;
+    for (int ii = 0; ii < list->inum; ++ii) {
+        const int i = list->ilist[ii];
+        const HeatAtom ai = a[i];
+        if (ai.type < 0) continue; // not in the group
+        const int *jlist = list->firstneigh[i];
+        const int jnum = list->numneigh[i];
+        // i's sums in registers, in the order the pairs add to them
+        double sumPp = acc[i].pp, sumPgp = acc[i].pgp, sumContacts = acc[i].contacts;
+        for (int jj = 0; jj < jnum; ++jj) {
+            const int j = jlist[jj] & NEIGHMASK;
+            const HeatAtom &aj = a[j];
+            if (aj.type < 0) continue;
+            const double dx = ai.x - aj.x, dy = ai.y - aj.y, dz = ai.z - aj.z;
+            const double rsq = dx * dx + dy * dy + dz * dz;
+            const double ri = ai.r, rj = aj.r;
+            const double reach = PGP ? (ri > rj ? ri * lensFactor + rj : rj * lensFactor + ri) : ri + rj;
+            if (rsq >= reach * reach) continue;
+            const bool iFirst = ORDERED ? ai.tag < aj.tag : true;
+            const double r1 = iFirst ? ri : rj, r2 = iFirst ? rj : ri;
+            const double l = std::sqrt(rsq);
+            const bool touching = l < r1 + r2;
+            double hPp = 0.0, hPgp = 0.0; // conductances, W/K (bfb_heat_pair)
+            if (COND && touching) {
+                const int t1 = iFirst ? ai.type : aj.type, t2 = iFirst ? aj.type : ai.type;
+                hPp = bfb_heat_contact_conductance_inline(kfac[t1 * ntp + t2], r1, r2, l, contactMode);
+            }
+            if (PGP) {
+                const double kg = iFirst ? 0.5 * (ai.kg + aj.kg) : 0.5 * (aj.kg + ai.kg);
+                if (kg > 0.0) {
+                    double I;
+                    if (usePgpTable_) {
+                        if (ri != tableRi || rj != tableRj) {
+                            table = pgpTable(ri, rj);
+                            tableRi = ri;
+                            tableRj = rj;
+                        }
+                        I = table ? bfb_heat_pgp_table_integral_inline(table, l)
+                                  : bfb_heat_pgp_integral(r1, r2, l, &model_.lens);
+                    } else {
+                        I = bfb_heat_pgp_integral(r1, r2, l, &model_.lens);
+                    }
+                    hPgp = kg * I;
+                }
+            }
+            double phi = 1.0;
+            if (exact && (hPp > 0.0 || hPgp > 0.0)) {
+                const double lambda = (hPp + hPgp) * (iFirst ? ai.invC + aj.invC : aj.invC + ai.invC);
+                phi = bfb_heat_exchange_factor_inline(lambda * h);
+            }
+            const double dT = iFirst ? aj.T - ai.T : ai.T - aj.T;
+            const double sign = iFirst ? 1.0 : -1.0;
+            const bool touchJ = newton || j < nlocal;
+            HeatAccumulator &accJ = acc[j];
+            if (COND) {
+                const double qPp = hPp * phi * dT; // into 'first'
+                sumPp += sign * qPp;
+                if (touchJ) accJ.pp -= sign * qPp;
+            }
+            if (PGP) {
+                const double qPgp = hPgp * phi * dT;
+                sumPgp += sign * qPgp;
+                if (touchJ) accJ.pgp -= sign * qPgp;
+            }
+            if (touching) {
+                sumContacts += 1.0;
+                if (touchJ) accJ.contacts += 1.0;
+            }
+        }
+        acc[i].pp = sumPp;
+        acc[i].pgp = sumPgp;
+        acc[i].contacts = sumContacts;
+    }
+}
+
 void FixHeatGranBfb::evaluate()
 {
     const double h = every_ * update->dt; // the fluxes are held for N steps
@@ -363,112 +481,44 @@ void FixHeatGranBfb::evaluate()
     const int *mask = atom->mask, *type = atom->type;
     const int *tag = atom->tag;
     const double *radius = atom->radius, *rmass = atom->rmass;
-    double **x = atom->x;
 
     if (pair_) {
-        const int newton = force->newton_pair;
+        const bool newton = force->newton_pair != 0;
         fixTemp_->do_forward_comm();
         if (fixGasConductivity_) fixGasConductivity_->do_forward_comm();
         updatePointers();
         const double *kgAtom = fixGasConductivity_ ? fixGasConductivity_->vector_atom : nullptr;
         const int nall = nlocal + atom->nghost;
         const int nzero = nlocal + (newton ? atom->nghost : 0);
-        double *const qpp = qpp_, *const qpgp = qpgp_, *const contacts = contacts_;
-        const double *const temp = temp_;
-        for (int i = 0; i < nzero; ++i) {
-            if (qpp) qpp[i] = 0.0;
-            if (qpgp) qpgp[i] = 0.0;
-            contacts[i] = 0.0;
+        double **x = atom->x;
+        reservePairBuffers(nall > 0 ? nall : 1);
+        HeatAtom *const a = packed_;
+        const bool all = igroup == 0;
+        for (int k = 0; k < nall; ++k) {
+            a[k].x = x[k][0];
+            a[k].y = x[k][1];
+            a[k].z = x[k][2];
+            a[k].r = radius[k];
+            a[k].T = temp_[k];
+            a[k].invC = 1.0 / (rmass[k] * capacity_[type[k]]); // 1/(m c_p), 1/(J/K)
+            a[k].kg = kgAtom ? kgAtom[k] : gasConductivity_;
+            a[k].type = (all || (mask[k] & groupbit)) ? type[k] : -1;
+            a[k].tag = tag[k];
         }
-        // 1/(m c_p) per atom, as bfb_heat_pair forms it (1.0 / heat_capacity).
-        inverseCapacity_.resize(nall > 0 ? nall : 1);
-        double *const invC = inverseCapacity_.data();
-        for (int a = 0; a < nall; ++a) invC[a] = 1.0 / (rmass[a] * capacity_[type[a]]);
-        const int ntp = atom->ntypes + 1;
-        const double *const kfac = contactFactor_.data();
-        const double lensFactor = 1.0 + 2.0 * model_.lens.lens;
-        const bool cond = conduction_, pgp = pgp_, exact = model_.exact_pair != 0;
-        const int contactMode = model_.contact_mode;
-        // The lens table of the last size pair met (one size class: always this one).
-        const bfb_heat_pgp_table *table = nullptr;
-        double tableRi = -1.0, tableRj = -1.0;
-        NeighList *list = pair_->list;
-        const double *const x0 = nall > 0 ? x[0] : nullptr;
-        for (int ii = 0; ii < list->inum; ++ii) {
-            const int i = list->ilist[ii];
-            if (!(mask[i] & groupbit)) continue;
-            const int *jlist = list->firstneigh[i];
-            const int jnum = list->numneigh[i];
-            const double xi = x0[3 * i], yi = x0[3 * i + 1], zi = x0[3 * i + 2];
-            const double ri = radius[i], Ti = temp[i], invCi = invC[i];
-            const int ti = type[i], tagi = tag[i];
-            const double kgi = kgAtom ? kgAtom[i] : gasConductivity_;
-            // i's sums in registers, in the order the pairs add to them (bit-identical)
-            double sumPp = qpp ? qpp[i] : 0.0, sumPgp = qpgp ? qpgp[i] : 0.0, sumContacts = contacts[i];
-            for (int jj = 0; jj < jnum; ++jj) {
-                const int j = jlist[jj] & NEIGHMASK;
-                if (!(mask[j] & groupbit)) continue;
-                const double dx = xi - x0[3 * j], dy = yi - x0[3 * j + 1], dz = zi - x0[3 * j + 2];
-                const double rsq = dx * dx + dy * dy + dz * dz;
-                const double rj = radius[j];
-                double reach = ri + rj;
-                if (pgp) reach = ri > rj ? ri * lensFactor + rj : rj * lensFactor + ri;
-                if (rsq >= reach * reach) continue;
-                // The pair is evaluated in the order of the atom IDs, so that the two ranks
-                // holding it (newton off) compute bit-identical, opposite fluxes.
-                const bool iFirst = tagi < tag[j];
-                const double r1 = iFirst ? ri : rj, r2 = iFirst ? rj : ri;
-                const double l = std::sqrt(rsq);
-                const bool touching = l < r1 + r2;
-                double hPp = 0.0, hPgp = 0.0; // conductances, W/K (bfb_heat_pair)
-                if (cond && touching) {
-                    const int t1 = iFirst ? ti : type[j], t2 = iFirst ? type[j] : ti;
-                    hPp = bfb_heat_contact_conductance_inline(kfac[t1 * ntp + t2], r1, r2, l, contactMode);
-                }
-                if (pgp) {
-                    const double kgj = kgAtom ? kgAtom[j] : gasConductivity_;
-                    const double kg = iFirst ? 0.5 * (kgi + kgj) : 0.5 * (kgj + kgi);
-                    if (kg > 0.0) {
-                        double I;
-                        if (usePgpTable_) {
-                            if (ri != tableRi || rj != tableRj) {
-                                table = pgpTable(ri, rj);
-                                tableRi = ri;
-                                tableRj = rj;
-                            }
-                            I = table ? bfb_heat_pgp_table_integral_inline(table, l)
-                                      : bfb_heat_pgp_integral(r1, r2, l, &model_.lens);
-                        } else {
-                            I = bfb_heat_pgp_integral(r1, r2, l, &model_.lens);
-                        }
-                        hPgp = kg * I;
-                    }
-                }
-                double phi = 1.0;
-                if (exact && (hPp > 0.0 || hPgp > 0.0)) {
-                    const double lambda = (hPp + hPgp) * (iFirst ? invCi + invC[j] : invC[j] + invCi);
-                    phi = bfb_heat_exchange_factor_inline(lambda * h);
-                }
-                const double dT = iFirst ? temp[j] - Ti : Ti - temp[j];
-                const double qPp = hPp * phi * dT, qPgp = hPgp * phi * dT; // into 'first'
-                const double sign = iFirst ? 1.0 : -1.0;
-                const bool touchJ = newton || j < nlocal;
-                if (qpp) {
-                    sumPp += sign * qPp;
-                    if (touchJ) qpp[j] -= sign * qPp;
-                }
-                if (qpgp) {
-                    sumPgp += sign * qPgp;
-                    if (touchJ) qpgp[j] -= sign * qPgp;
-                }
-                if (touching) {
-                    sumContacts += 1.0;
-                    if (touchJ) contacts[j] += 1.0;
-                }
-            }
-            if (qpp) qpp[i] = sumPp;
-            if (qpgp) qpgp[i] = sumPgp;
-            contacts[i] = sumContacts;
+        std::memset(static_cast<void *>(accumulators_), 0, sizeof(HeatAccumulator) * nall);
+        const bool ordered = !newton && atom->nghost > 0;
+        if (conduction_ && pgp_) ordered ? pairLoop<true, true, true>(h, nlocal, newton)
+                                         : pairLoop<true, true, false>(h, nlocal, newton);
+        else if (conduction_) ordered ? pairLoop<true, false, true>(h, nlocal, newton)
+                                      : pairLoop<true, false, false>(h, nlocal, newton);
+        else ordered ? pairLoop<false, true, true>(h, nlocal, newton)
+                     : pairLoop<false, true, false>(h, nlocal, newton);
+        const HeatAccumulator *const acc = accumulators_;
+        double *const qpp = qpp_, *const qpgp = qpgp_, *const contacts = contacts_;
+        for (int k = 0; k < nzero; ++k) {
+            if (qpp) qpp[k] = acc[k].pp;
+            if (qpgp) qpgp[k] = acc[k].pgp;
+            contacts[k] = acc[k].contacts;
         }
         if (newton) {
             if (fixQpp_) fixQpp_->do_reverse_comm();
@@ -503,8 +553,10 @@ void FixHeatGranBfb::pre_force(int)
         evaluate();
         nextEvaluation_ = step + every_;
     }
-    // The held fluxes enter heatFlux every step, before the post_force fixes (the exchange
-    // fix's exact step reads heatFlux as q_other).
+    // The held fluxes enter heatFlux before the post_force fixes when one of them reads
+    // it (the exchange fix's exact step takes heatFlux as q_other); else final_integrate
+    // adds them in its own pass, and this pass is saved.
+    if (!heldFluxesBeforePostForce_) return;
     updatePointers();
     const int nlocal = atom->nlocal;
     const int *mask = atom->mask;
@@ -525,26 +577,28 @@ void FixHeatGranBfb::final_integrate()
 {
     // Eq. (8): m c_p dT/dt = q_gp + q_pp + q_pgp + q_rad (+ heatSource), one explicit step;
     // q_gp arrives through heatFlux from fix bfb/exchange, already made exact for the step.
+    // heatFlux holds the total at the end of the step either way (dump custom f_heatFlux).
     updatePointers();
     const double dt = update->dt;
     const int nlocal = atom->nlocal;
     const int *mask = atom->mask, *type = atom->type;
     const double *rmass = atom->rmass;
     const double *const capacity = capacity_.data();
-    double *const temp = temp_, *const qgp = qgp_;
-    const double *const heatFlux = heatFlux_, *const heatSource = heatSource_;
+    double *const temp = temp_, *const qgp = qgp_, *const heatFlux = heatFlux_;
+    const double *const heatSource = heatSource_;
     const double *const qpp = qpp_, *const qpgp = qpgp_, *const qrad = qrad_;
     const int bit = groupbit;
+    const bool added = heldFluxesBeforePostForce_;
     for (int i = 0; i < nlocal; ++i) {
         if (!(mask[i] & bit)) continue;
-        if (qgp) {
-            double own = 0.0;
-            if (qpp) own += qpp[i];
-            if (qpgp) own += qpgp[i];
-            if (qrad) own += qrad[i];
-            qgp[i] = heatFlux[i] - own;
-        }
-        temp[i] = bfb_heat_advance(temp[i], heatFlux[i] + heatSource[i], rmass[i] * capacity[type[i]], dt);
+        double own = 0.0;
+        if (qpp) own += qpp[i];
+        if (qpgp) own += qpgp[i];
+        if (qrad) own += qrad[i];
+        const double total = added ? heatFlux[i] : heatFlux[i] + own; // W
+        if (qgp) qgp[i] = total - own;
+        heatFlux[i] = total;
+        temp[i] += dt * (total + heatSource[i]) / (rmass[i] * capacity[type[i]]);
     }
 }
 

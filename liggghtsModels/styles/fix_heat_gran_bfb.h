@@ -94,7 +94,25 @@ private:
     // and the lens tables per size pair (pgp_table yes).
     const bfb_heat_pgp_table *pgpTable(double ri, double rj);
     bool usePgpTable_;
-    std::vector<double> contactFactor_, inverseCapacity_;
+    bool heldFluxesBeforePostForce_; // a later fix reads heatFlux in post_force
+    std::vector<double> contactFactor_;
+    // One neighbour's data for the pair loop in one 64-byte record (one cache line: the
+    // buffer is 64-byte aligned); type -1: not in the group.
+    struct HeatAtom {
+        double x, y, z, r; // m
+        double T;          // K
+        double invC;       // 1/(m c_p), K/J
+        double kg;         // gas conductivity at the atom, W/(m K)
+        int type, tag;
+    };
+    struct HeatAccumulator {
+        double pp, pgp, contacts, unused; // W, W, count; 32 bytes, two per cache line
+    };
+    template <bool COND, bool PGP, bool ORDERED> void pairLoop(double h, int nlocal, bool newton);
+    void reservePairBuffers(int n);
+    HeatAtom *packed_;
+    HeatAccumulator *accumulators_;
+    int pairBufferSize_;
     std::vector<bfb_heat_pgp_table> pgpTables_;
     std::vector<std::pair<double, double>> pgpUntabulated_; // size pairs without a table
 };
