@@ -62,10 +62,14 @@ def liggghts(launcher, infile, workdir, variables, ranks=1):
     return log
 
 
+def loop_times(log):
+    """(seconds per step, steps) of every run in a LIGGGHTS log, in order"""
+    return [(float(t) / int(n) if int(n) else 0.0, int(n))
+            for t, n in re.findall(r"Loop time of (\S+) on \d+ procs for (\d+) steps", log)]
+
+
 def loop_time(log):
-    times = re.findall(r"Loop time of (\S+) on \d+ procs for (\d+) steps", log)
-    t, n = times[-1]
-    return float(t) / int(n)
+    return loop_times(log)[-1][0]
 
 
 def read_dump(path):
@@ -95,6 +99,7 @@ def main():
                     help="comma-separated configurations (e.g. 'exchange,all every 10'): a closer look at a "
                          "few, kept beside the full table as 'cost_focus'")
     a = ap.parse_args()
+    a.launcher = os.path.abspath(a.launcher)  # the runs start in their own folders
     os.makedirs(RESULTS, exist_ok=True)
     out_json = os.path.join(RESULTS, "liggghts_heat_cost.json")
     result = json.load(open(out_json)) if os.path.exists(out_json) else {}
@@ -109,7 +114,7 @@ def main():
                      "atoms": int(re.findall(r"Created (\d+) atoms", log)[-1]) if log else None}
 
     if not a.skip_cost:
-        configs = {"plain": None}
+        configs = {}
         for every in (1, 10):
             for name, words in MODES.items():
                 configs["%s every %d" % (name, every)] = "%s %s every %d" % (BASE, words, every)
@@ -133,13 +138,12 @@ def main():
             v = dict(restart=restart, steps=a.steps, rounds=a.repeat, dumpEvery=0, hasTemp=0,
                      heatFix='print "paired measurement: %s"' % name, testFix=test, undoFix=undo)
             log = liggghts(a.launcher, "in.paired", os.path.join(HERE, "runs", "cost", name.replace(" ", "_")), v)
-            loops = [float(t) / int(n) for t, n in re.findall(r"Loop time of (\S+) on \d+ procs for (\d+) steps", log)
-                     if int(n) == a.steps]
+            loops = [t for t, n in loop_times(log) if n == a.steps]
             if len(loops) != 2 * a.repeat:
                 sys.exit("%s: expected %d measured runs, found %d" % (name, 2 * a.repeat, len(loops)))
             return loops[0::2], loops[1::2]
 
-        names = [k for k in configs if k != "plain"]
+        names = list(configs)
         if a.only:
             wanted = [w.strip() for w in a.only.split(",")]
             unknown = [w for w in wanted if w not in names]

@@ -2,6 +2,7 @@
  * directories (Kong et al., section 2.3; statistics Eqs. (24)-(32)).
  * See bubbles/README.md for options, rules and the output format. */
 #define _POSIX_C_SOURCE 200809L
+#include "bfbBedProfile.h"
 #include "bubbles.h"
 #include "correlations.h"
 #include "foamio.h"
@@ -725,44 +726,15 @@ static int analyse_time(ctx *C, int ti, const time_dir *td)
     memset(S, 0, sizeof *S);
     S->time = td->t;
 
-    /* Eq. (31): section-mean voidage per height bin; the bed surface is where it
-     * first reaches bed_voidage going up (linear between bin centres). */
-    double *sec = xcalloc((size_t)C->nbins, sizeof(double));
-    for (long c = 0; c < nc; c++) sec[C->bin[c]] += m->cell_vol[c] * eps[c];
-    for (int b = 0; b < C->nbins; b++) {
-        sec[b] = C->bin_vol[b] > 0 ? sec[b] / C->bin_vol[b] : NAN;
-        C->eps_prof_sum[b] += sec[b];
-    }
+    /* Eq. (31): section-mean voidage per height bin and the bed surface by the -bedSurface
+     * rule (bfbBedProfile.h, shared with bedStatistics; linear between bin centres). */
+    double *gas = xcalloc((size_t)C->nbins, sizeof(double)), *sec = xcalloc((size_t)C->nbins, sizeof(double));
+    for (long c = 0; c < nc; c++) gas[C->bin[c]] += m->cell_vol[c] * eps[c];
+    bfb_bed_expansion_height(C->nbins, 0.0, C->htop, C->bin_vol, gas, o->bed_voidage, sec, &S->hbed);
+    if (o->bed_from_top) bfb_bed_surface_from_top(C->nbins, 0.0, C->htop, C->bin_vol, gas, o->bed_voidage, &S->hbed);
+    for (int b = 0; b < C->nbins; b++) C->eps_prof_sum[b] += sec[b];
     C->nprof_times++;
-    double dh = C->htop / C->nbins;
-    S->hbed = C->htop;
-    if (!o->bed_from_top) {
-        for (int b = 0, prevb = -1; b < C->nbins; b++) {
-            if (isnan(sec[b])) continue;
-            if (sec[b] >= o->bed_voidage) {
-                if (prevb < 0) S->hbed = 0;
-                else {
-                    double h0 = (prevb + 0.5) * dh, h1 = (b + 0.5) * dh;
-                    S->hbed = h0 + (o->bed_voidage - sec[prevb]) / (sec[b] - sec[prevb]) * (h1 - h0);
-                }
-                break;
-            }
-            prevb = b;
-        }
-    } else {
-        /* the highest section still below bed_voidage, and the next one above it */
-        int lo = -1, up = -1;
-        for (int b = C->nbins - 1; b >= 0; b--) {
-            if (isnan(sec[b])) continue;
-            if (sec[b] < o->bed_voidage) { lo = b; break; }
-            up = b;
-        }
-        if (lo < 0) S->hbed = 0;
-        else if (up >= 0) {
-            double h0 = (lo + 0.5) * dh, h1 = (up + 0.5) * dh;
-            S->hbed = h0 + (o->bed_voidage - sec[lo]) / (sec[up] - sec[lo]) * (h1 - h0);
-        }
-    }
+    free(gas);
     free(sec);
 
     /* Labelling. */

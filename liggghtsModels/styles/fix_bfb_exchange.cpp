@@ -20,21 +20,15 @@
 using namespace LAMMPS_NS;
 using namespace FixConst;
 
-// Per-atom cache row, for the row's K and the fix's current dt: the few numbers from which
-// the step's coefficients (bfb_exchange_coefficients) follow by multiplications, so that a
-// row is one 64-byte line, not 14 doubles (on a bed of 5e4 atoms the two passes per step
-// are bound by memory traffic); nve/sphere's rotation factor dt/2 / (0.4 m r^2); with
-// noise, the OU amplitude.
+// Per-atom cache row, for the row's K and the fix's current dt: K (the key), the step's
+// compact factors (bfb_exchange_factors; 8 numbers a row instead of 14 coefficients: the
+// two passes per step over 5e4 atoms are bound by memory traffic), nve/sphere's rotation
+// factor dt/2 / (0.4 m r^2) and, with noise, the OU amplitude (m/s).
 enum {
-    CACHE_K,        // kg/s, the key
-    CACHE_PHI,      // phi(z), z = K dt/m
-    CACHE_C2,       // dt^2/m psi(z)
-    CACHE_E_HALF,   // exp(-z/2)
-    CACHE_C5,       // dt/(2m) phi(z/2)
-    CACHE_E,        // exp(-z)
-    CACHE_C9,       // dt/(2m)
-    CACHE_ROTATION, // dt/(2 I), I = 0.4 m r^2
-    CACHE_OU,       // OU amplitude (m/s), only with noise
+    CACHE_K,
+    CACHE_FACTORS,
+    CACHE_ROTATION = CACHE_FACTORS + BFB_EXCHANGE_NFACTOR,
+    CACHE_OU,
     CACHE_SIZE
 };
 
@@ -268,20 +262,10 @@ inline const double *FixBfbExchange::momentumFactors(double *row, double K, doub
                                                      double dt)
 {
     if (row[CACHE_K] != K) {
-        // the expressions of bfb_exchange_coefficients, so that the step is the same to the bit
-        const double z = K * dt / mass;
-        double e, phi, psi, eHalf, phiHalf, psiHalf;
-        bfb_relaxation_factors(z, &e, &phi, &psi);
-        bfb_relaxation_factors(0.5 * z, &eHalf, &phiHalf, &psiHalf);
         row[CACHE_K] = K;
-        row[CACHE_PHI] = phi;
-        row[CACHE_C2] = dt * dt / mass * psi;
-        row[CACHE_E_HALF] = eHalf;
-        row[CACHE_C5] = 0.5 * dt / mass * phiHalf;
-        row[CACHE_E] = e;
-        row[CACHE_C9] = 0.5 * dt / mass;
+        bfb_exchange_factors(dt, mass, K, row + CACHE_FACTORS);
         row[CACHE_ROTATION] = radius > 0.0 ? 0.5 * dt / (0.4 * mass * radius * radius) : 0.0;
-        if (random_) row[CACHE_OU] = bfb_ou_amplitude(noiseVariance_, z);
+        if (random_) row[CACHE_OU] = bfb_ou_amplitude(noiseVariance_, K * dt / mass);
     }
     return row;
 }
@@ -333,8 +317,8 @@ void FixBfbExchange::initial_integrate(int)
         for (int i = 0; i < nlocal; ++i) {
             if (!(mask[i] & bit)) continue;
             const double *row = momentumFactors(cache[i], K[i], rmass[i], radius[i], dt);
-            const double c[6] = {dt * row[CACHE_PHI], dt * (1.0 - row[CACHE_PHI]), row[CACHE_C2],
-                                 row[CACHE_E_HALF], 1.0 - row[CACHE_E_HALF], row[CACHE_C5]};
+            double c[BFB_EXCHANGE_NCOEF];
+            bfb_exchange_coefficients_from_factors(dt, row + CACHE_FACTORS, c);
             double *vs = vStart + 3 * i, *fs = fStart + 3 * i, *xi = x + 3 * i, *vi = v + 3 * i;
             const double *fi = f + 3 * i;
             vs[0] = vi[0]; vs[1] = vi[1]; vs[2] = vi[2];
@@ -347,13 +331,13 @@ void FixBfbExchange::initial_integrate(int)
     for (int i = 0; i < nlocal; ++i) {
         if (!(mask[i] & bit)) continue;
         const double *row = momentumFactors(cache[i], K[i], rmass[i], radius[i], dt);
-        const double c[6] = {dt * row[CACHE_PHI], dt * (1.0 - row[CACHE_PHI]), row[CACHE_C2],
-                             row[CACHE_E_HALF], 1.0 - row[CACHE_E_HALF], row[CACHE_C5]};
+        double c[BFB_EXCHANGE_NCOEF];
+        bfb_exchange_coefficients_from_factors(dt, row + CACHE_FACTORS, c);
         double *vs = vStart + 3 * i, *fs = fStart + 3 * i, *xi = x + 3 * i, *vi = v + 3 * i;
         const double *fi = f + 3 * i;
         for (int k = 0; k < 3; ++k) {
             xi[k] -= dt * vi[k];
-            vs[k] = vi[k] - row[CACHE_C9] * fi[k];
+            vs[k] = vi[k] - c[9] * fi[k];
             fs[k] = fi[k];
         }
         bfb_exchange_drift_coef(c, u + 3 * i, vs, fs, xi, vi);
@@ -432,9 +416,8 @@ void FixBfbExchange::final_integrate()
             const double amplitude = row[CACHE_OU];
             for (int k = 0; k < 3; ++k) noise[k] = amplitude * random_->gaussian();
         }
-        // bfb_exchange_kick_coef reads c[6..8]
-        const double c[9] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
-                             row[CACHE_E], 1.0 - row[CACHE_E], row[CACHE_C9] * row[CACHE_PHI]};
+        double c[BFB_EXCHANGE_NCOEF];
+        bfb_exchange_coefficients_from_factors(dt, row + CACHE_FACTORS, c);
         bfb_exchange_kick_coef(c, dt, rmass[i], u + 3 * i, vStart + 3 * i, fStart + 3 * i, f + 3 * i, noise,
                                v + 3 * i, J);
         double *imp = impulse + 3 * i;

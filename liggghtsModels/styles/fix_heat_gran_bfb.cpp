@@ -589,16 +589,19 @@ void FixHeatGranBfb::final_integrate()
     const double *const qpp = qpp_, *const qpgp = qpgp_, *const qrad = qrad_;
     const int bit = groupbit;
     const bool added = heldFluxesBeforePostForce_;
+    const bool needOwn = !added || qgp; // the held fluxes are read only if not yet in heatFlux, or for q_gp
     for (int i = 0; i < nlocal; ++i) {
         if (!(mask[i] & bit)) continue;
         double own = 0.0;
-        if (qpp) own += qpp[i];
-        if (qpgp) own += qpgp[i];
-        if (qrad) own += qrad[i];
+        if (needOwn) {
+            if (qpp) own += qpp[i];
+            if (qpgp) own += qpgp[i];
+            if (qrad) own += qrad[i];
+        }
         const double total = added ? heatFlux[i] : heatFlux[i] + own; // W
         if (qgp) qgp[i] = total - own;
         heatFlux[i] = total;
-        temp[i] += dt * (total + heatSource[i]) / (rmass[i] * capacity[type[i]]);
+        temp[i] = bfb_heat_advance(temp[i], total + heatSource[i], rmass[i] * capacity[type[i]], dt);
     }
 }
 

@@ -8,6 +8,7 @@ import collections
 import math
 import os
 import re
+import shutil
 import subprocess
 import sys
 import tempfile
@@ -25,6 +26,17 @@ def check(ok, what):
     else:
         _failed.append(what)
     return bool(ok)
+
+
+def copy_tutorial(name, dest):
+    """Copies tutorials/<name> to dest without anything a run wrote (time and processor
+    folders, postProcessing, logs, DEM restarts, the case's 0), so that a test starts
+    from the committed case whatever was run in the source tree.  Links are copied as
+    the files they point to (DEM/in.settle is shared between tutorials).  Returns dest."""
+    src = os.path.join(os.environ["BFB_PROJECT_DIR"], "tutorials", name)
+    shutil.copytree(src, dest, symlinks=False, ignore=shutil.ignore_patterns(
+        "processor*", "[1-9]*", "0.[0-9]*", "0", "postProcessing", "log.*", "time.*", "restart.*"))
+    return dest
 
 
 def finish():

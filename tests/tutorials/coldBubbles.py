@@ -18,7 +18,6 @@ the bed before they burst.  Asserted from postProcessing/bubbles/bubbles.h5:
 usage: coldBubbles.py [--keep DIR] [--endTime s]"""
 import argparse
 import os
-import shutil
 import subprocess
 import sys
 import tempfile
@@ -27,9 +26,8 @@ import h5py
 import numpy as np
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "python"))
-from bfbtest import check, finish  # noqa: E402
+from bfbtest import check, copy_tutorial, finish  # noqa: E402
 
-TUTORIAL = os.path.join(os.environ["BFB_PROJECT_DIR"], "tutorials", "coldBFB")
 WRITE_INTERVAL = 0.002  # s
 CELL = 0.0005           # m, the quick mesh (Table 2's cell size)
 
@@ -42,9 +40,7 @@ def main():
     work = a.keep or tempfile.mkdtemp(prefix="bfb_coldBubbles_")
     case = os.path.join(work, "coldBFB")
     if not os.path.isdir(case):
-        shutil.copytree(TUTORIAL, case, symlinks=False, ignore=shutil.ignore_patterns(
-            "processor*", "[1-9]*", "0.[0-9]*", "postProcessing", "log.*", "time.*", "0",
-            "restart.*"))
+        copy_tutorial("coldBFB", case)
     p = subprocess.run(["./Allrun", "-np", "2", "-endTime", repr(a.endTime),
                         "-writeInterval", repr(WRITE_INTERVAL)], cwd=case)
     log = open(os.path.join(case, "log.bfbReactingDEMFoam")).read()
@@ -61,7 +57,6 @@ def main():
         b = f["bubbles"]
         b_time, b_track = b["time"][()], b["track"][()]
         b_d = b["d_b"][()]
-        b_height = b["height"][()]
         b_top = b["bbox_max"][()][:, 1]
         b_bottom = b["bbox_min"][()][:, 1]
         b_v = b["V_gas"][()]

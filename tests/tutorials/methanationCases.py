@@ -31,9 +31,8 @@ import h5py
 import numpy as np
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "python"))
-from bfbtest import check, finish, gunn_cbrt_pr, one_prandtl_per_cell, ranz_marshall_cbrt_pr  # noqa: E402
+from bfbtest import check, copy_tutorial, finish, gunn_cbrt_pr, one_prandtl_per_cell, ranz_marshall_cbrt_pr  # noqa: E402
 
-TUTORIAL = os.path.join(os.environ["BFB_PROJECT_DIR"], "tutorials", "methanationBFB")
 END = "0.002"
 # Table 3: T0 (K), U_g (m/s), d_p (m)
 TABLE3 = {1: (673, 0.165, 1.25e-4), 2: (623, 0.165, 1.25e-4), 3: (723, 0.165, 1.25e-4),
@@ -112,8 +111,7 @@ def main():
     case = os.path.join(work, "methanationBFB")
     if os.path.isdir(case):
         shutil.rmtree(case)
-    shutil.copytree(TUTORIAL, case, ignore=shutil.ignore_patterns(
-        "processor*", "[1-9]*", "0.[0-9]*", "postProcessing", "log.*", "time.*", "restart.*"))
+    copy_tutorial("methanationBFB", case)
     dem = os.path.join(case, "DEM", "in.liggghts")
     cp = os.path.join(case, "constant", "couplingProperties")
     dem_orig, cp_orig = open(dem).read(), open(cp).read()

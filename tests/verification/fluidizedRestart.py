@@ -21,9 +21,8 @@ import tempfile
 import numpy as np
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "python"))
-from bfbtest import check, finish  # noqa: E402
+from bfbtest import check, copy_tutorial, finish  # noqa: E402
 
-TUTORIAL = os.path.join(os.environ["BFB_PROJECT_DIR"], "tutorials", "coldBFB")
 
 
 def series(case, name):
@@ -51,8 +50,7 @@ def main():
     work = a.keep or tempfile.mkdtemp(prefix="bfb_fluidizedRestart_")
     full = os.path.join(work, "uninterrupted")
     if not os.path.isdir(full):
-        shutil.copytree(TUTORIAL, full, symlinks=False, ignore=shutil.ignore_patterns(
-            "processor*", "[1-9]*", "0.[0-9]*", "postProcessing", "log.*", "time.*", "0"))
+        copy_tutorial("coldBFB", full)
     T = a.T
     # the quick variant writes every 0.02 s: at T and 2 T for the default T
     p = subprocess.run(["./Allrun", "-np", "2", "-endTime", repr(2 * T), "-noPost"], cwd=full)

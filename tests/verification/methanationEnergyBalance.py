@@ -20,7 +20,6 @@ import argparse
 import glob
 import os
 import re
-import shutil
 import subprocess
 import sys
 import tempfile
@@ -29,9 +28,8 @@ import numpy as np
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "python"))
 import h5py  # noqa: E402
-from bfbtest import check, finish, one_prandtl_per_cell, ranz_marshall_cbrt_pr  # noqa: E402
+from bfbtest import check, copy_tutorial, finish, one_prandtl_per_cell, ranz_marshall_cbrt_pr  # noqa: E402
 
-TUTORIAL = os.path.join(os.environ["BFB_PROJECT_DIR"], "tutorials", "methanationBFB")
 # Reaction enthalpies at 298.15 K, J/kmol (GRI-Mech 3.0 heats of formation, as in the
 # thermo): R1 CO + 3 H2 -> CH4 + H2O, R2 CO + H2O -> CO2 + H2
 DH1, DH2 = -206.1e6, -41.2e6
@@ -45,8 +43,7 @@ def main():
     work = a.keep or tempfile.mkdtemp(prefix="bfb_energyBalance_")
     case = os.path.join(work, "methanationBFB")
     if not os.path.isdir(case):
-        shutil.copytree(TUTORIAL, case, ignore=shutil.ignore_patterns(
-            "processor*", "[1-9]*", "0.[0-9]*", "postProcessing", "log.*", "time.*"))
+        copy_tutorial("methanationBFB", case)
     p = subprocess.run(["./Allrun", "-np", "2", "-endTime", a.endTime], cwd=case)
     check(p.returncode == 0, "the quick methanation case ran with its post-processing (-endTime %s, 2 ranks)"
           % a.endTime)

@@ -18,23 +18,27 @@ void bfb_relaxation_factors(double z, double *decay, double *phi, double *psi)
     *psi = (1.0 - *phi) / z;
 }
 
-void bfb_exchange_coefficients(double dt, double mass, double drag_coefficient,
-                               double coef[BFB_EXCHANGE_NCOEF])
+void bfb_exchange_factors(double dt, double mass, double drag_coefficient,
+                          double factors[BFB_EXCHANGE_NFACTOR])
 {
     const double z = drag_coefficient * dt / mass;
     double e, phi, psi, e_half, phi_half, psi_half;
     bfb_relaxation_factors(z, &e, &phi, &psi);
     bfb_relaxation_factors(0.5 * z, &e_half, &phi_half, &psi_half);
-    coef[0] = dt * phi;
-    coef[1] = dt * (1.0 - phi);
-    coef[2] = dt * dt / mass * psi;
-    coef[3] = e_half;
-    coef[4] = 1.0 - e_half;
-    coef[5] = 0.5 * dt / mass * phi_half;
-    coef[6] = e;
-    coef[7] = 1.0 - e;
-    coef[8] = 0.5 * dt / mass * phi; /* times (f0 + f1): dt/m phi times the mean force */
-    coef[9] = 0.5 * dt / mass;
+    factors[BFB_EXCHANGE_PHI] = phi;
+    factors[BFB_EXCHANGE_C2] = dt * dt / mass * psi;
+    factors[BFB_EXCHANGE_E_HALF] = e_half;
+    factors[BFB_EXCHANGE_C5] = 0.5 * dt / mass * phi_half;
+    factors[BFB_EXCHANGE_E] = e;
+    factors[BFB_EXCHANGE_HALF_DT_OVER_M] = 0.5 * dt / mass;
+}
+
+void bfb_exchange_coefficients(double dt, double mass, double drag_coefficient,
+                               double coef[BFB_EXCHANGE_NCOEF])
+{
+    double factors[BFB_EXCHANGE_NFACTOR];
+    bfb_exchange_factors(dt, mass, drag_coefficient, factors);
+    bfb_exchange_coefficients_from_factors(dt, factors, coef);
 }
 
 void bfb_exchange_drift(double dt, double mass, double drag_coefficient,

@@ -43,6 +43,31 @@ void bfb_relaxation_factors(double z, double *decay, double *phi, double *psi);
 enum { BFB_EXCHANGE_NCOEF = 10 };
 void bfb_exchange_coefficients(double dt, double mass, double drag_coefficient,
                                double coef[BFB_EXCHANGE_NCOEF]);
+
+/* The same step kept in 6 numbers, for a DEM code that caches it per atom (memory
+ * traffic, not arithmetic, bounds its passes over 1e5 atoms): phi(z), (dt^2/m) psi(z),
+ * exp(-z/2), (dt/2m) phi(z/2), exp(-z), dt/(2m).  bfb_exchange_coefficients_from_factors
+ * rebuilds the 10 coefficients from them by multiplications, to the bit. */
+enum {
+    BFB_EXCHANGE_PHI, BFB_EXCHANGE_C2, BFB_EXCHANGE_E_HALF, BFB_EXCHANGE_C5, BFB_EXCHANGE_E,
+    BFB_EXCHANGE_HALF_DT_OVER_M, BFB_EXCHANGE_NFACTOR
+};
+void bfb_exchange_factors(double dt, double mass, double drag_coefficient,
+                          double factors[BFB_EXCHANGE_NFACTOR]);
+static inline void bfb_exchange_coefficients_from_factors(double dt, const double *restrict f,
+                                                          double *restrict coef)
+{
+    coef[0] = dt * f[BFB_EXCHANGE_PHI];
+    coef[1] = dt * (1.0 - f[BFB_EXCHANGE_PHI]);
+    coef[2] = f[BFB_EXCHANGE_C2];
+    coef[3] = f[BFB_EXCHANGE_E_HALF];
+    coef[4] = 1.0 - f[BFB_EXCHANGE_E_HALF];
+    coef[5] = f[BFB_EXCHANGE_C5];
+    coef[6] = f[BFB_EXCHANGE_E];
+    coef[7] = 1.0 - f[BFB_EXCHANGE_E];
+    coef[8] = f[BFB_EXCHANGE_HALF_DT_OVER_M] * f[BFB_EXCHANGE_PHI]; /* times (f0 + f1) */
+    coef[9] = f[BFB_EXCHANGE_HALF_DT_OVER_M];
+}
 /* Inline: a DEM code calls them for every atom at every step. */
 static inline void bfb_exchange_drift_coef(const double *restrict coef,
                                            const double gas_velocity[3],

@@ -134,10 +134,6 @@ double bfb_heat_radiation(double emissivity, double radius, double temperature, 
     return emissivity * BFB_STEFAN_BOLTZMANN * area * diff4;
 }
 
-double bfb_heat_advance(double temperature, double q_total, double heat_capacity, double h)
-{
-    return temperature + h * q_total / heat_capacity;
-}
 
 /* ---- tabulated lens integral (bfbHeat.h) ------------------------------------------------ */
 #include <stdlib.h>

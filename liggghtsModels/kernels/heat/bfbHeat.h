@@ -208,8 +208,12 @@ static inline double bfb_heat_pgp_table_integral_inline(const bfb_heat_pgp_table
 /* Radiation of Table 1, q_rad = e sigma A (T_env^4 - T^4), A = 4 pi r^2 (W). */
 double bfb_heat_radiation(double emissivity, double radius, double temperature, double t_env);
 
-/* Explicit update of one particle over h: T + h (q_total)/(m c_p). */
-double bfb_heat_advance(double temperature, double q_total, double heat_capacity, double h);
+/* Explicit update of one particle over h: T + h (q_total)/(m c_p).  Inline: a DEM code
+ * calls it for every atom at every step. */
+static inline double bfb_heat_advance(double temperature, double q_total, double heat_capacity, double h)
+{
+    return temperature + h * q_total / heat_capacity;
+}
 
 #ifdef __cplusplus
 }
