@@ -12,7 +12,9 @@ endif()
 add_library(bfbliggghtskernels STATIC
   kernels/contact/bfbLsd.c
   kernels/exchange/bfbRelaxation.c
-  kernels/heat/bfbHeat.c)
+  kernels/heat/bfbHeat.c
+  kernels/heat/bfbHeatPairs.c
+  kernels/heat/bfbPairList.c)
 target_include_directories(bfbliggghtskernels PUBLIC kernels/contact kernels/exchange kernels/heat)
 target_link_libraries(bfbliggghtskernels PUBLIC m)
 

@@ -134,7 +134,7 @@ def main():
                 undo = 'if "1 > 0" then "unfix exchange" "fix integrate all nve/sphere"'
             else:
                 test = 'if "1 > 0" then "%s" "run 0" "set region hot property/atom Temp 673"' % fix
-                undo = 'if "1 > 0" then "unfix heat" "neigh_modify contact_distance_factor 1.0"'
+                undo = "unfix heat"
             v = dict(restart=restart, steps=a.steps, rounds=a.repeat, dumpEvery=0, hasTemp=0,
                      heatFix='print "paired measurement: %s"' % name, testFix=test, undoFix=undo)
             log = liggghts(a.launcher, "in.paired", os.path.join(HERE, "runs", "cost", name.replace(" ", "_")), v)

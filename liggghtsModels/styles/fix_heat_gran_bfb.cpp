@@ -27,7 +27,7 @@ namespace {
 
 const char *const kAllowed =
     "initial_temperature conduction contact_radius pgp gas_conductivity lens min_gap "
-    "radiation emissivity tenv every integration q_gp pgp_table";
+    "radiation emissivity tenv every integration q_gp pgp_table simd";
 
 [[noreturn]] void fail(Error *error, const std::string &what)
 {
@@ -67,9 +67,11 @@ FixHeatGranBfb::FixHeatGranBfb(LAMMPS *lmp, int narg, char **arg)
       fixGasConductivity_(nullptr), fixTenv_(nullptr), fixCapacity_(nullptr),
       fixConductivity_(nullptr), temp_(nullptr), heatFlux_(nullptr), heatSource_(nullptr),
       qpp_(nullptr), qpgp_(nullptr), qrad_(nullptr), qgp_(nullptr), contacts_(nullptr),
-      usePgpTable_(true), heldFluxesBeforePostForce_(true), packed_(nullptr), accumulators_(nullptr),
-      pairBufferSize_(0)
+      usePgpTable_(true), simd_(true), heldFluxesBeforePostForce_(true), pairListBuilds_(-1), packedLocal_(-1), packedAll_(-1),
+      radiusLo_(0.0), radiusHi_(0.0), ghostCutoff_(0.0),
+      savedGhostCutoff_(0.0), packed_(nullptr), accumulators_(nullptr), pairBufferSize_(0)
 {
+    bfb_pair_list_init(&pairList_);
     if (!atom->radius_flag || !atom->rmass_flag)
         fail(error, "needs per-particle radius and mass (atom_style granular/sphere)");
     model_.conduction = 0;
@@ -142,6 +144,8 @@ FixHeatGranBfb::FixHeatGranBfb(LAMMPS *lmp, int narg, char **arg)
             i += 2;
         } else if (!std::strcmp(key, "pgp_table")) {
             need(1, key); usePgpTable_ = yesNo(error, arg[i + 1], key); i += 2;
+        } else if (!std::strcmp(key, "simd")) {
+            need(1, key); simd_ = yesNo(error, arg[i + 1], key); i += 2;
         } else if (!std::strcmp(key, "q_gp")) {
             need(1, key); recordOther_ = yesNo(error, arg[i + 1], key); i += 2;
         } else {
@@ -166,24 +170,27 @@ FixHeatGranBfb::FixHeatGranBfb(LAMMPS *lmp, int narg, char **arg)
 FixHeatGranBfb::~FixHeatGranBfb()
 {
     for (bfb_heat_pgp_table &t : pgpTables_) bfb_heat_pgp_table_free(&t);
+    bfb_pair_list_free(&pairList_);
+    if (ghostCutoff_ > 0.0 && comm->cutghostuser == ghostCutoff_) comm->cutghostuser = savedGhostCutoff_;
     std::free(packed_);
     std::free(accumulators_);
 }
 
-void FixHeatGranBfb::reservePairBuffers(int n)
+bool FixHeatGranBfb::reservePairBuffers(int n)
 {
-    if (n <= pairBufferSize_) return;
+    if (n <= pairBufferSize_) return false;
     const int size = n + n / 4 + 64; // room for atoms arriving later
     std::free(packed_);
     std::free(accumulators_);
     packed_ = nullptr;
     accumulators_ = nullptr;
     void *a = nullptr, *b = nullptr;
-    if (posix_memalign(&a, 64, sizeof(HeatAtom) * size) || posix_memalign(&b, 64, sizeof(HeatAccumulator) * size))
+    if (posix_memalign(&a, 64, sizeof(bfb_heat_atom) * size) || posix_memalign(&b, 64, sizeof(bfb_heat_sums) * size))
         fail(error, "out of memory for the pair loop's buffers");
-    packed_ = static_cast<HeatAtom *>(a);
-    accumulators_ = static_cast<HeatAccumulator *>(b);
+    packed_ = static_cast<bfb_heat_atom *>(a);
+    accumulators_ = static_cast<bfb_heat_sums *>(b);
     pairBufferSize_ = size;
+    return true;
 }
 
 const bfb_heat_pgp_table *FixHeatGranBfb::pgpTable(double ri, double rj)
@@ -200,6 +207,11 @@ const bfb_heat_pgp_table *FixHeatGranBfb::pgpTable(double ri, double rj)
     }
     pgpUntabulated_.emplace_back(rb, rs);
     return nullptr;
+}
+
+const bfb_heat_pgp_table *FixHeatGranBfb::pgpTableFor(void *self, double ri, double rj)
+{
+    return static_cast<FixHeatGranBfb *>(self)->pgpTable(ri, rj);
 }
 
 int FixHeatGranBfb::setmask() { return INITIAL_INTEGRATE | PRE_FORCE | FINAL_INTEGRATE; }
@@ -224,29 +236,19 @@ void FixHeatGranBfb::post_create()
     fixTemp_ = findOrAddProperty("Temp", true, true, false, initialTemperature_);
     fixHeatFlux_ = findOrAddProperty("heatFlux", true, false, true, 0.0);
     fixHeatSource_ = findOrAddProperty("heatSource", true, true, false, 0.0);
-    // Diagnostics and held fluxes only for the modes that are on.  Pairwise ones are
-    // reverse-communicated (newton on); all migrate with their atoms.
-    if (conduction_) fixQpp_ = findOrAddProperty("q_pp", false, false, true, 0.0);
-    if (pgp_) fixQpgp_ = findOrAddProperty("q_pgp", false, false, true, 0.0);
-    if (conduction_ || pgp_) fixContacts_ = findOrAddProperty("nContacts", false, false, true, 0.0);
+    // Diagnostics and held fluxes only for the modes that are on; all migrate with their
+    // atoms.  None is reverse-communicated: each rank sums the pairs of its own atoms.
+    if (conduction_) fixQpp_ = findOrAddProperty("q_pp", false, false, false, 0.0);
+    if (pgp_) fixQpgp_ = findOrAddProperty("q_pgp", false, false, false, 0.0);
+    if (conduction_ || pgp_) fixContacts_ = findOrAddProperty("nContacts", false, false, false, 0.0);
     if (radiation_) fixQrad_ = findOrAddProperty("q_rad", false, false, false, 0.0);
     if (recordOther_) fixQgp_ = findOrAddProperty("q_gp", false, false, false, 0.0);
+}
 
-    if (pgp_) {
-        // The lens reaches centre distances up to r_b (1 + 2 lens) + r_s: widen the granular
-        // neighbour list by LIGGGHTS's contact distance factor (as its capillary cohesion
-        // models do), from the radius range present now (1 + 2 lens if there are no atoms).
-        double rLo = HUGE_VAL, rHi = 0.0, g[2];
-        for (int k = 0; k < atom->nlocal; ++k) {
-            rLo = std::fmin(rLo, atom->radius[k]);
-            rHi = std::fmax(rHi, atom->radius[k]);
-        }
-        MPI_Allreduce(&rLo, &g[0], 1, MPI_DOUBLE, MPI_MIN, world);
-        MPI_Allreduce(&rHi, &g[1], 1, MPI_DOUBLE, MPI_MAX, world);
-        const double factor = g[1] > 0.0 ? bfb_heat_pgp_range(g[1], g[0], &model_.lens) / (g[0] + g[1])
-                                         : 1.0 + 2.0 * model_.lens.lens;
-        neighbor->register_contact_dist_factor(factor * (1.0 + 1e-12));
-    }
+double FixHeatGranBfb::pairReach(double rmax) const
+{
+    // bfb_heat_pgp_range for two particles of the largest radius, or contact
+    return (pgp_ ? 2.0 + 2.0 * model_.lens.lens : 2.0) * rmax;
 }
 
 FixPropertyAtom *FixHeatGranBfb::requireProperty(const std::string &name, const char *keyword)
@@ -318,21 +320,18 @@ void FixHeatGranBfb::init()
         pair_ = force->pair_match("gran", 0);
         if (!pair_) fail(error, "keywords 'conduction'/'pgp' need a granular pair style (pair_style gran ...)");
     }
-    if (pgp_) {
-        double rLo = HUGE_VAL, rHi = 0.0, g[2];
-        for (int k = 0; k < atom->nlocal; ++k) {
-            rLo = std::fmin(rLo, atom->radius[k]);
-            rHi = std::fmax(rHi, atom->radius[k]);
-        }
-        MPI_Allreduce(&rLo, &g[0], 1, MPI_DOUBLE, MPI_MIN, world);
-        MPI_Allreduce(&rHi, &g[1], 1, MPI_DOUBLE, MPI_MAX, world);
-        if (g[1] > 0.0 && bfb_heat_pgp_range(g[1], g[0], &model_.lens) / (g[0] + g[1]) > neighbor->contactDistanceFactor) {
-            std::ostringstream msg;
-            msg << "keyword 'lens': radii " << g[0] << ".." << g[1] << " m need neigh_modify contact_distance_factor "
-                << bfb_heat_pgp_range(g[1], g[0], &model_.lens) / (g[0] + g[1]) << " (define the particles before this fix, or set it)";
-            fail(error, msg.str());
-        }
+    if (pair_) {
+        // Ghost atoms out to the longest pair plus the skin, as for LIGGGHTS's own lists
+        // (the lens reaches beyond the contact distance the pair style acquires ghosts for).
+        double rLocal = 0.0, rmax = 0.0;
+        for (int k = 0; k < atom->nlocal; ++k) rLocal = std::fmax(rLocal, atom->radius[k]);
+        MPI_Allreduce(&rLocal, &rmax, 1, MPI_DOUBLE, MPI_MAX, world);
+        const double needed = pairReach(rmax) + neighbor->skin;
+        if (ghostCutoff_ == 0.0 || comm->cutghostuser != ghostCutoff_) savedGhostCutoff_ = comm->cutghostuser;
+        ghostCutoff_ = std::fmax(savedGhostCutoff_, needed);
+        comm->cutghostuser = ghostCutoff_;
     }
+    pairListBuilds_ = -1; // a new run: records and list afresh
     // Each run starts with a fresh evaluation; 'every' counts from there.
     nextEvaluation_ = -1;
     // fix bfb/exchange (heat yes) reads heatFlux in post_force as the other heat flows
@@ -379,101 +378,6 @@ double FixHeatGranBfb::environmentMeanTemperature()
     return global[1] > 0.0 ? global[0] / global[1] : 0.0;
 }
 
-// The pair loop reads, for each neighbour j, one 64-byte record (one cache line) instead
-// of eight scattered per-atom arrays, and adds into one 32-byte accumulator: on a bed of
-// 5e4 atoms the arrays outgrow the cache and the scattered reads, not the arithmetic,
-// set the cost.  ORDERED (newton off with ghost atoms): each pair is evaluated in the
-// order of the atom IDs, so that the two ranks holding it compute bit-identical,
-// opposite fluxes; without ghosts (or newton on) a pair is met once and the order is free.
-template <bool COND, bool PGP, bool ORDERED>
-void FixHeatGranBfb::pairLoop(double h, int nlocal, bool newton)
-{
-    static_assert(sizeof(HeatAtom) == 64, "one pair-loop record per cache line");
-    const HeatAtom *const a = packed_;
-    HeatAccumulator *const acc = accumulators_;
-    const int ntp = atom->ntypes + 1;
-    const double *const kfac = contactFactor_.data();
-    const double lensFactor = 1.0 + 2.0 * model_.lens.lens;
-    const bool exact = model_.exact_pair != 0;
-    const int contactMode = model_.contact_mode;
-    // The lens table of the last size pair met (one size class: always this one).
-    const bfb_heat_pgp_table *table = nullptr;
-    double tableRi = -1.0, tableRj = -1.0;
-    NeighList *list = pair_->list;
-    for (int ii = 0; ii < list->inum; ++ii) {
-        const int i = list->ilist[ii];
-        const HeatAtom ai = a[i];
-        if (ai.type < 0) continue; // not in the group
-        const int *jlist = list->firstneigh[i];
-        const int jnum = list->numneigh[i];
-        // i's sums in registers, in the order the pairs add to them
-        double sumPp = acc[i].pp, sumPgp = acc[i].pgp, sumContacts = acc[i].contacts;
-        for (int jj = 0; jj < jnum; ++jj) {
-            const int j = jlist[jj] & NEIGHMASK;
-            const HeatAtom &aj = a[j];
-            if (aj.type < 0) continue;
-            const double dx = ai.x - aj.x, dy = ai.y - aj.y, dz = ai.z - aj.z;
-            const double rsq = dx * dx + dy * dy + dz * dz;
-            const double ri = ai.r, rj = aj.r;
-            const double reach = PGP ? (ri > rj ? ri * lensFactor + rj : rj * lensFactor + ri) : ri + rj;
-            if (rsq >= reach * reach) continue;
-            const bool iFirst = ORDERED ? ai.tag < aj.tag : true;
-            const double r1 = iFirst ? ri : rj, r2 = iFirst ? rj : ri;
-            const double l = std::sqrt(rsq);
-            const bool touching = l < r1 + r2;
-            double hPp = 0.0, hPgp = 0.0; // conductances, W/K (bfb_heat_pair)
-            if (COND && touching) {
-                const int t1 = iFirst ? ai.type : aj.type, t2 = iFirst ? aj.type : ai.type;
-                hPp = bfb_heat_contact_conductance_inline(kfac[t1 * ntp + t2], r1, r2, l, contactMode);
-            }
-            if (PGP) {
-                const double kg = iFirst ? 0.5 * (ai.kg + aj.kg) : 0.5 * (aj.kg + ai.kg);
-                if (kg > 0.0) {
-                    double I;
-                    if (usePgpTable_) {
-                        if (ri != tableRi || rj != tableRj) {
-                            table = pgpTable(ri, rj);
-                            tableRi = ri;
-                            tableRj = rj;
-                        }
-                        I = table ? bfb_heat_pgp_table_integral_inline(table, l)
-                                  : bfb_heat_pgp_integral(r1, r2, l, &model_.lens);
-                    } else {
-                        I = bfb_heat_pgp_integral(r1, r2, l, &model_.lens);
-                    }
-                    hPgp = kg * I;
-                }
-            }
-            double phi = 1.0;
-            if (exact && (hPp > 0.0 || hPgp > 0.0)) {
-                const double lambda = (hPp + hPgp) * (iFirst ? ai.invC + aj.invC : aj.invC + ai.invC);
-                phi = bfb_heat_exchange_factor_inline(lambda * h);
-            }
-            const double dT = iFirst ? aj.T - ai.T : ai.T - aj.T;
-            const double sign = iFirst ? 1.0 : -1.0;
-            const bool touchJ = newton || j < nlocal;
-            HeatAccumulator &accJ = acc[j];
-            if (COND) {
-                const double qPp = hPp * phi * dT; // into 'first'
-                sumPp += sign * qPp;
-                if (touchJ) accJ.pp -= sign * qPp;
-            }
-            if (PGP) {
-                const double qPgp = hPgp * phi * dT;
-                sumPgp += sign * qPgp;
-                if (touchJ) accJ.pgp -= sign * qPgp;
-            }
-            if (touching) {
-                sumContacts += 1.0;
-                if (touchJ) accJ.contacts += 1.0;
-            }
-        }
-        acc[i].pp = sumPp;
-        acc[i].pgp = sumPgp;
-        acc[i].contacts = sumContacts;
-    }
-}
-
 void FixHeatGranBfb::evaluate()
 {
     const double h = every_ * update->dt; // the fluxes are held for N steps
@@ -483,47 +387,83 @@ void FixHeatGranBfb::evaluate()
     const double *radius = atom->radius, *rmass = atom->rmass;
 
     if (pair_) {
-        const bool newton = force->newton_pair != 0;
         fixTemp_->do_forward_comm();
         if (fixGasConductivity_) fixGasConductivity_->do_forward_comm();
         updatePointers();
         const double *kgAtom = fixGasConductivity_ ? fixGasConductivity_->vector_atom : nullptr;
         const int nall = nlocal + atom->nghost;
-        const int nzero = nlocal + (newton ? atom->nghost : 0);
         double **x = atom->x;
-        reservePairBuffers(nall > 0 ? nall : 1);
-        HeatAtom *const a = packed_;
-        const bool all = igroup == 0;
+        const bool moved = reservePairBuffers(nall > 0 ? nall : 1);
+        bfb_heat_atom *const a = packed_;
+        // Between two neighbour-list builds LIGGGHTS keeps the same atoms at the same indices
+        // (ghosts included; it sends ghosts' radius and mass only when it rebuilds): then the
+        // records need only the positions and temperatures (and k_g, if per atom).  The list
+        // holds as long as LIGGGHTS's lists do (the same skin): it is rebuilt with them.
+        const bool rebuild = moved || neighbor->ncalls != pairListBuilds_ || nlocal != packedLocal_ || nall != packedAll_;
+        if (rebuild) {
+            const bool all = igroup == 0;
+            double rLo = HUGE_VAL, rHi = 0.0;
+            for (int k = 0; k < nall; ++k) {
+                a[k].r = radius[k];
+                a[k].inv_c = 1.0 / (rmass[k] * capacity_[type[k]]); // 1/(m c_p), 1/(J/K)
+                a[k].kg = gasConductivity_;
+                a[k].type = (all || (mask[k] & groupbit)) ? type[k] : -1;
+                a[k].tag = tag[k];
+                rLo = radius[k] < rLo ? radius[k] : rLo; // not std::fmin: a library call per atom
+                rHi = radius[k] > rHi ? radius[k] : rHi;
+            }
+            radiusLo_ = rLo;
+            radiusHi_ = rHi;
+        }
         for (int k = 0; k < nall; ++k) {
             a[k].x = x[k][0];
             a[k].y = x[k][1];
             a[k].z = x[k][2];
-            a[k].r = radius[k];
             a[k].T = temp_[k];
-            a[k].invC = 1.0 / (rmass[k] * capacity_[type[k]]); // 1/(m c_p), 1/(J/K)
-            a[k].kg = kgAtom ? kgAtom[k] : gasConductivity_;
-            a[k].type = (all || (mask[k] & groupbit)) ? type[k] : -1;
-            a[k].tag = tag[k];
         }
-        std::memset(static_cast<void *>(accumulators_), 0, sizeof(HeatAccumulator) * nall);
-        const bool ordered = !newton && atom->nghost > 0;
-        if (conduction_ && pgp_) ordered ? pairLoop<true, true, true>(h, nlocal, newton)
-                                         : pairLoop<true, true, false>(h, nlocal, newton);
-        else if (conduction_) ordered ? pairLoop<true, false, true>(h, nlocal, newton)
-                                      : pairLoop<true, false, false>(h, nlocal, newton);
-        else ordered ? pairLoop<false, true, true>(h, nlocal, newton)
-                     : pairLoop<false, true, false>(h, nlocal, newton);
-        const HeatAccumulator *const acc = accumulators_;
+        if (kgAtom)
+            for (int k = 0; k < nall; ++k) a[k].kg = kgAtom[k];
+        if (rebuild) {
+            if (atom->nghost > 0 && pairReach(radiusHi_) + neighbor->skin > comm->cutghostuser * (1.0 + 1e-12)) {
+                std::ostringstream msg;
+                msg << "particles of radius " << radiusHi_ << " m need ghost atoms out to "
+                    << pairReach(radiusHi_) + neighbor->skin << " m, more than the " << comm->cutghostuser
+                    << " m set at the start of the run (set 'communicate single cutoff' to at least that)";
+                fail(error, msg.str());
+            }
+            if (bfb_pair_list_build(&pairList_, &a[0].x, sizeof(bfb_heat_atom) / sizeof(double), nlocal, nall,
+                                    pgp_ ? 2.0 * model_.lens.lens : 0.0, neighbor->skin))
+                fail(error, "out of memory for the list of pairs");
+            pairListBuilds_ = neighbor->ncalls;
+            packedLocal_ = nlocal;
+            packedAll_ = nall;
+        }
+        const double rLo = radiusLo_, rHi = radiusHi_;
+        std::memset(static_cast<void *>(accumulators_), 0, sizeof(bfb_heat_sums) * (nlocal > 0 ? nlocal : 1));
+        bfb_heat_pairs_model m;
+        m.conduction = conduction_;
+        m.pgp = pgp_;
+        m.exact = model_.exact_pair;
+        m.contact_mode = model_.contact_mode;
+        m.contact_factor = contactFactor_.data();
+        m.ntypes1 = atom->ntypes + 1;
+        m.lens = model_.lens;
+        m.h = h;
+        m.group_only = igroup != 0;
+        // one size class: its table; several: looked up per size pair
+        m.table = pgp_ && usePgpTable_ && nall > 0 && rLo == rHi ? pgpTable(rHi, rHi) : nullptr;
+        m.lookup = pgp_ && usePgpTable_ && !m.table && rLo != rHi ? &FixHeatGranBfb::pgpTableFor : nullptr;
+        m.lookup_context = this;
+        m.simd = simd_;
+        const bfb_pair_list &list = pairList_;
+        bfb_heat_pairs_sum(&m, a, list.pairs, list.n_local_pairs, 0, accumulators_);
+        bfb_heat_pairs_sum(&m, a, list.pairs + list.n_local_pairs, list.n_pairs - list.n_local_pairs, 1, accumulators_);
+        const bfb_heat_sums *const acc = accumulators_;
         double *const qpp = qpp_, *const qpgp = qpgp_, *const contacts = contacts_;
-        for (int k = 0; k < nzero; ++k) {
+        for (int k = 0; k < nlocal; ++k) {
             if (qpp) qpp[k] = acc[k].pp;
             if (qpgp) qpgp[k] = acc[k].pgp;
             contacts[k] = acc[k].contacts;
-        }
-        if (newton) {
-            if (fixQpp_) fixQpp_->do_reverse_comm();
-            if (fixQpgp_) fixQpgp_->do_reverse_comm();
-            fixContacts_->do_reverse_comm();
         }
     }
     if (radiation_) {

@@ -7,7 +7,7 @@
  *           [lens <gas layer / d_p, 0.2>] [min_gap <min conduction distance / d_p, 1e-4>]
  *       [radiation yes|no] [emissivity <0.7 (Table 2)>]
  *           [tenv <K> | tenv atom <property/atom> | tenv mean]
- *       [every <N, 1>] [integration exact|euler] [q_gp yes|no] [pgp_table yes|no]
+ *       [every <N, 1>] [integration exact|euler] [q_gp yes|no] [pgp_table yes|no] [simd yes|no]
  *
  * LIGGGHTS's thermal conventions (as fix heat/gran): per-atom property/atom Temp (K),
  * heatFlux (W) and heatSource (W), created here if missing; property/global
@@ -29,6 +29,17 @@
  * a size pair is met (at most 8 pairs; others, and size ratios whose kinks the table does
  * not resolve, use the closed form); 'no': the closed form for every pair.
  *
+ * 'simd yes' (default): on CPUs with AVX2, the pairs between local atoms of one size class
+ * are evaluated four at a time (bfbHeatPairs.h: bit-identical to 'simd no', tested).
+ *
+ * Pairs: the fix keeps its own list of the pairs within reach (contact, or the lens with
+ * pgp; bfbPairList.h), rebuilt whenever LIGGGHTS rebuilds its neighbour lists and with the
+ * same skin, so the granular pair style's contact distance stays as it is and its force
+ * loop does not pay for the lens.  Ghost atoms are acquired out to the lens's reach (the
+ * fix raises the ghost cut-off, as 'communicate single cutoff' would).  Each rank adds only
+ * to its own atoms; a pair across ranks is evaluated on both, in the order of the atom IDs,
+ * so the two fluxes are bit-identical and opposite, with newton on or off.
+ *
  * Per-atom diagnostics (dump custom f_<name>), created only for the modes switched on:
  * q_pp, q_pgp, q_rad (W, the held values), nContacts (overlapping neighbours),
  * q_gp (W, 'q_gp yes': the heatFlux other fixes added in the step).
@@ -41,6 +52,8 @@
 
 extern "C" {
 #include "bfbHeat.h"
+#include "bfbHeatPairs.h"
+#include "bfbPairList.h"
 }
 
 #include <string>
@@ -83,35 +96,31 @@ private:
     int every_;
     bigint nextEvaluation_;
 
-    class Pair *pair_; // granular pair style: its neighbour list is used
+    class Pair *pair_; // the granular pair style (required for the pair modes)
     class FixPropertyAtom *fixTemp_, *fixHeatFlux_, *fixHeatSource_;
     class FixPropertyAtom *fixQpp_, *fixQpgp_, *fixQrad_, *fixQgp_, *fixContacts_;
     class FixPropertyAtom *fixGasConductivity_, *fixTenv_;
     class FixPropertyGlobal *fixCapacity_, *fixConductivity_;
     std::vector<double> capacity_, conductivity_; // per type (index 1..ntypes)
     double *temp_, *heatFlux_, *heatSource_, *qpp_, *qpgp_, *qrad_, *qgp_, *contacts_;
-    // Pair loop: 4 k_i k_j/(k_i+k_j) per type pair, 1/(m c_p) per atom (local and ghost),
-    // and the lens tables per size pair (pgp_table yes).
+    // Pair loop (bfbHeatPairs.h): 4 k_i k_j/(k_i+k_j) per type pair, one 64-byte record per
+    // atom (local and ghost), the sums of the local atoms, and the lens tables per size
+    // pair (pgp_table yes).
     const bfb_heat_pgp_table *pgpTable(double ri, double rj);
-    bool usePgpTable_;
+    static const bfb_heat_pgp_table *pgpTableFor(void *self, double ri, double rj);
+    bool usePgpTable_, simd_;
     bool heldFluxesBeforePostForce_; // a later fix reads heatFlux in post_force
     std::vector<double> contactFactor_;
-    // One neighbour's data for the pair loop in one 64-byte record (one cache line: the
-    // buffer is 64-byte aligned); type -1: not in the group.
-    struct HeatAtom {
-        double x, y, z, r; // m
-        double T;          // K
-        double invC;       // 1/(m c_p), K/J
-        double kg;         // gas conductivity at the atom, W/(m K)
-        int type, tag;
-    };
-    struct HeatAccumulator {
-        double pp, pgp, contacts, unused; // W, W, count; 32 bytes, two per cache line
-    };
-    template <bool COND, bool PGP, bool ORDERED> void pairLoop(double h, int nlocal, bool newton);
-    void reservePairBuffers(int n);
-    HeatAtom *packed_;
-    HeatAccumulator *accumulators_;
+    bool reservePairBuffers(int n); // true if the buffers moved (their contents lost)
+    double pairReach(double rmax) const; // m: the longest centre distance of a pair
+    bfb_pair_list pairList_;
+    bigint pairListBuilds_; // LIGGGHTS's neighbour build count when the list was built
+    int packedLocal_, packedAll_; // atoms in the records then
+    double radiusLo_, radiusHi_;  // m, smallest and largest radius in the records
+    double ghostCutoff_;    // m: the ghost cut-off this fix set, 0 if none
+    double savedGhostCutoff_;
+    bfb_heat_atom *packed_;
+    bfb_heat_sums *accumulators_;
     int pairBufferSize_;
     std::vector<bfb_heat_pgp_table> pgpTables_;
     std::vector<std::pair<double, double>> pgpUntabulated_; // size pairs without a table

@@ -180,7 +180,8 @@ def energy(a):
     fmt = "'%d %.17g %.17g %.17g %.17g %.17g %g'"
     c = MASS * 1000.0
     final = {}
-    # newton on (reverse communication of the pair fluxes) is checked on a quarter of the run
+    # newton on (other half lists for LIGGGHTS; the same pairs for the fix's own list) is checked
+    # on a quarter of the run
     for label, ranks, newton, nsteps in (("serial", 1, "off", ENERGY_STEPS), ("2 ranks", 2, "off", ENERGY_STEPS),
                                          ("2 ranks newton on", 2, "on", ENERGY_STEPS // 4)):
         wd = tempfile.mkdtemp(dir=a.workdir, prefix="energy_%d_%s_" % (ranks, newton))
@@ -209,6 +210,23 @@ def energy(a):
         check(diff < 1e-9, "energy: %s at step %d equals the serial temperatures within %.1e" % (label, last, diff))
 
 
+def simd(a):
+    """'simd yes' (four pairs at a time on AVX2 CPUs) gives bit-identical results to 'simd no'."""
+    fix = ("fix heat all heat/gran/bfb initial_temperature 300 conduction yes pgp yes gas_conductivity 0.1 "
+           "radiation yes emissivity 0.7 tenv mean simd %s")
+    cols = "f_Temp f_q_pp f_q_pgp f_nContacts"
+    fmt = "'%d %.17g %.17g %.17g %g'"
+    dumps = {}
+    for setting in ("yes", "no"):
+        wd = tempfile.mkdtemp(dir=a.workdir, prefix="simd_%s_" % setting)
+        run(a, wd, dict(heatFix=fix % setting, steps=2000, dumpEvery=500, dumpCols=cols, dumpFormat=fmt), "in.heatBed")
+        dumps[setting] = open(os.path.join(wd, "temps.dump")).read()
+    fr = read_dump(os.path.join(wd, "temps.dump"))
+    moved = np.max(np.abs(fr[max(fr)][:, 1] - fr[min(fr)][:, 1]))
+    check(dumps["yes"] == dumps["no"], "simd: Temp, q_pp, q_pgp, nContacts of 1000 particles over 2000 steps "
+          "identical to the last digit with 'simd yes' and 'simd no' (largest change of T %.2f K)" % moved)
+
+
 def errors(a):
     """Bad input: each is a LIGGGHTS error naming the fix and the keyword."""
     base = "fix heat all heat/gran/bfb initial_temperature 300 "
@@ -230,6 +248,7 @@ def errors(a):
         ("pgp without gas conductivity", dict(heatFix=base + "pgp yes"), ["gas_conductivity"]),
         ("radiation without tenv", dict(heatFix=base + "radiation yes"), ["tenv"]),
         ("every 0", dict(heatFix=base + "conduction yes every 0"), ["every"]),
+        ("simd not yes or no", dict(heatFix=base + "conduction yes simd avx2"), ["simd", "'yes' or 'no'"]),
         ("no initial temperature", dict(heatFix="fix heat all heat/gran/bfb conduction yes"), ["initial_temperature"]),
         ("parameter of a mode that is off", dict(heatFix=base + "emissivity 0.5"), ["emissivity", "radiation yes"]),
         ("with fix heat/gran", dict(heatFix=base + "conduction yes"), ["heat/gran", "transportequation"]),
@@ -284,7 +303,7 @@ def exchange(a):
 
 def main():
     run_check_from_command_line({"twobody": twobody, "liggghts": liggghts, "radiation": radiation, "energy": energy,
-     "errors": errors, "exchange": exchange}, "bfb_heat_")
+     "errors": errors, "exchange": exchange, "simd": simd}, "bfb_heat_")
 
 
 if __name__ == "__main__":

@@ -76,6 +76,8 @@ double bfb_heat_pgp_range(double ri, double rj, const bfb_heat_lens *lens);
  * difference is kept in max_rel_error.  bfb_heat_pgp_table_integral returns exactly 0
  * beyond the lens (l >= R_L + r_s), as the closed form does. */
 enum { BFB_PGP_TABLE_DEGREE = 7, BFB_PGP_TABLE_STRIDE = BFB_PGP_TABLE_DEGREE + 3 };
+/* the evaluation (bfb_heat_pgp_table_integral_inline, bfbHeatPairs.c) is written for degree 7 */
+typedef char bfb_heat_pgp_table_degree_is_7[BFB_PGP_TABLE_DEGREE == 7 ? 1 : -1];
 typedef struct {
     double ri, rj;       /* the size pair, as given */
     bfb_heat_lens lens;
@@ -166,8 +168,10 @@ static inline double bfb_heat_contact_conductance_inline(double factor, double r
 
 static inline double bfb_heat_exchange_factor_inline(double x)
 {
+    /* the series to x^3 (the next term, x^4/120, is below 1e-14 here); first, because a
+     * DEM step's x is small (about 1e-5) and a pair loop calls this for every pair */
+    if (x < 1e-3 && x >= 0.0) return 1.0 + x * (-0.5 + x * (1.0 / 6.0 - x * (1.0 / 24.0)));
     if (!(x > 0.0)) return 1.0;
-    if (x < 1e-3) return 1.0 - 0.5 * x * (1.0 - x * (1.0 / 3.0) * (1.0 - 0.25 * x));
     return -__builtin_expm1(-x) / x;
 }
 
@@ -200,8 +204,12 @@ static inline double bfb_heat_pgp_table_integral_inline(const bfb_heat_pgp_table
         return bfb_heat_pgp_integral(t->ri, t->rj, l, &t->lens);
     }
     const double u = (v - c[0]) * c[1];
-    double p = c[2 + BFB_PGP_TABLE_DEGREE];
-    for (int d = BFB_PGP_TABLE_DEGREE - 1; d >= 0; --d) p = p * u + c[2 + d];
+    /* Estrin's scheme for a0 + a1 u + ... + a7 u^7: three dependent multiply-adds deep
+     * instead of Horner's seven (the pair loops wait on this latency); bfbHeatPairs.c's
+     * four-pair path evaluates it in the same order. */
+    const double *a = c + 2, u2 = u * u, u4 = u2 * u2;
+    const double p01 = a[0] + a[1] * u, p23 = a[2] + a[3] * u, p45 = a[4] + a[5] * u, p67 = a[6] + a[7] * u;
+    const double p = (p01 + p23 * u2) + (p45 + p67 * u2) * u4;
     return p * (t->x_end - x);
 }
 

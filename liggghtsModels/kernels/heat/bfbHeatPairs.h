@@ -1,0 +1,71 @@
+/* bfbHeatPairs: the pair sums of contact and particle-gas-particle conduction over a list
+ * of pairs (bfbPairList.h), for the pair loop of fix heat/gran/bfb.
+ *
+ * Each pair's fluxes are those of bfb_heat_pair (bfbHeat.h): the conductances H_pp and
+ * H_pgp = k_g I (the lens integral from a table, or the closed form), times the exact
+ * two-body factor phi(lambda h) if 'exact', times T_j - T_i.  Every particle's record is
+ * one 64-byte line (the arrays of a 5e4-particle bed outgrow the cache, so the scattered
+ * reads, not the arithmetic, would set the cost).
+ *
+ * On x86-64 CPUs with AVX2 the local pairs of one size class are evaluated four at a time
+ * (no fused multiply-add: the same operations in the same order as the scalar code, so
+ * the results are bit-identical to it; tested).  All SI: m, K, W, W/K, J/K, s. */
+#ifndef BFB_HEAT_PAIRS_H
+#define BFB_HEAT_PAIRS_H
+
+#include "bfbHeat.h"
+#include "bfbPairList.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+typedef struct {
+    double x, y, z, r; /* m */
+    double T;          /* K */
+    double inv_c;      /* 1/(m c_p), K/J */
+    double kg;         /* gas conductivity at the particle, W/(m K) */
+    int type;          /* 1..ntypes; -1: not in the group (skipped if group_only) */
+    int tag;           /* atom ID: the order of a pair across ranks */
+} bfb_heat_atom;
+
+typedef struct {
+    double pp, pgp; /* W received */
+    double contacts; /* overlapping partners */
+    double unused;   /* two per cache line */
+} bfb_heat_sums;
+
+/* The lens table for the size pair (ri, rj), or NULL for the closed form. */
+typedef const bfb_heat_pgp_table *(*bfb_heat_table_lookup)(void *context, double ri, double rj);
+
+typedef struct {
+    int conduction, pgp;          /* modes on */
+    int exact;                    /* 1: times phi(lambda h); 0: explicit */
+    int contact_mode;             /* enum bfb_heat_contact_mode */
+    const double *contact_factor; /* 4 k_a k_b/(k_a + k_b) for types a, b: [a * ntypes1 + b] */
+    int ntypes1;                  /* ntypes + 1 */
+    bfb_heat_lens lens;
+    double h;                     /* s: how long the fluxes are held (N dt) */
+    int group_only;               /* skip atoms of type -1 */
+    /* pgp: one size class: its table; else (NULL) 'lookup' per size pair, or with no
+     * lookup the closed form */
+    const bfb_heat_pgp_table *table;
+    bfb_heat_table_lookup lookup;
+    void *lookup_context;
+    int simd;                     /* 1: four pairs at a time where possible */
+} bfb_heat_pairs_model;
+
+/* Adds the pairs' fluxes (W) and contacts to sums[].  across = 0: both atoms local (i < j),
+ * both are added to; across = 1: j is a ghost, only i is added to, and each pair is
+ * evaluated in the order of the IDs so that the rank owning j gets the bit-identical
+ * opposite flux.  Pairs grouped by i (as bfbPairList gives them). */
+void bfb_heat_pairs_sum(const bfb_heat_pairs_model *model, const bfb_heat_atom *atoms, const bfb_pair *pairs,
+                        int n, int across, bfb_heat_sums *sums);
+
+/* 1 if this CPU runs the four-pair path. */
+int bfb_heat_pairs_simd_available(void);
+
+#ifdef __cplusplus
+}
+#endif
+#endif
