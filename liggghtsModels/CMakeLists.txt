@@ -33,4 +33,8 @@ target_compile_options(bfbliggghts PRIVATE -Wno-unused-parameter -Wno-deprecated
 add_executable(liggghtsBFB launcher/liggghtsBFB.cpp)
 target_link_libraries(liggghtsBFB PRIVATE bfbliggghts)
 
+# benchmarks/liggghts_heat_cost: the pair sums alone, scalar against four at a time
+add_executable(bfbHeatPairsBench ${PROJECT_SOURCE_DIR}/benchmarks/liggghts_heat_cost/pairs_kernel.c)
+target_link_libraries(bfbHeatPairsBench PRIVATE bfbliggghtskernels)
+
 add_subdirectory(tests)

@@ -204,9 +204,13 @@ __attribute__((target("avx2"))) static int sum_avx2(const bfb_heat_pairs_model *
                 _mm256_mul_pd(_mm256_mul_pd(_mm256_sub_pd(_mm256_add_pd(a, b), l), _mm256_sub_pd(_mm256_add_pd(l, a), b)),
                               _mm256_add_pd(_mm256_sub_pd(l, a), b)),
                 _mm256_add_pd(_mm256_add_pd(l, a), b));
-            const __m256d rc2 = _mm256_div_pd(num, _mm256_mul_pd(_mm256_mul_pd(four, l), l));
-            __m256d rc = _mm256_and_pd(_mm256_sqrt_pd(rc2), _mm256_cmp_pd(rc2, zero, _CMP_GT_OQ));
-            rc = _mm256_blendv_pd(rc, _mm256_min_pd(a, b), _mm256_cmp_pd(l, _mm256_max_pd(a, b), _CMP_LT_OQ));
+            /* No lane may raise a floating-point exception (OpenFOAM traps them): where a
+             * centre lies inside the other sphere (the scalar code returns min(a, b) before
+             * dividing; l may be 0) divide by 1, and take no square root of a negative. */
+            const __m256d inside = _mm256_cmp_pd(l, _mm256_max_pd(a, b), _CMP_LT_OQ);
+            const __m256d rc2 = _mm256_div_pd(num, _mm256_blendv_pd(_mm256_mul_pd(_mm256_mul_pd(four, l), l), one, inside));
+            __m256d rc = _mm256_sqrt_pd(_mm256_max_pd(rc2, zero)); /* rc2 > 0 ? sqrt(rc2) : 0 */
+            rc = _mm256_blendv_pd(rc, _mm256_min_pd(a, b), inside);
             rc = _mm256_and_pd(rc, touch);
             const __m256d length = m->contact_mode == BFB_HEAT_CONTACT_LIGGGHTS
                                        ? _mm256_sqrt_pd(_mm256_mul_pd(_mm256_mul_pd(pi, rc), rc))
@@ -236,10 +240,12 @@ __attribute__((target("avx2"))) static int sum_avx2(const bfb_heat_pairs_model *
             k3 = _mm256_blendv_epi8(k3, n3, _mm256_cmpgt_epi64(k3, n3));
             k3 = _mm256_blendv_epi8(k3, _mm256_setzero_si256(), _mm256_cmpgt_epi64(_mm256_setzero_si256(), k3));
             k3 = _mm256_add_epi64(k3, _mm256_set1_epi64x(t->n1 + t->n2));
-            const __m128i k2 = _mm_min_epi32(_mm256_cvttpd_epi32(_mm256_mul_pd(x, _mm256_set1_pd(t->inv_h2))), _mm_set1_epi32(t->n2 - 1));
-            const __m128i k1 = _mm_min_epi32(
-                _mm256_cvttpd_epi32(_mm256_mul_pd(_mm256_sub_pd(x, _mm256_set1_pd(t->x_lo)), _mm256_set1_pd(t->inv_h1))),
-                _mm_set1_epi32(t->n1 - 1));
+            /* converted within int range in every lane (no invalid-conversion exception) */
+            const __m256d big = _mm256_set1_pd(1e9), small = _mm256_set1_pd(-1e9);
+            const __m256d f2 = _mm256_mul_pd(x, _mm256_set1_pd(t->inv_h2));
+            const __m256d f1 = _mm256_mul_pd(_mm256_sub_pd(x, _mm256_set1_pd(t->x_lo)), _mm256_set1_pd(t->inv_h1));
+            const __m128i k2 = _mm_min_epi32(_mm256_cvttpd_epi32(_mm256_min_pd(_mm256_max_pd(f2, small), big)), _mm_set1_epi32(t->n2 - 1));
+            const __m128i k1 = _mm_min_epi32(_mm256_cvttpd_epi32(_mm256_min_pd(_mm256_max_pd(f1, small), big)), _mm_set1_epi32(t->n1 - 1));
             const __m256i c2 = _mm256_add_epi64(_mm256_cvtepi32_epi64(k2), _mm256_set1_epi64x(t->n1));
             const __m256i c1 = _mm256_cvtepi32_epi64(k1);
             __m256i row = _mm256_and_si256(c1, _mm256_castpd_si256(r1));
@@ -319,6 +325,7 @@ __attribute__((target("avx2"))) static int sum_avx2(const bfb_heat_pairs_model *
     }
     return done;
 }
+
 #endif
 
 int bfb_heat_pairs_simd_available(void)

@@ -7,9 +7,12 @@
  * one 64-byte line (the arrays of a 5e4-particle bed outgrow the cache, so the scattered
  * reads, not the arithmetic, would set the cost).
  *
- * On x86-64 CPUs with AVX2 the local pairs of one size class are evaluated four at a time
- * (no fused multiply-add: the same operations in the same order as the scalar code, so
- * the results are bit-identical to it; tested).  All SI: m, K, W, W/K, J/K, s. */
+ * On x86-64 CPUs with AVX2 the local pairs of one size class are evaluated four at a time,
+ * with no fused multiply-add: the same operations in the same order as the scalar code, so
+ * the results are bit-identical to it (tested).  An eight-pair AVX-512 form was tried and
+ * left out: 11.6 against 12.1 ns per pair for conduction + pgp (bfbHeatPairsBench,
+ * 2026-12-17), not worth its code.  No lane raises a floating-point exception (OpenFOAM
+ * traps them; tested with the traps on).  All SI: m, K, W, W/K, J/K, s. */
 #ifndef BFB_HEAT_PAIRS_H
 #define BFB_HEAT_PAIRS_H
 

@@ -16,24 +16,26 @@ void bfb_pair_list_free(bfb_pair_list *list)
     bfb_pair_list_init(list);
 }
 
-/* Grows a buffer to hold at least 'need' elements of 'size' bytes: the buffer to use from
- * now on, or NULL if memory ran out (the old one is then still owned by the caller). */
-static void *grow(void *buffer, int *capacity, int need, size_t size)
+/* A buffer grown to hold at least 'need' elements of 'size' bytes.  If memory runs out it
+ * sets *failed and returns the buffer unchanged (still owned by the list). */
+static void *grow(void *buffer, int *capacity, int need, size_t size, int *failed)
 {
     if (need <= *capacity) return buffer;
     const int grown = need + need / 2 + 64;
     void *p = realloc(buffer, (size_t)grown * size);
-    if (p) *capacity = grown;
+    if (!p) {
+        *failed = 1;
+        return buffer;
+    }
+    *capacity = grown;
     return p;
 }
 
-#define BFB_GROW(ptr, capacity, need) \
-    ((need) <= (capacity) ? 1 : (tmp = grow((ptr), &(capacity), (need), sizeof *(ptr))) ? ((ptr) = tmp, 1) : 0)
-
 static int push(bfb_pair **pairs, int *n, int *capacity, int i, int j)
 {
-    void *tmp;
-    if (!BFB_GROW(*pairs, *capacity, *n + 1)) return -1;
+    int failed = 0;
+    *pairs = grow(*pairs, capacity, *n + 1, sizeof **pairs, &failed);
+    if (failed) return -1;
     (*pairs)[*n].i = i;
     (*pairs)[*n].j = j;
     ++*n;
@@ -77,9 +79,11 @@ int bfb_pair_list_build(bfb_pair_list *list, const double *record, int stride, i
     }
     const double inv_size = 1.0 / size;
     const int nbins = nb[0] * nb[1] * nb[2];
-    void *tmp;
-    if (!BFB_GROW(list->bin_start, list->bins_capacity, nbins + 1) || !BFB_GROW(list->atom_bin, list->atom_bin_capacity, nall)
-        || !BFB_GROW(list->bin_atoms, list->bin_atoms_capacity, nall)) {
+    int failed = 0;
+    list->bin_start = grow(list->bin_start, &list->bins_capacity, nbins + 1, sizeof(int), &failed);
+    list->atom_bin = grow(list->atom_bin, &list->atom_bin_capacity, nall, sizeof(int), &failed);
+    list->bin_atoms = grow(list->bin_atoms, &list->bin_atoms_capacity, nall, sizeof(int), &failed);
+    if (failed) {
         bfb_pair_list_free(list);
         return -1;
     }
@@ -124,7 +128,8 @@ int bfb_pair_list_build(bfb_pair_list *list, const double *record, int stride, i
                 }
     }
     /* the local-ghost pairs after the local ones */
-    if (!BFB_GROW(list->pairs, list->capacity, list->n_local_pairs + n_ghost)) {
+    list->pairs = grow(list->pairs, &list->capacity, list->n_local_pairs + n_ghost, sizeof(bfb_pair), &failed);
+    if (failed) {
         bfb_pair_list_free(list);
         return -1;
     }

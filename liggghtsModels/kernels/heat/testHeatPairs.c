@@ -1,5 +1,10 @@
 /* Unit tests of bfbHeatPairs: the pair sums against bfb_heat_pair pair by pair, the
- * four-pair (AVX2) path bit-identical to the scalar one, and the cross-rank order. */
+ * four-pair (AVX2) path bit-identical to the scalar one, and the cross-rank order.
+ * Run with the floating-point traps OpenFOAM sets (division by zero, invalid, overflow):
+ * the vector lanes of pairs a path does not use must not raise them either. */
+#define _GNU_SOURCE /* feenableexcept */
+#include <fenv.h>
+
 #include "bfbHeatPairs.h"
 #include "bfbCheck.h"
 
@@ -212,6 +217,7 @@ static void test_across_ranks(void)
 
 int main(void)
 {
+    feenableexcept(FE_DIVBYZERO | FE_INVALID | FE_OVERFLOW); /* as OpenFOAM's FOAM_SIGFPE */
     /* every 1 (h = dt), every 1000 (phi beyond its series), the LIGGGHTS contact length */
     test_against_pair_kernel_and_simd(1, 1, 1, 5e-8, BFB_HEAT_CONTACT_PAPER, 0.3, 20.0);
     test_against_pair_kernel_and_simd(1, 1, 1, 5e-8, BFB_HEAT_CONTACT_PAPER, 0.3, 10.0);
