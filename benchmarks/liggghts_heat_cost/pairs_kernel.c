@@ -1,6 +1,6 @@
 /* The pair sums of fix heat/gran/bfb alone (kernels/heat/bfbHeatPairs.c), without LIGGGHTS:
  * time per pair of each mode combination, four pairs at a time (AVX2) against the scalar
- * loop, side by side in one run; medians of 21 repetitions.  Part of
+ * loop, side by side in one run; medians of 101 repetitions.  Part of
  * benchmarks/liggghts_heat_cost (not a test).
  *
  *   build/bin/bfbHeatPairsBench > benchmarks/results/liggghts_heat_pairs_kernel.txt
@@ -38,7 +38,7 @@ static int by_value(const void *a, const void *b)
 
 int main(void)
 {
-    enum { ATOMS = 52390, REPEATS = 21 };
+    enum { ATOMS = 52390, REPEATS = 101 };
     const double r = 6.25e-5, d = 2.0 * r, cell = sqrt(2.0) * d * 0.999; /* m */
     bfb_heat_atom *atoms = NULL;
     bfb_heat_sums *sums = NULL;

@@ -8,7 +8,6 @@
 #include "force.h"
 #include "group.h"
 #include "modify.h"
-#include "neigh_list.h"
 #include "neighbor.h"
 #include "pair.h"
 #include "update.h"
