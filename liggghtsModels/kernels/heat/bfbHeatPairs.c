@@ -142,15 +142,17 @@ typedef struct {
     __m128i type;
 } atoms4;
 
-/* Four atoms' records: two aligned 32-byte loads each (not eight gathers), transposed. */
+/* Four atoms' records: two 32-byte loads each (not eight gathers), transposed.  Unaligned
+ * loads: the caller's records need no particular alignment (the fix's are 64-byte aligned,
+ * where these cost the same as aligned ones). */
 __attribute__((target("avx2"))) static inline void load4(const bfb_heat_atom *atoms, int a0, int a1, int a2, int a3,
                                                          atoms4 *out)
 {
     const double *p0 = &atoms[a0].x, *p1 = &atoms[a1].x, *p2 = &atoms[a2].x, *p3 = &atoms[a3].x;
-    transpose4(_mm256_load_pd(p0), _mm256_load_pd(p1), _mm256_load_pd(p2), _mm256_load_pd(p3), &out->x, &out->y,
+    transpose4(_mm256_loadu_pd(p0), _mm256_loadu_pd(p1), _mm256_loadu_pd(p2), _mm256_loadu_pd(p3), &out->x, &out->y,
                &out->z, &out->r);
     __m256d ids;
-    transpose4(_mm256_load_pd(p0 + 4), _mm256_load_pd(p1 + 4), _mm256_load_pd(p2 + 4), _mm256_load_pd(p3 + 4),
+    transpose4(_mm256_loadu_pd(p0 + 4), _mm256_loadu_pd(p1 + 4), _mm256_loadu_pd(p2 + 4), _mm256_loadu_pd(p3 + 4),
                &out->T, &out->inv_c, &out->kg, &ids);
     /* the low 32 bits of each 64-bit lane: the type (the tag is the high half) */
     out->type = _mm256_castsi256_si128(
