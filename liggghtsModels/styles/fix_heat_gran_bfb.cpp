@@ -246,8 +246,8 @@ void FixHeatGranBfb::post_create()
 
 double FixHeatGranBfb::pairReach(double rmax) const
 {
-    // bfb_heat_pgp_range for two particles of the largest radius, or contact
-    return (pgp_ ? 2.0 + 2.0 * model_.lens.lens : 2.0) * rmax;
+    // the lens's end for two particles of the largest radius, or contact
+    return pgp_ ? bfb_heat_pgp_range(rmax, rmax, &model_.lens) : 2.0 * rmax;
 }
 
 FixPropertyAtom *FixHeatGranBfb::requireProperty(const std::string &name, const char *keyword)
