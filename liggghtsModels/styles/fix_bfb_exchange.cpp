@@ -63,6 +63,25 @@ bool yesNo(Error *error, const char *value, const char *key)
     return false;
 }
 
+// The (K, m, r) of the atom before in a loop, with its factor row and coefficients: where
+// consecutive atoms share them (constant K and one particle size, as in stand-alone runs)
+// an atom's own cache row is not read (64 bytes an atom, twice a step) nor its 10
+// coefficients rebuilt.  The same numbers either way: both come from the same factors.
+struct PreviousAtom {
+    double K = -1.0, mass = -1.0, radius = -1.0; // none yet
+    double row[CACHE_SIZE];
+    double c[BFB_EXCHANGE_NCOEF];
+    bool same(double k, double m, double r) const { return k == K && m == mass && r == radius; }
+    void keep(const double *cacheRow, double k, double m, double r, double dt)
+    {
+        std::memcpy(row, cacheRow, sizeof row);
+        bfb_exchange_coefficients_from_factors(dt, row + CACHE_FACTORS, c);
+        K = k;
+        mass = m;
+        radius = r;
+    }
+};
+
 // Half a step of the free rotation, omega += dt/(2 I) torque (row[CACHE_ROTATION]); the
 // same in initial_integrate and final_integrate, as fix nve/sphere does.
 inline void halfStepRotation(const double *row, const double *torque, double *omega)
@@ -314,25 +333,27 @@ void FixBfbExchange::initial_integrate(int)
     if (selfIntegrate_) {
         double *const omega = atom->omega[0];
         const double *const torque = atom->torque[0];
+        PreviousAtom last;
         for (int i = 0; i < nlocal; ++i) {
             if (!(mask[i] & bit)) continue;
-            const double *row = momentumFactors(cache[i], K[i], rmass[i], radius[i], dt);
-            double c[BFB_EXCHANGE_NCOEF];
-            bfb_exchange_coefficients_from_factors(dt, row + CACHE_FACTORS, c);
+            if (!last.same(K[i], rmass[i], radius[i]))
+                last.keep(momentumFactors(cache[i], K[i], rmass[i], radius[i], dt), K[i], rmass[i], radius[i], dt);
+            const double *c = last.c;
             double *vs = vStart + 3 * i, *fs = fStart + 3 * i, *xi = x + 3 * i, *vi = v + 3 * i;
             const double *fi = f + 3 * i;
             vs[0] = vi[0]; vs[1] = vi[1]; vs[2] = vi[2];
             fs[0] = fi[0]; fs[1] = fi[1]; fs[2] = fi[2];
             bfb_exchange_drift_coef(c, u + 3 * i, vs, fs, xi, vi);
-            halfStepRotation(row, torque + 3 * i, omega + 3 * i);
+            halfStepRotation(last.row, torque + 3 * i, omega + 3 * i);
         }
         return;
     }
+    PreviousAtom last;
     for (int i = 0; i < nlocal; ++i) {
         if (!(mask[i] & bit)) continue;
-        const double *row = momentumFactors(cache[i], K[i], rmass[i], radius[i], dt);
-        double c[BFB_EXCHANGE_NCOEF];
-        bfb_exchange_coefficients_from_factors(dt, row + CACHE_FACTORS, c);
+        if (!last.same(K[i], rmass[i], radius[i]))
+            last.keep(momentumFactors(cache[i], K[i], rmass[i], radius[i], dt), K[i], rmass[i], radius[i], dt);
+        const double *c = last.c;
         double *vs = vStart + 3 * i, *fs = fStart + 3 * i, *xi = x + 3 * i, *vi = v + 3 * i;
         const double *fi = f + 3 * i;
         for (int k = 0; k < 3; ++k) {
@@ -409,15 +430,16 @@ void FixBfbExchange::final_integrate()
     double *const omega = rotate ? atom->omega[0] : nullptr;
     const double *const torque = rotate ? atom->torque[0] : nullptr;
     double noise[3] = {0.0, 0.0, 0.0}, J[3];
+    PreviousAtom last;
     for (int i = 0; i < nlocal; ++i) {
         if (!(mask[i] & bit)) continue;
-        const double *row = momentumFactors(cache[i], K[i], rmass[i], radius[i], dt);
+        if (!last.same(K[i], rmass[i], radius[i]))
+            last.keep(momentumFactors(cache[i], K[i], rmass[i], radius[i], dt), K[i], rmass[i], radius[i], dt);
+        const double *row = last.row, *c = last.c;
         if (random_) {
             const double amplitude = row[CACHE_OU];
             for (int k = 0; k < 3; ++k) noise[k] = amplitude * random_->gaussian();
         }
-        double c[BFB_EXCHANGE_NCOEF];
-        bfb_exchange_coefficients_from_factors(dt, row + CACHE_FACTORS, c);
         bfb_exchange_kick_coef(c, dt, rmass[i], u + 3 * i, vStart + 3 * i, fStart + 3 * i, f + 3 * i, noise,
                                v + 3 * i, J);
         double *imp = impulse + 3 * i;

@@ -66,9 +66,9 @@ FixHeatGranBfb::FixHeatGranBfb(LAMMPS *lmp, int narg, char **arg)
       fixGasConductivity_(nullptr), fixTenv_(nullptr), fixCapacity_(nullptr),
       fixConductivity_(nullptr), temp_(nullptr), heatFlux_(nullptr), heatSource_(nullptr),
       qpp_(nullptr), qpgp_(nullptr), qrad_(nullptr), qgp_(nullptr), contacts_(nullptr),
-      usePgpTable_(true), simd_(true), heldFluxesBeforePostForce_(true), pairListBuilds_(-1), packedLocal_(-1), packedAll_(-1),
-      radiusLo_(0.0), radiusHi_(0.0), ghostCutoff_(0.0),
-      savedGhostCutoff_(0.0), packed_(nullptr), accumulators_(nullptr), pairBufferSize_(0)
+      usePgpTable_(true), simd_(true), heldFluxesBeforePostForce_(true), sumsPending_(false), pairListBuilds_(-1), packedLocal_(-1), packedAll_(-1),
+      radiusLo_(0.0), radiusHi_(0.0), uniformInvC_(0.0), ghostCutoff_(0.0),
+      savedGhostCutoff_(0.0), packedState_(nullptr), packed_(nullptr), accumulators_(nullptr), pairBufferSize_(0)
 {
     bfb_pair_list_init(&pairList_);
     if (!atom->radius_flag || !atom->rmass_flag)
@@ -171,6 +171,7 @@ FixHeatGranBfb::~FixHeatGranBfb()
     for (bfb_heat_pgp_table &t : pgpTables_) bfb_heat_pgp_table_free(&t);
     bfb_pair_list_free(&pairList_);
     if (ghostCutoff_ > 0.0 && comm->cutghostuser == ghostCutoff_) comm->cutghostuser = savedGhostCutoff_;
+    std::free(packedState_);
     std::free(packed_);
     std::free(accumulators_);
 }
@@ -179,15 +180,21 @@ bool FixHeatGranBfb::reservePairBuffers(int n)
 {
     if (n <= pairBufferSize_) return false;
     const int size = n + n / 4 + 64; // room for atoms arriving later
+    std::free(packedState_);
     std::free(packed_);
     std::free(accumulators_);
+    packedState_ = nullptr;
     packed_ = nullptr;
     accumulators_ = nullptr;
-    void *a = nullptr, *b = nullptr;
-    if (posix_memalign(&a, 64, sizeof(bfb_heat_atom) * size) || posix_memalign(&b, 64, sizeof(bfb_heat_sums) * size))
+    void *a = nullptr, *b = nullptr, *c = nullptr;
+    if (posix_memalign(&a, 64, sizeof(bfb_heat_atom) * size) || posix_memalign(&b, 64, sizeof(bfb_heat_sums) * size)
+        || posix_memalign(&c, 64, sizeof(bfb_heat_state) * size))
         fail(error, "out of memory for the pair loop's buffers");
     packed_ = static_cast<bfb_heat_atom *>(a);
     accumulators_ = static_cast<bfb_heat_sums *>(b);
+    packedState_ = static_cast<bfb_heat_state *>(c);
+    // zero between evaluations: each one reads its sums out and zeroes them in one pass
+    std::memset(static_cast<void *>(accumulators_), 0, sizeof(bfb_heat_sums) * size);
     pairBufferSize_ = size;
     return true;
 }
@@ -331,6 +338,10 @@ void FixHeatGranBfb::init()
         comm->cutghostuser = ghostCutoff_;
     }
     pairListBuilds_ = -1; // a new run: records and list afresh
+    if (sumsPending_) { // a run stopped between pre_force and final_integrate
+        updatePointers();
+        writeSums(atom->nlocal);
+    }
     // Each run starts with a fresh evaluation; 'every' counts from there.
     nextEvaluation_ = -1;
     // fix bfb/exchange (heat yes) reads heatFlux in post_force as the other heat flows
@@ -394,34 +405,40 @@ void FixHeatGranBfb::evaluate()
         double **x = atom->x;
         const bool moved = reservePairBuffers(nall > 0 ? nall : 1);
         bfb_heat_atom *const a = packed_;
+        bfb_heat_state *const xT = packedState_;
         // Between two neighbour-list builds LIGGGHTS keeps the same atoms at the same indices
-        // (ghosts included; it sends ghosts' radius and mass only when it rebuilds): then the
-        // records need only the positions and temperatures (and k_g, if per atom).  The list
-        // holds as long as LIGGGHTS's lists do (the same skin): it is rebuilt with them.
+        // (ghosts included; it sends ghosts' radius and mass only when it rebuilds): then
+        // only the positions and temperatures are repacked.  The list holds as long as
+        // LIGGGHTS's lists do (the same skin): it is rebuilt with them.
         const bool rebuild = moved || neighbor->ncalls != pairListBuilds_ || nlocal != packedLocal_ || nall != packedAll_;
         if (rebuild) {
             const bool all = igroup == 0;
-            double rLo = HUGE_VAL, rHi = 0.0;
+            double rLo = HUGE_VAL, rHi = 0.0, cLo = HUGE_VAL, cHi = 0.0;
             for (int k = 0; k < nall; ++k) {
+                const double invC = 1.0 / (rmass[k] * capacity_[type[k]]); // 1/(m c_p), 1/(J/K)
                 a[k].r = radius[k];
-                a[k].inv_c = 1.0 / (rmass[k] * capacity_[type[k]]); // 1/(m c_p), 1/(J/K)
-                a[k].kg = gasConductivity_;
+                a[k].inv_c = invC;
                 a[k].type = (all || (mask[k] & groupbit)) ? type[k] : -1;
                 a[k].tag = tag[k];
+                a[k].unused = 0.0;
                 rLo = radius[k] < rLo ? radius[k] : rLo; // not std::fmin: a library call per atom
                 rHi = radius[k] > rHi ? radius[k] : rHi;
+                cLo = invC < cLo ? invC : cLo;
+                cHi = invC > cHi ? invC : cHi;
             }
             radiusLo_ = rLo;
             radiusHi_ = rHi;
+            uniformInvC_ = nall > 0 && cLo == cHi ? cHi : 0.0;
         }
+        // LIGGGHTS allocates x as one block of 3 per atom (memory->grow)
+        const double *const position = nall > 0 ? x[0] : nullptr;
+        const double *const temp = temp_;
         for (int k = 0; k < nall; ++k) {
-            a[k].x = x[k][0];
-            a[k].y = x[k][1];
-            a[k].z = x[k][2];
-            a[k].T = temp_[k];
+            xT[k].x = position[3 * k];
+            xT[k].y = position[3 * k + 1];
+            xT[k].z = position[3 * k + 2];
+            xT[k].T = temp[k];
         }
-        if (kgAtom)
-            for (int k = 0; k < nall; ++k) a[k].kg = kgAtom[k];
         if (rebuild) {
             if (atom->nghost > 0 && pairReach(radiusHi_) + neighbor->skin > comm->cutghostuser * (1.0 + 1e-12)) {
                 std::ostringstream msg;
@@ -430,7 +447,7 @@ void FixHeatGranBfb::evaluate()
                     << " m set at the start of the run (set 'communicate single cutoff' to at least that)";
                 fail(error, msg.str());
             }
-            if (bfb_pair_list_build(&pairList_, &a[0].x, sizeof(bfb_heat_atom) / sizeof(double), nlocal, nall,
+            if (bfb_pair_list_build(&pairList_, &xT[0].x, 4, &a[0].r, 4, nlocal, nall,
                                     pgp_ ? 2.0 * model_.lens.lens : 0.0, neighbor->skin))
                 fail(error, "out of memory for the list of pairs");
             pairListBuilds_ = neighbor->ncalls;
@@ -438,7 +455,6 @@ void FixHeatGranBfb::evaluate()
             packedAll_ = nall;
         }
         const double rLo = radiusLo_, rHi = radiusHi_;
-        std::memset(static_cast<void *>(accumulators_), 0, sizeof(bfb_heat_sums) * (nlocal > 0 ? nlocal : 1));
         bfb_heat_pairs_model m;
         m.conduction = conduction_;
         m.pgp = pgp_;
@@ -453,36 +469,56 @@ void FixHeatGranBfb::evaluate()
         m.table = pgp_ && usePgpTable_ && nall > 0 && rLo == rHi ? pgpTable(rHi, rHi) : nullptr;
         m.lookup = pgp_ && usePgpTable_ && !m.table && rLo != rHi ? &FixHeatGranBfb::pgpTableFor : nullptr;
         m.lookup_context = this;
+        m.kg = gasConductivity_;
+        m.uniform_r = nall > 0 && rLo == rHi ? rHi : 0.0;
+        m.uniform_inv_c = uniformInvC_;
         m.simd = simd_;
+        const bfb_heat_particles particles = {xT, a, kgAtom};
         const bfb_pair_list &list = pairList_;
-        bfb_heat_pairs_sum(&m, a, list.pairs, list.n_local_pairs, 0, accumulators_);
-        bfb_heat_pairs_sum(&m, a, list.pairs + list.n_local_pairs, list.n_pairs - list.n_local_pairs, 1, accumulators_);
-        const bfb_heat_sums *const acc = accumulators_;
-        double *const qpp = qpp_, *const qpgp = qpgp_, *const contacts = contacts_;
-        for (int k = 0; k < nlocal; ++k) {
-            if (qpp) qpp[k] = acc[k].pp;
-            if (qpgp) qpgp[k] = acc[k].pgp;
-            contacts[k] = acc[k].contacts;
-        }
+        bfb_heat_pairs_sum(&m, &particles, list.pairs, list.n_local_pairs, 0, accumulators_);
+        bfb_heat_pairs_sum(&m, &particles, list.pairs + list.n_local_pairs, list.n_pairs - list.n_local_pairs, 1,
+                           accumulators_);
+        // The sums go to q_pp, q_pgp and nContacts in final_integrate's pass over the atoms,
+        // one pass fewer; unless a post_force fix reads the held fluxes before it.
+        sumsPending_ = true;
+        if (heldFluxesBeforePostForce_) writeSums(nlocal);
     }
     if (radiation_) {
         updatePointers();
-        const double *tenvAtom = fixTenv_ ? fixTenv_->vector_atom : nullptr;
+        // locals, not members: the loops then vectorize (no aliasing with this)
+        const double *const tenvAtom = fixTenv_ ? fixTenv_->vector_atom : nullptr;
+        const double *const temp = temp_;
+        double *const qrad = qrad_;
+        const double emissivity = emissivity_, tenv = tenv_;
+        const int bit = groupbit;
         if (tenvMode_ == TENV_MEAN) {
             const double mean4 = environmentMeanTemperature();
-            const double c = emissivity_ * BFB_STEFAN_BOLTZMANN * 4.0 * M_PI;
+            const double c = emissivity * BFB_STEFAN_BOLTZMANN * 4.0 * M_PI;
             for (int i = 0; i < nlocal; ++i) {
-                if (!(mask[i] & groupbit)) { qrad_[i] = 0.0; continue; }
-                const double t2 = temp_[i] * temp_[i];
-                qrad_[i] = c * radius[i] * radius[i] * (mean4 - t2 * t2);
+                const double t2 = temp[i] * temp[i];
+                qrad[i] = (mask[i] & bit) ? c * radius[i] * radius[i] * (mean4 - t2 * t2) : 0.0;
             }
+        } else if (tenvAtom) {
+            for (int i = 0; i < nlocal; ++i)
+                qrad[i] = (mask[i] & bit) ? bfb_heat_radiation_inline(emissivity, radius[i], temp[i], tenvAtom[i]) : 0.0;
         } else {
-            for (int i = 0; i < nlocal; ++i) {
-                const double te = tenvAtom ? tenvAtom[i] : tenv_;
-                qrad_[i] = (mask[i] & groupbit) ? bfb_heat_radiation(emissivity_, radius[i], temp_[i], te) : 0.0;
-            }
+            for (int i = 0; i < nlocal; ++i)
+                qrad[i] = (mask[i] & bit) ? bfb_heat_radiation_inline(emissivity, radius[i], temp[i], tenv) : 0.0;
         }
     }
+}
+
+void FixHeatGranBfb::writeSums(int nlocal)
+{
+    bfb_heat_sums *const acc = accumulators_;
+    double *const qpp = qpp_, *const qpgp = qpgp_, *const contacts = contacts_;
+    for (int k = 0; k < nlocal; ++k) {
+        if (qpp) qpp[k] = acc[k].pp;
+        if (qpgp) qpgp[k] = acc[k].pgp;
+        contacts[k] = acc[k].contacts;
+        acc[k] = bfb_heat_sums{0.0, 0.0, 0.0, 0.0}; // for the next evaluation (only local atoms' are added to)
+    }
+    sumsPending_ = false;
 }
 
 void FixHeatGranBfb::pre_force(int)
@@ -529,6 +565,30 @@ void FixHeatGranBfb::final_integrate()
     const int bit = groupbit;
     const bool added = heldFluxesBeforePostForce_;
     const bool needOwn = !added || qgp; // the held fluxes are read only if not yet in heatFlux, or for q_gp
+    if (sumsPending_) {
+        // This step's pair sums (and no fix has added them to heatFlux): written out and
+        // added in one pass, the same additions as below.
+        bfb_heat_sums *const acc = accumulators_;
+        double *const qppOut = qpp_, *const qpgpOut = qpgp_, *const contacts = contacts_;
+        for (int i = 0; i < nlocal; ++i) {
+            const bfb_heat_sums sums = acc[i];
+            acc[i] = bfb_heat_sums{0.0, 0.0, 0.0, 0.0}; // for the next evaluation
+            if (qppOut) qppOut[i] = sums.pp;
+            if (qpgpOut) qpgpOut[i] = sums.pgp;
+            contacts[i] = sums.contacts;
+            if (!(mask[i] & bit)) continue;
+            double own = 0.0;
+            if (qppOut) own += sums.pp;
+            if (qpgpOut) own += sums.pgp;
+            if (qrad) own += qrad[i];
+            const double total = heatFlux[i] + own; // W
+            if (qgp) qgp[i] = total - own;
+            heatFlux[i] = total;
+            temp[i] = bfb_heat_advance(temp[i], total + heatSource[i], rmass[i] * capacity[type[i]], dt);
+        }
+        sumsPending_ = false;
+        return;
+    }
     for (int i = 0; i < nlocal; ++i) {
         if (!(mask[i] & bit)) continue;
         double own = 0.0;

@@ -103,13 +103,16 @@ private:
     class FixPropertyGlobal *fixCapacity_, *fixConductivity_;
     std::vector<double> capacity_, conductivity_; // per type (index 1..ntypes)
     double *temp_, *heatFlux_, *heatSource_, *qpp_, *qpgp_, *qrad_, *qgp_, *contacts_;
-    // Pair loop (bfbHeatPairs.h): 4 k_i k_j/(k_i+k_j) per type pair, one 64-byte record per
-    // atom (local and ghost), the sums of the local atoms, and the lens tables per size
-    // pair (pgp_table yes).
+    // Pair loop (bfbHeatPairs.h): 4 k_i k_j/(k_i+k_j) per type pair, two 32-byte records
+    // per atom (local and ghost: position and temperature, repacked every evaluation;
+    // radius, mass and type, repacked when LIGGGHTS re-neighbours), the sums of the local
+    // atoms, and the lens tables per size pair (pgp_table yes).
     const bfb_heat_pgp_table *pgpTable(double ri, double rj);
     static const bfb_heat_pgp_table *pgpTableFor(void *self, double ri, double rj);
     bool usePgpTable_, simd_;
     bool heldFluxesBeforePostForce_; // a later fix reads heatFlux in post_force
+    bool sumsPending_;               // this step's pair sums not yet written out (final_integrate does)
+    void writeSums(int nlocal);      // accumulators to q_pp, q_pgp, nContacts, and zeroed
     std::vector<double> contactFactor_;
     bool reservePairBuffers(int n); // true if the buffers moved (their contents lost)
     double pairReach(double rmax) const; // m: the longest centre distance of a pair
@@ -117,8 +120,10 @@ private:
     bigint pairListBuilds_; // LIGGGHTS's neighbour build count when the list was built
     int packedLocal_, packedAll_; // atoms in the records then
     double radiusLo_, radiusHi_;  // m, smallest and largest radius in the records
+    double uniformInvC_;          // K/J: the records' 1/(m c_p) if all equal, else 0
     double ghostCutoff_;    // m: the ghost cut-off this fix set, 0 if none
     double savedGhostCutoff_;
+    bfb_heat_state *packedState_;
     bfb_heat_atom *packed_;
     bfb_heat_sums *accumulators_;
     int pairBufferSize_;

@@ -126,9 +126,13 @@ def liggghts(a):
     sel = np.abs(flux["liggghts"]) > 1e-12 * np.max(np.abs(flux["liggghts"]))
     ratio = flux["liggghts"][sel] / flux["paper"][sel]
     dev = np.max(np.abs(ratio / math.sqrt(math.pi) - 1))
-    check(sel.sum() > 100 and dev < 1e-12,
-          "liggghts: the paper's form conducts sqrt(pi) less: heatFlux ratio on %d atoms = sqrt(pi) within %.1e"
-          % (sel.sum(), dev))
+    # To round-off: R_c^2 of a light contact (overlap delta) is a small difference, (d - l)
+    # in LIGGGHTS's product form, (d^2 - l^2) in the fix's form for equal spheres, and
+    # carries a relative rounding of about eps d/delta, which the two round differently
+    # (seen: 1.9e-12 on this bed).
+    check(sel.sum() > 100 and dev < 1e-10,
+          "liggghts: the paper's form conducts sqrt(pi) less: heatFlux ratio on %d atoms = sqrt(pi) within %.1e "
+          "(< 1e-10)" % (sel.sum(), dev))
     # and over the run the paper's bed stays further from equilibrium
     last = steps[-1]
     spread = {k: np.std(res[k][last][:, 1]) for k in ("liggghts", "paper")}

@@ -127,11 +127,7 @@ void bfb_heat_pair(const bfb_heat_pair_model *model, const bfb_heat_particle *pi
 
 double bfb_heat_radiation(double emissivity, double radius, double temperature, double t_env)
 {
-    const double area = 4.0 * M_PI * radius * radius;
-    /* T_env^4 - T^4 factored, exact near equilibrium. */
-    const double t2 = temperature * temperature, e2 = t_env * t_env;
-    const double diff4 = (t_env - temperature) * (t_env + temperature) * (e2 + t2);
-    return emissivity * BFB_STEFAN_BOLTZMANN * area * diff4;
+    return bfb_heat_radiation_inline(emissivity, radius, temperature, t_env);
 }
 
 
@@ -139,9 +135,9 @@ double bfb_heat_radiation(double emissivity, double radius, double temperature, 
 #include <stdlib.h>
 #include <string.h>
 
-/* Interpolant of table_f on [a, b] in the variable v (x, or y = x/s if scaled) through
- * 8 points at the Chebyshev nodes, each moved to the v that the table computes from the
- * l there (v = l - (ri + rj), exact, or that times 1/s), so that the table reproduces
+/* Interpolant of table_f on [a, b] in the variable v (w, or w/w_s if scaled) through 8
+ * points at the Chebyshev nodes, each moved to the v that the table computes from the l
+ * there (bfb_heat_pgp_table_w_of_l, or that times 1/w_s), so that the table reproduces
  * the closed form at the l it is evaluated at; solved for the monomial coefficients in
  * t = (v - centre)/half in long double: cell = {centre, 1/half, a0..aD}. */
 static void fit_cell(const bfb_heat_pgp_table *t, double a, double b, int scaled, double *cell)
@@ -152,14 +148,14 @@ static void fit_cell(const bfb_heat_pgp_table *t, double a, double b, int scaled
     for (int k = 0; k < N; ++k) {
         const long double node = cosl(3.14159265358979323846264338327950288L * (k + 0.5L) / N);
         const double v0 = (double)(centre + node / inv_half);
-        const double l = t->sum + (scaled ? v0 * t->s : v0);
-        const double x = l - t->sum;
-        const double v = scaled ? x * t->inv_s : x;
-        const double w = t->x_end - x;
+        const double l = sqrt(t->sum_sq + (scaled ? v0 * t->w_s : v0));
+        const double w = bfb_heat_pgp_table_w_of_l(t, l);
+        const double v = scaled ? w * t->inv_w_s : w;
+        const double span = t->w_end - w;
         const long double tk = ((long double)v - centre) * inv_half;
         long double p = 1.0L;
         for (int d = 0; d < N; ++d, p *= tk) m[k][d] = p;
-        m[k][N] = w > 0.0 ? bfb_heat_pgp_integral(t->ri, t->rj, l, &t->lens) / (long double)w : 0.0L;
+        m[k][N] = span > 0.0 ? bfb_heat_pgp_integral(t->ri, t->rj, l, &t->lens) / (long double)span : 0.0L;
     }
     for (int col = 0; col < N; ++col) { /* Gaussian elimination, partial pivoting */
         int piv = col;
@@ -195,8 +191,7 @@ static double check_cell(const bfb_heat_pgp_table *t, double a, double b, int sc
     for (int k = 0; k < 11; ++k) {
         double v = a + where[k] * (b - a);
         if (k == 10) v = nextafter(b, a); /* the cell's end belongs to the next cell */
-        const double x = scaled ? v * t->s : v;
-        const double l = t->sum + x;
+        const double l = sqrt(t->sum_sq + (scaled ? v * t->w_s : v));
         if (!(l < t->l_end)) continue;
         const double exact = bfb_heat_pgp_integral(t->ri, t->rj, l, &t->lens);
         const double got = bfb_heat_pgp_table_integral_inline(t, l);
@@ -239,11 +234,15 @@ int bfb_heat_pgp_table_build(bfb_heat_pgp_table *t, double ri, double rj, const 
     t->rj = rj;
     t->lens = *lens;
     t->sum = ri + rj;
+    t->sum_sq = t->sum * t->sum;
     t->l_end = rl + rs; /* as bfb_heat_pgp_integral: I = 0 for l >= rl + rs */
     t->s = lens->min_gap * 2.0 * rb;
-    t->inv_s = 1.0 / t->s;
     t->x_end = t->l_end - t->sum;
     t->x_lo = -0.1 * rs;
+    t->w_end = bfb_heat_pgp_table_w_of_l(t, t->l_end);
+    t->w_lo = bfb_heat_pgp_table_w_of_l(t, t->sum + t->x_lo);
+    t->w_s = bfb_heat_pgp_table_w_of_l(t, t->sum + t->s);
+    t->inv_w_s = 1.0 / t->w_s;
     /* the segments must not contain the kinks of the deep-overlap branches (the smaller
      * sphere wholly inside the layer, l <= rl - rs) and must have open gaps past s */
     if (!(rl - rs < t->sum + t->x_lo) || !(t->x_end > 4.0 * t->s)) return 0;
@@ -251,7 +250,7 @@ int bfb_heat_pgp_table_build(bfb_heat_pgp_table *t, double ri, double rj, const 
      * r_s, at l^2 = R_L^2 - r_s^2): for r_s/r_b below about 0.5 it lies in the open gaps */
     if (!(rl * rl - rs * rs < (t->sum + t->x_lo) * (t->sum + t->x_lo))) return 0;
     t->floor = 1e-3 * bfb_heat_pgp_integral(ri, rj, t->sum, lens);
-    const double y_end = t->x_end * t->inv_s;
+    const double y_end = t->w_end * t->inv_w_s;
     for (int level = 0; level < 7; ++level) {
         const int n1 = 4 << level, n2 = 1 << level, k = 1 + level; /* 2^k cells per octave */
         t->shift = 52 - k;
@@ -263,13 +262,13 @@ int bfb_heat_pgp_table_build(bfb_heat_pgp_table *t, double ri, double rj, const 
         t->n1 = n1;
         t->n2 = n2;
         t->n3 = n3;
-        const double h1 = -t->x_lo / n1, h2 = t->s / n2;
+        const double w_lo = t->w_lo, h1 = -w_lo / n1, h2 = t->w_s / n2;
         t->inv_h1 = 1.0 / h1;
         t->inv_h2 = 1.0 / h2;
         for (int c = 0; c < n1; ++c)
-            fit_cell(t, t->x_lo + c * h1, c + 1 == n1 ? 0.0 : t->x_lo + (c + 1) * h1, 0, t->cell + (size_t)c * BFB_PGP_TABLE_STRIDE);
+            fit_cell(t, w_lo + c * h1, c + 1 == n1 ? 0.0 : w_lo + (c + 1) * h1, 0, t->cell + (size_t)c * BFB_PGP_TABLE_STRIDE);
         for (int c = 0; c < n2; ++c)
-            fit_cell(t, c * h2, c + 1 == n2 ? t->s : (c + 1) * h2, 0, t->cell + (size_t)(n1 + c) * BFB_PGP_TABLE_STRIDE);
+            fit_cell(t, c * h2, c + 1 == n2 ? t->w_s : (c + 1) * h2, 0, t->cell + (size_t)(n1 + c) * BFB_PGP_TABLE_STRIDE);
         for (int c = 0; c < n3; ++c) {
             const double a = bits_to_double((unsigned long long)(t->base + c) << t->shift);
             const double b = fmin(bits_to_double((unsigned long long)(t->base + c + 1) << t->shift), y_end);
@@ -277,9 +276,9 @@ int bfb_heat_pgp_table_build(bfb_heat_pgp_table *t, double ri, double rj, const 
         }
         double worst = 0.0;
         for (int c = 0; c < n1; ++c)
-            worst = fmax(worst, check_cell(t, t->x_lo + c * h1, c + 1 == n1 ? 0.0 : t->x_lo + (c + 1) * h1, 0));
+            worst = fmax(worst, check_cell(t, w_lo + c * h1, c + 1 == n1 ? 0.0 : w_lo + (c + 1) * h1, 0));
         for (int c = 0; c < n2; ++c)
-            worst = fmax(worst, check_cell(t, c * h2, c + 1 == n2 ? t->s : (c + 1) * h2, 0));
+            worst = fmax(worst, check_cell(t, c * h2, c + 1 == n2 ? t->w_s : (c + 1) * h2, 0));
         for (int c = 0; c < n3; ++c) {
             const double a = bits_to_double((unsigned long long)(t->base + c) << t->shift);
             const double b = fmin(bits_to_double((unsigned long long)(t->base + c + 1) << t->shift), y_end);

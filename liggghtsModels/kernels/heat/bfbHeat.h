@@ -61,32 +61,36 @@ double bfb_heat_pgp_range(double ri, double rj, const bfb_heat_lens *lens);
 
 /* Tabulated lens integral for one size pair: the fast path of fix heat/gran/bfb (the
  * closed form above costs a logarithm, two square roots and several divisions per pair).
- * With x = l - (ri + rj) (the signed gap) and x_end = R_L + r_s - (ri + rj), the table
- * holds f(x) = I/(x_end - x) (smooth and non-zero up to the end of the lens) as piecewise
- * polynomials of degree BFB_PGP_TABLE_DEGREE (Chebyshev interpolants, stored as monomials
- * in the cell variable t in [-1, 1]) on three segments that end at the kinks of I:
- *   overlaps x in [x_lo, 0), x_lo = -0.1 r_s (uniform cells; deeper overlaps use the closed
- *   form), the clamped gaps [0, s), and the open gaps [s, x_end), with cells uniform in
- *   log2(x/s) (2^k per octave, found from the bits of x/s: no logarithm).
+ * The table's variable is w = l^2 - (ri + rj)^2 (m^2), which a pair loop has from the
+ * squared distance without a square root; w_end = l_end^2 - (ri + rj)^2 at the end of the
+ * lens, l_end = R_L + r_s.  It holds f(w) = I/(w_end - w) (smooth and non-zero up to the
+ * end of the lens) as piecewise polynomials of degree BFB_PGP_TABLE_DEGREE (Chebyshev
+ * interpolants, stored as monomials in the cell variable t in [-1, 1]) on three segments
+ * that end at the kinks of I, with x = l - (ri + rj) the signed gap:
+ *   overlaps x in [x_lo, 0), x_lo = -0.1 r_s (cells uniform in w; deeper overlaps use the
+ *   closed form), the clamped gaps x in [0, s) (uniform in w), and the open gaps
+ *   [s, x_end), with cells uniform in log2(w/w_s) (2^k per octave, found from the bits of
+ *   w/w_s: no logarithm; w_s is w at x = s).
  * Build doubles the resolution until the table matches the closed form within 'tol'
  * relative to max(I, 1e-3 I(contact)) (I -> 0 at the end of the lens) at 9 points per
  * cell (none of them an interpolation node) and at both cell ends, and returns 0 (no
  * table: use the closed form) if it cannot, or if a kink of I would fall inside a
  * segment (size ratios r_s/r_b below about 0.5 at lens 0.2).  The measured worst relative
- * difference is kept in max_rel_error.  bfb_heat_pgp_table_integral returns exactly 0
- * beyond the lens (l >= R_L + r_s), as the closed form does. */
+ * difference is kept in max_rel_error.  The table gives exactly 0 beyond the lens
+ * (w >= w_end), as the closed form does. */
 enum { BFB_PGP_TABLE_DEGREE = 7, BFB_PGP_TABLE_STRIDE = BFB_PGP_TABLE_DEGREE + 3 };
-/* the evaluation (bfb_heat_pgp_table_integral_inline, bfbHeatPairs.c) is written for degree 7 */
+/* the evaluation (bfb_heat_pgp_table_w_inline, bfbHeatPairs.c) is written for degree 7 */
 typedef char bfb_heat_pgp_table_degree_is_7[BFB_PGP_TABLE_DEGREE == 7 ? 1 : -1];
 typedef struct {
     double ri, rj;       /* the size pair, as given */
     bfb_heat_lens lens;
-    double sum;          /* ri + rj */
-    double l_end;        /* R_L + r_s */
-    double x_end, x_lo, s, inv_s;
+    double sum, sum_sq;  /* ri + rj (m), its square (m^2) */
+    double l_end;        /* R_L + r_s (m) */
+    double x_end, x_lo, s; /* m */
+    double w_end, w_lo, w_s, inv_w_s; /* m^2, 1/m^2 */
     int n1, n2, n3;      /* cells per segment */
-    double inv_h1, inv_h2;
-    int shift;           /* segment 3: cell = (bits(x/s) >> shift) - base */
+    double inv_h1, inv_h2; /* 1/m^2 */
+    int shift;           /* segment 3: cell = (bits(w/w_s) >> shift) - base */
     long long base;
     double *cell;        /* (n1 + n2 + n3) x STRIDE: centre, 1/half-width, coefficients a0..aD */
     double floor;        /* 1e-3 I(contact): the error scale near the end of the lens */
@@ -96,7 +100,8 @@ typedef struct {
 int bfb_heat_pgp_table_build(bfb_heat_pgp_table *table, double ri, double rj, const bfb_heat_lens *lens,
                              double tol);
 void bfb_heat_pgp_table_free(bfb_heat_pgp_table *table);
-/* I (m) from the table; the closed form for overlaps deeper than x_lo. */
+/* I (m) from the table at centre distance l (m); the closed form for overlaps deeper than
+ * x_lo. */
 double bfb_heat_pgp_table_integral(const bfb_heat_pgp_table *table, double l);
 
 /* Exact two-body factor phi(x) = (1 - exp(-x))/x, x = lambda h >= 0 (phi(0) = 1).
@@ -156,14 +161,32 @@ static inline double bfb_heat_contact_factor(double ki, double kj)
     return 4.0 * ki * kj / (ki + kj);
 }
 
+/* H_pp = factor * L(R_c) from the contact radius. */
+static inline double bfb_heat_contact_conductance_rc_inline(double factor, double rc, int mode)
+{
+    if (factor == 0.0 || rc == 0.0) return 0.0;
+    const double length = mode == BFB_HEAT_CONTACT_LIGGGHTS ? __builtin_sqrt(3.14159265358979323846 * rc * rc) : rc;
+    return factor * length;
+}
+
 /* H_pp = factor * L(R_c), factor = bfb_heat_contact_factor(k_i, k_j). */
 static inline double bfb_heat_contact_conductance_inline(double factor, double ri, double rj, double l, int mode)
 {
-    if (factor == 0.0) return 0.0;
-    const double rc = bfb_heat_contact_radius_inline(ri, rj, l);
-    if (rc == 0.0) return 0.0;
-    const double length = mode == BFB_HEAT_CONTACT_LIGGGHTS ? __builtin_sqrt(3.14159265358979323846 * rc * rc) : rc;
-    return factor * length;
+    return bfb_heat_contact_conductance_rc_inline(factor, bfb_heat_contact_radius_inline(ri, rj, l), mode);
+}
+
+/* R_c for the pair loops, which have the squared distance rsq = l^2 as well: for equal
+ * radii R_c^2 = ((ri + rj)^2 - l^2)/4 exactly, taken from rsq alone (no square root, no
+ * division; touching where rsq < (ri + rj)^2).  The difference of squares loses nothing
+ * the product form keeps: rsq itself carries a rounding of about eps l^2, as does l. */
+static inline double bfb_heat_contact_radius_rsq_inline(double ri, double rj, double l, double rsq)
+{
+    if (ri != rj) return bfb_heat_contact_radius_inline(ri, rj, l);
+    const double sum = ri + rj;
+    if (!(rsq < sum * sum)) return 0.0;
+    if (rsq < ri * ri) return ri;
+    const double rc2 = 0.25 * (sum * sum - rsq);
+    return rc2 > 0.0 ? __builtin_sqrt(rc2) : 0.0;
 }
 
 static inline double bfb_heat_exchange_factor_inline(double x)
@@ -175,14 +198,15 @@ static inline double bfb_heat_exchange_factor_inline(double x)
     return -__builtin_expm1(-x) / x;
 }
 
-static inline double bfb_heat_pgp_table_integral_inline(const bfb_heat_pgp_table *t, double l)
+/* I (m) from the table at w (m^2); l (m) is used only by the closed form of the overlaps
+ * deeper than the table. */
+static inline double bfb_heat_pgp_table_w_inline(const bfb_heat_pgp_table *t, double w, double l)
 {
-    if (!(l < t->l_end)) return 0.0;
-    const double x = l - t->sum;
+    if (!(w < t->w_end)) return 0.0;
     const double *c;
     double v;
-    if (x >= t->s) {
-        const double y = x * t->inv_s;
+    if (w >= t->w_s) {
+        const double y = w * t->inv_w_s;
         unsigned long long bits;
         __builtin_memcpy(&bits, &y, sizeof bits);
         long long k = (long long)(bits >> t->shift) - t->base;
@@ -190,16 +214,16 @@ static inline double bfb_heat_pgp_table_integral_inline(const bfb_heat_pgp_table
         if (k < 0) k = 0;
         c = t->cell + (long long)(t->n1 + t->n2 + k) * BFB_PGP_TABLE_STRIDE;
         v = y;
-    } else if (x >= 0.0) {
-        int k = (int)(x * t->inv_h2);
+    } else if (w >= 0.0) {
+        int k = (int)(w * t->inv_h2);
         if (k >= t->n2) k = t->n2 - 1;
         c = t->cell + (long long)(t->n1 + k) * BFB_PGP_TABLE_STRIDE;
-        v = x;
-    } else if (x >= t->x_lo) {
-        int k = (int)((x - t->x_lo) * t->inv_h1);
+        v = w;
+    } else if (w >= t->w_lo) {
+        int k = (int)((w - t->w_lo) * t->inv_h1);
         if (k >= t->n1) k = t->n1 - 1;
         c = t->cell + (long long)k * BFB_PGP_TABLE_STRIDE;
-        v = x;
+        v = w;
     } else {
         return bfb_heat_pgp_integral(t->ri, t->rj, l, &t->lens);
     }
@@ -210,11 +234,33 @@ static inline double bfb_heat_pgp_table_integral_inline(const bfb_heat_pgp_table
     const double *a = c + 2, u2 = u * u, u4 = u2 * u2;
     const double p01 = a[0] + a[1] * u, p23 = a[2] + a[3] * u, p45 = a[4] + a[5] * u, p67 = a[6] + a[7] * u;
     const double p = (p01 + p23 * u2) + (p45 + p67 * u2) * u4;
-    return p * (t->x_end - x);
+    return p * (t->w_end - w);
+}
+
+/* w at the centre distance l, as the difference of squares factored (exact to rounding
+ * at any gap; a pair loop takes rsq - sum_sq instead, as accurate as its rsq). */
+static inline double bfb_heat_pgp_table_w_of_l(const bfb_heat_pgp_table *t, double l)
+{
+    return (l - t->sum) * (l + t->sum);
+}
+
+static inline double bfb_heat_pgp_table_integral_inline(const bfb_heat_pgp_table *t, double l)
+{
+    return bfb_heat_pgp_table_w_inline(t, bfb_heat_pgp_table_w_of_l(t, l), l);
 }
 
 /* Radiation of Table 1, q_rad = e sigma A (T_env^4 - T^4), A = 4 pi r^2 (W). */
 double bfb_heat_radiation(double emissivity, double radius, double temperature, double t_env);
+
+/* The same inline, for the per-atom loops (bit-identical: the exported one is this). */
+static inline double bfb_heat_radiation_inline(double emissivity, double radius, double temperature, double t_env)
+{
+    const double area = 4.0 * 3.14159265358979323846 * radius * radius;
+    /* T_env^4 - T^4 factored, exact near equilibrium. */
+    const double t2 = temperature * temperature, e2 = t_env * t_env;
+    const double diff4 = (t_env - temperature) * (t_env + temperature) * (e2 + t2);
+    return emissivity * BFB_STEFAN_BOLTZMANN * area * diff4;
+}
 
 /* Explicit update of one particle over h: T + h (q_total)/(m c_p).  Inline: a DEM code
  * calls it for every atom at every step. */

@@ -13,23 +13,26 @@ typedef struct {
 /* One pair: its fluxes into the first atom in evaluation order (i, or with 'across' the
  * lower ID), or 0 if it is beyond reach.  The operations and their order are those of
  * the four-pair path below: change both together. */
-BFB_INLINE int pair_flux(const bfb_heat_pairs_model *m, int cond, int pgp, int across, const bfb_heat_atom *ai,
-                         const bfb_heat_atom *aj, table_cache *cache, double *q_pp, double *q_pgp, int *touching,
-                         int *i_first)
+BFB_INLINE int pair_flux(const bfb_heat_pairs_model *m, int cond, int pgp, int across, const bfb_heat_particles *P,
+                         int i, int j, table_cache *cache, double *q_pp, double *q_pgp, int *touching, int *i_first)
 {
-    const double dx = ai->x - aj->x, dy = ai->y - aj->y, dz = ai->z - aj->z;
+    const bfb_heat_state *xi = P->state + i, *xj = P->state + j;
+    const bfb_heat_atom *ai = P->atom + i, *aj = P->atom + j;
+    const double dx = xi->x - xj->x, dy = xi->y - xj->y, dz = xi->z - xj->z;
     const double rsq = dx * dx + dy * dy + dz * dz;
     const double contact = ai->r + aj->r;
     const double reach = pgp ? contact + 2.0 * m->lens.lens * (ai->r > aj->r ? ai->r : aj->r) : contact;
     if (!(rsq < reach * reach)) return 0;
     const int first = across ? ai->tag < aj->tag : 1;
-    const bfb_heat_atom *f = first ? ai : aj, *s = first ? aj : ai;
+    const int f = first ? i : j, s = first ? j : i;
+    const bfb_heat_atom *af = P->atom + f, *as = P->atom + s;
     const double l = sqrt(rsq);
-    const int t = l < contact;
+    const int t = rsq < contact * contact;
     double h_pp = 0.0, h_pgp = 0.0; /* conductances, W/K */
     if (cond && t)
-        h_pp = bfb_heat_contact_conductance_inline(m->contact_factor[f->type * m->ntypes1 + s->type], f->r, s->r, l,
-                                                   m->contact_mode);
+        h_pp = bfb_heat_contact_conductance_rc_inline(m->contact_factor[af->type * m->ntypes1 + as->type],
+                                                      bfb_heat_contact_radius_rsq_inline(af->r, as->r, l, rsq),
+                                                      m->contact_mode);
     if (pgp) {
         const bfb_heat_pgp_table *table = m->table;
         if (!table && m->lookup) {
@@ -40,20 +43,22 @@ BFB_INLINE int pair_flux(const bfb_heat_pairs_model *m, int cond, int pgp, int a
             }
             table = cache->table;
         }
-        const double I = table ? bfb_heat_pgp_table_integral_inline(table, l) : bfb_heat_pgp_integral(f->r, s->r, l, &m->lens);
-        h_pgp = 0.5 * (f->kg + s->kg) * I;
+        const double I = table ? bfb_heat_pgp_table_w_inline(table, rsq - table->sum_sq, l)
+                               : bfb_heat_pgp_integral(af->r, as->r, l, &m->lens);
+        const double kf = P->kg ? P->kg[f] : m->kg, ks = P->kg ? P->kg[s] : m->kg;
+        h_pgp = 0.5 * (kf + ks) * I;
     }
-    const double phi = m->exact ? bfb_heat_exchange_factor_inline((h_pp + h_pgp) * (f->inv_c + s->inv_c) * m->h) : 1.0;
-    const double dT = s->T - f->T;
-    *q_pp = h_pp * phi * dT;
-    *q_pgp = h_pgp * phi * dT;
+    const double phi = m->exact ? bfb_heat_exchange_factor_inline((h_pp + h_pgp) * ((af->inv_c + as->inv_c) * m->h)) : 1.0;
+    const double phi_dT = phi * (P->state[s].T - P->state[f].T);
+    *q_pp = h_pp * phi_dT;
+    *q_pgp = h_pgp * phi_dT;
     *touching = t;
     *i_first = first;
     return 1;
 }
 
-/* The scalar loop; i's sums stay in registers while its pairs run (pairs grouped by i). */
-BFB_INLINE void sum_scalar(const bfb_heat_pairs_model *m, int cond, int pgp, int across, const bfb_heat_atom *atoms,
+/* The scalar loop; i's sums stay in registers while a run of its pairs lasts. */
+BFB_INLINE void sum_scalar(const bfb_heat_pairs_model *m, int cond, int pgp, int across, const bfb_heat_particles *P,
                            const bfb_pair *pairs, int n, bfb_heat_sums *sums)
 {
     table_cache cache = {NULL, -1.0, -1.0};
@@ -72,11 +77,10 @@ BFB_INLINE void sum_scalar(const bfb_heat_pairs_model *m, int cond, int pgp, int
             sum_pgp = sums[i].pgp;
             sum_contacts = sums[i].contacts;
         }
-        const bfb_heat_atom *ai = atoms + i, *aj = atoms + j;
-        if (m->group_only && (ai->type | aj->type) < 0) continue; /* either not in the group */
+        if (m->group_only && (P->atom[i].type | P->atom[j].type) < 0) continue; /* either not in the group */
         double q_pp, q_pgp;
         int touching, first;
-        if (!pair_flux(m, cond, pgp, across, ai, aj, &cache, &q_pp, &q_pgp, &touching, &first)) continue;
+        if (!pair_flux(m, cond, pgp, across, P, i, j, &cache, &q_pp, &q_pgp, &touching, &first)) continue;
         if (across) {
             const double sign = first ? 1.0 : -1.0;
             if (cond) sum_pp += sign * q_pp;
@@ -104,19 +108,19 @@ BFB_INLINE void sum_scalar(const bfb_heat_pairs_model *m, int cond, int pgp, int
     }
 }
 
-static void sum_scalar_dispatch(const bfb_heat_pairs_model *m, int across, const bfb_heat_atom *atoms,
+static void sum_scalar_dispatch(const bfb_heat_pairs_model *m, int across, const bfb_heat_particles *P,
                                 const bfb_pair *pairs, int n, bfb_heat_sums *sums)
 {
     /* one compiled loop per mode combination */
     const int cond = m->conduction != 0, pgp = m->pgp != 0;
     if (across) {
-        if (cond && pgp) sum_scalar(m, 1, 1, 1, atoms, pairs, n, sums);
-        else if (cond) sum_scalar(m, 1, 0, 1, atoms, pairs, n, sums);
-        else if (pgp) sum_scalar(m, 0, 1, 1, atoms, pairs, n, sums);
+        if (cond && pgp) sum_scalar(m, 1, 1, 1, P, pairs, n, sums);
+        else if (cond) sum_scalar(m, 1, 0, 1, P, pairs, n, sums);
+        else if (pgp) sum_scalar(m, 0, 1, 1, P, pairs, n, sums);
     } else {
-        if (cond && pgp) sum_scalar(m, 1, 1, 0, atoms, pairs, n, sums);
-        else if (cond) sum_scalar(m, 1, 0, 0, atoms, pairs, n, sums);
-        else if (pgp) sum_scalar(m, 0, 1, 0, atoms, pairs, n, sums);
+        if (cond && pgp) sum_scalar(m, 1, 1, 0, P, pairs, n, sums);
+        else if (cond) sum_scalar(m, 1, 0, 0, P, pairs, n, sums);
+        else if (pgp) sum_scalar(m, 0, 1, 0, P, pairs, n, sums);
     }
 }
 
@@ -137,158 +141,266 @@ __attribute__((target("avx2"))) static inline void transpose4(__m256d a, __m256d
     *c3 = _mm256_permute2f128_pd(t1, t3, 0x31);
 }
 
-typedef struct {
-    __m256d x, y, z, r, T, inv_c, kg;
-    __m128i type;
-} atoms4;
+#define BFB_AVX2 __attribute__((target("avx2")))
 
-/* Four atoms' records: two 32-byte loads each (not eight gathers), transposed.  Unaligned
- * loads: the caller's records need no particular alignment (the fix's are 64-byte aligned,
- * where these cost the same as aligned ones). */
-__attribute__((target("avx2"))) static inline void load4(const bfb_heat_atom *atoms, int a0, int a1, int a2, int a3,
-                                                         atoms4 *out)
+/* Four particles' per-step records: one 32-byte load each (not four gathers), transposed.
+ * 'offset': each particle's byte offset, 32 per index, the same in the sums (the offsets
+ * are computed once per lane: they are integer work on the ports the vectors use).
+ * Unaligned loads: the caller's records need no particular alignment (the fix's are
+ * 64-byte aligned, where these cost the same as aligned ones). */
+typedef struct {
+    __m256d x, y, z, T;
+} state4;
+
+BFB_AVX2 static inline void load_state4(const bfb_heat_state *s, const size_t offset[4], state4 *out)
 {
-    const double *p0 = &atoms[a0].x, *p1 = &atoms[a1].x, *p2 = &atoms[a2].x, *p3 = &atoms[a3].x;
-    transpose4(_mm256_loadu_pd(p0), _mm256_loadu_pd(p1), _mm256_loadu_pd(p2), _mm256_loadu_pd(p3), &out->x, &out->y,
-               &out->z, &out->r);
-    __m256d ids;
-    transpose4(_mm256_loadu_pd(p0 + 4), _mm256_loadu_pd(p1 + 4), _mm256_loadu_pd(p2 + 4), _mm256_loadu_pd(p3 + 4),
-               &out->T, &out->inv_c, &out->kg, &ids);
+    const char *base = (const char *)s;
+    transpose4(_mm256_loadu_pd((const double *)(base + offset[0])), _mm256_loadu_pd((const double *)(base + offset[1])),
+               _mm256_loadu_pd((const double *)(base + offset[2])), _mm256_loadu_pd((const double *)(base + offset[3])),
+               &out->x, &out->y, &out->z, &out->T);
+}
+
+typedef struct {
+    __m256d r, inv_c;
+    __m128i type;
+} atom4;
+
+BFB_AVX2 static inline void load_atom4(const bfb_heat_atom *a, int a0, int a1, int a2, int a3, atom4 *out)
+{
+    __m256d ids, unused;
+    transpose4(_mm256_loadu_pd(&a[a0].r), _mm256_loadu_pd(&a[a1].r), _mm256_loadu_pd(&a[a2].r),
+               _mm256_loadu_pd(&a[a3].r), &out->r, &out->inv_c, &ids, &unused);
     /* the low 32 bits of each 64-bit lane: the type (the tag is the high half) */
     out->type = _mm256_castsi256_si128(
         _mm256_permutevar8x32_epi32(_mm256_castpd_si256(ids), _mm256_setr_epi32(0, 2, 4, 6, 1, 3, 5, 7)));
 }
 
-/* Four local pairs at a time, one size class (m->table, or no pgp), all atoms in the group.
- * Returns how many pairs it did (a multiple of 4); the caller does the rest.  The lanes
- * repeat pair_flux's operations in its order; the rare lanes that leave its common path
- * (phi beyond the series, an overlap deeper than the table) are finished by the scalar
- * functions themselves.  The sums are added lane by lane, in pair order, as sum_scalar
- * adds them. */
-__attribute__((target("avx2"))) static int sum_avx2(const bfb_heat_pairs_model *m, const bfb_heat_atom *atoms,
-                                                    const bfb_pair *pairs, int n, bfb_heat_sums *sums)
+/* A cell's polynomial at v: t = (v - centre)/half-width, then a0 + a1 t + ... + a7 t^7 by
+ * Estrin's scheme, as bfb_heat_pgp_table_integral_inline. */
+BFB_AVX2 static inline __m256d cell_polynomial(__m256d v, __m256d centre, __m256d inv_half_width, __m256d a0, __m256d a1,
+                                               __m256d a2, __m256d a3, __m256d a4, __m256d a5, __m256d a6, __m256d a7)
 {
-    _Static_assert(sizeof(bfb_heat_atom) == 64 && offsetof(bfb_heat_atom, type) == 56, "the record layout load4 reads");
-    const int cond = m->conduction != 0, pgp = m->pgp != 0;
+    const __m256d u = _mm256_mul_pd(_mm256_sub_pd(v, centre), inv_half_width);
+    const __m256d u2 = _mm256_mul_pd(u, u), u4 = _mm256_mul_pd(u2, u2);
+    const __m256d p01 = _mm256_add_pd(a0, _mm256_mul_pd(a1, u)), p23 = _mm256_add_pd(a2, _mm256_mul_pd(a3, u));
+    const __m256d p45 = _mm256_add_pd(a4, _mm256_mul_pd(a5, u)), p67 = _mm256_add_pd(a6, _mm256_mul_pd(a7, u));
+    return _mm256_add_pd(_mm256_add_pd(p01, _mm256_mul_pd(p23, u2)), _mm256_mul_pd(_mm256_add_pd(p45, _mm256_mul_pd(p67, u2)), u4));
+}
+
+/* The four-pair loop, compiled once per mode combination and per kind of bed: 'uniform'
+ * (one radius, one 1/(m c_p), one conductivity factor: the radii, masses and types are
+ * constants, and only the per-step records are read) or not (they are read per lane).
+ * All atoms in the group, local pairs; pgp only with one size class (m->table).  Returns
+ * how many pairs it did (a multiple of 4); the caller does the rest.  The lanes repeat
+ * pair_flux's operations in its order; the rare lanes that leave its common path (phi
+ * beyond the series, an overlap deeper than the table) are finished by the scalar
+ * functions themselves. */
+BFB_AVX2 BFB_INLINE int sum_avx2_body(const bfb_heat_pairs_model *m, const bfb_heat_particles *P,
+                                      const bfb_pair *pairs, int n, bfb_heat_sums *sums, int uniform_factor,
+                                      const int cond, const int pgp, const int uniform)
+{
+    _Static_assert(sizeof(bfb_heat_state) == 32 && sizeof(bfb_heat_atom) == 32 && offsetof(bfb_heat_atom, type) == 16,
+                   "the record layouts the loads read");
+    _Static_assert(sizeof(bfb_heat_sums) == sizeof(bfb_heat_state) && offsetof(bfb_heat_sums, contacts) == 16,
+                   "the sums' row, at the records' offsets");
     const bfb_heat_pgp_table *t = m->table;
-    /* one conductivity factor for every type pair (one material): no lookup per lane */
-    int uniform_factor = 1;
-    for (int k = m->ntypes1 + 1; k < m->ntypes1 * m->ntypes1; ++k)
-        if (k % m->ntypes1 && m->contact_factor[k] != m->contact_factor[m->ntypes1 + 1]) uniform_factor = 0;
+    const bfb_heat_state *const state = P->state;
+    const bfb_heat_atom *const atom = P->atom;
+    const double *const kg = P->kg;
     const __m256d factor_all = _mm256_set1_pd(m->contact_factor[m->ntypes1 + 1]);
     const __m256d reach_extra = _mm256_set1_pd(2.0 * m->lens.lens), zero = _mm256_setzero_pd();
     const __m256d four = _mm256_set1_pd(4.0), pi = _mm256_set1_pd(3.14159265358979323846);
-    const __m256d half = _mm256_set1_pd(0.5), h = _mm256_set1_pd(m->h), one = _mm256_set1_pd(1.0);
+    const __m256d half = _mm256_set1_pd(0.5), quarter = _mm256_set1_pd(0.25), h = _mm256_set1_pd(m->h);
+    const __m256d one = _mm256_set1_pd(1.0);
     const __m256d s1 = _mm256_set1_pd(-0.5), s2 = _mm256_set1_pd(1.0 / 6.0), s3 = _mm256_set1_pd(1.0 / 24.0);
     const __m256d limit = _mm256_set1_pd(1e-3);
+    const __m256d flip = _mm256_setr_pd(-0.0, -0.0, 0.0, 0.0); /* j receives -q, and the contact */
+    /* the constants of a uniform bed, computed as pair_flux computes them per pair */
+    const double r_one = m->uniform_r, contact_one = r_one + r_one;
+    const double reach_one = pgp ? contact_one + 2.0 * m->lens.lens * r_one : contact_one;
+    const __m256d r_u = _mm256_set1_pd(r_one), r_sq_u = _mm256_set1_pd(r_one * r_one);
+    const __m256d contact_u = _mm256_set1_pd(contact_one);
+    const __m256d contact_sq_u = _mm256_set1_pd(contact_one * contact_one);
+    const __m256d reach_sq_u = _mm256_set1_pd(reach_one * reach_one);
+    const __m256d lambda_u = _mm256_set1_pd((m->uniform_inv_c + m->uniform_inv_c) * m->h);
+    const __m256d kg_half_u = _mm256_set1_pd(0.5 * (m->kg + m->kg));
     const int done = n & ~3;
     for (int p = 0; p < done; p += 4) {
         const bfb_pair *q = pairs + p;
-        atoms4 A, B;
-        load4(atoms, q[0].i, q[1].i, q[2].i, q[3].i, &A);
-        load4(atoms, q[0].j, q[1].j, q[2].j, q[3].j, &B);
-        const __m256d ri = A.r, rj = B.r;
+        state4 A, B;
+        size_t oi[4], oj[4]; /* bytes */
+        for (int k = 0; k < 4; ++k) {
+            oi[k] = (size_t)(unsigned)q[k].i * sizeof(bfb_heat_state);
+            oj[k] = (size_t)(unsigned)q[k].j * sizeof(bfb_heat_state);
+        }
+        load_state4(state, oi, &A);
+        load_state4(state, oj, &B);
         const __m256d dx = _mm256_sub_pd(A.x, B.x), dy = _mm256_sub_pd(A.y, B.y), dz = _mm256_sub_pd(A.z, B.z);
         const __m256d rsq = _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(dx, dx), _mm256_mul_pd(dy, dy)), _mm256_mul_pd(dz, dz));
-        const __m256d contact = _mm256_add_pd(ri, rj);
-        const __m256d reach = pgp ? _mm256_add_pd(contact, _mm256_mul_pd(reach_extra, _mm256_max_pd(ri, rj))) : contact;
-        const __m256d in = _mm256_cmp_pd(rsq, _mm256_mul_pd(reach, reach), _CMP_LT_OQ);
-        const int in_bits = _mm256_movemask_pd(in);
-        if (!in_bits) continue;
-        const __m256d l = _mm256_sqrt_pd(rsq);
-        const __m256d touch = _mm256_and_pd(_mm256_cmp_pd(l, contact, _CMP_LT_OQ), in);
-        const int touch_bits = _mm256_movemask_pd(touch);
+        atom4 AA, BB;
+        __m256d ri = r_u, rj = r_u, contact = contact_u, reach_sq = reach_sq_u;
+        if (!uniform) {
+            load_atom4(atom, q[0].i, q[1].i, q[2].i, q[3].i, &AA);
+            load_atom4(atom, q[0].j, q[1].j, q[2].j, q[3].j, &BB);
+            ri = AA.r;
+            rj = BB.r;
+            contact = _mm256_add_pd(ri, rj);
+            const __m256d reach = pgp ? _mm256_add_pd(contact, _mm256_mul_pd(reach_extra, _mm256_max_pd(ri, rj))) : contact;
+            reach_sq = _mm256_mul_pd(reach, reach);
+        }
+        const __m256d in = _mm256_cmp_pd(rsq, reach_sq, _CMP_LT_OQ);
+        if (!_mm256_movemask_pd(in)) continue;
+        /* the distance itself only for the contact radius of unequal spheres */
+        const __m256d l = !uniform && cond ? _mm256_sqrt_pd(rsq) : zero;
+        const __m256d touch = _mm256_and_pd(_mm256_cmp_pd(rsq, uniform ? contact_sq_u : _mm256_mul_pd(contact, contact), _CMP_LT_OQ), in);
         __m256d h_pp = zero, h_pgp = zero;
-        if (cond && touch_bits) {
-            /* bfb_heat_contact_radius_inline and bfb_heat_contact_conductance_inline */
-            const __m256d a = ri, b = rj;
-            const __m256d num = _mm256_mul_pd(
-                _mm256_mul_pd(_mm256_mul_pd(_mm256_sub_pd(_mm256_add_pd(a, b), l), _mm256_sub_pd(_mm256_add_pd(l, a), b)),
-                              _mm256_add_pd(_mm256_sub_pd(l, a), b)),
-                _mm256_add_pd(_mm256_add_pd(l, a), b));
-            /* No lane may raise a floating-point exception (OpenFOAM traps them): where a
+        if (cond && _mm256_movemask_pd(touch)) {
+            /* bfb_heat_contact_radius_rsq_inline and bfb_heat_contact_conductance_rc_inline.
+             * No lane may raise a floating-point exception (OpenFOAM traps them): where a
              * centre lies inside the other sphere (the scalar code returns min(a, b) before
              * dividing; l may be 0) divide by 1, and take no square root of a negative. */
-            const __m256d inside = _mm256_cmp_pd(l, _mm256_max_pd(a, b), _CMP_LT_OQ);
-            const __m256d rc2 = _mm256_div_pd(num, _mm256_blendv_pd(_mm256_mul_pd(_mm256_mul_pd(four, l), l), one, inside));
-            __m256d rc = _mm256_sqrt_pd(_mm256_max_pd(rc2, zero)); /* rc2 > 0 ? sqrt(rc2) : 0 */
-            rc = _mm256_blendv_pd(rc, _mm256_min_pd(a, b), inside);
-            rc = _mm256_and_pd(rc, touch);
+            __m256d rc;
+            if (uniform) {
+                const __m256d rc2 = _mm256_mul_pd(quarter, _mm256_sub_pd(contact_sq_u, rsq));
+                rc = _mm256_sqrt_pd(_mm256_max_pd(rc2, zero)); /* rc2 > 0 ? sqrt(rc2) : 0 */
+                rc = _mm256_blendv_pd(rc, r_u, _mm256_cmp_pd(rsq, r_sq_u, _CMP_LT_OQ));
+                rc = _mm256_and_pd(rc, touch);
+            } else {
+                const __m256d a = ri, b = rj;
+                const __m256d num = _mm256_mul_pd(
+                    _mm256_mul_pd(_mm256_mul_pd(_mm256_sub_pd(_mm256_add_pd(a, b), l), _mm256_sub_pd(_mm256_add_pd(l, a), b)),
+                                  _mm256_add_pd(_mm256_sub_pd(l, a), b)),
+                    _mm256_add_pd(_mm256_add_pd(l, a), b));
+                /* equal radii: bfb_heat_contact_radius_rsq_inline's tests on rsq; else
+                 * bfb_heat_contact_radius_inline's on l */
+                const __m256d eq = _mm256_cmp_pd(a, b, _CMP_EQ_OQ);
+                const __m256d inside = _mm256_blendv_pd(_mm256_cmp_pd(l, _mm256_max_pd(a, b), _CMP_LT_OQ),
+                                                        _mm256_cmp_pd(rsq, _mm256_mul_pd(a, a), _CMP_LT_OQ), eq);
+                const __m256d within = _mm256_blendv_pd(_mm256_cmp_pd(l, contact, _CMP_LT_OQ), touch, eq);
+                const __m256d general = _mm256_div_pd(num, _mm256_blendv_pd(_mm256_mul_pd(_mm256_mul_pd(four, l), l), one, inside));
+                const __m256d equal = _mm256_mul_pd(quarter, _mm256_sub_pd(_mm256_mul_pd(contact, contact), rsq));
+                const __m256d rc2 = _mm256_blendv_pd(general, equal, eq);
+                rc = _mm256_sqrt_pd(_mm256_max_pd(rc2, zero));
+                rc = _mm256_blendv_pd(rc, _mm256_min_pd(a, b), inside);
+                rc = _mm256_and_pd(rc, _mm256_and_pd(within, in));
+            }
             const __m256d length = m->contact_mode == BFB_HEAT_CONTACT_LIGGGHTS
                                        ? _mm256_sqrt_pd(_mm256_mul_pd(_mm256_mul_pd(pi, rc), rc))
                                        : rc;
             __m256d factor = factor_all;
-            if (!uniform_factor) {
-                const __m128i pair_type = _mm_add_epi32(_mm_mullo_epi32(A.type, _mm_set1_epi32(m->ntypes1)), B.type);
+            if (!uniform && !uniform_factor) {
+                const __m128i pair_type = _mm_add_epi32(_mm_mullo_epi32(AA.type, _mm_set1_epi32(m->ntypes1)), BB.type);
                 factor = _mm256_i32gather_pd(m->contact_factor, pair_type, 8);
             }
-            /* factor 0 or R_c 0 give 0, as the scalar early returns do */
-            h_pp = _mm256_and_pd(_mm256_mul_pd(factor, length), touch);
+            /* factor 0 or R_c 0 (every lane not touching) give 0, as the scalar early
+             * returns do */
+            h_pp = _mm256_mul_pd(factor, length);
         }
-        int fallback_bits = 0;
-        __m256d integral = zero;
         if (pgp) {
-            const __m256d x = _mm256_sub_pd(l, _mm256_set1_pd(t->sum));
-            const __m256d end = _mm256_and_pd(_mm256_cmp_pd(l, _mm256_set1_pd(t->l_end), _CMP_LT_OQ), in);
-            const __m256d r3 = _mm256_cmp_pd(x, _mm256_set1_pd(t->s), _CMP_GE_OQ);
-            const __m256d r2 = _mm256_andnot_pd(r3, _mm256_cmp_pd(x, zero, _CMP_GE_OQ));
-            const __m256d r1 = _mm256_andnot_pd(_mm256_or_pd(r3, r2), _mm256_cmp_pd(x, _mm256_set1_pd(t->x_lo), _CMP_GE_OQ));
-            fallback_bits = _mm256_movemask_pd(_mm256_andnot_pd(_mm256_or_pd(_mm256_or_pd(r1, r2), r3), end));
-            /* the cell of each segment, as bfb_heat_pgp_table_integral_inline finds it */
-            const __m256d y = _mm256_mul_pd(x, _mm256_set1_pd(t->inv_s));
-            __m256i k3 = _mm256_sub_epi64(_mm256_srl_epi64(_mm256_castpd_si256(y), _mm_cvtsi32_si128(t->shift)),
-                                          _mm256_set1_epi64x(t->base));
-            const __m256i n3 = _mm256_set1_epi64x(t->n3 - 1);
-            k3 = _mm256_blendv_epi8(k3, n3, _mm256_cmpgt_epi64(k3, n3));
-            k3 = _mm256_blendv_epi8(k3, _mm256_setzero_si256(), _mm256_cmpgt_epi64(_mm256_setzero_si256(), k3));
-            k3 = _mm256_add_epi64(k3, _mm256_set1_epi64x(t->n1 + t->n2));
-            /* converted within int range in every lane (no invalid-conversion exception) */
-            const __m256d big = _mm256_set1_pd(1e9), small = _mm256_set1_pd(-1e9);
-            const __m256d f2 = _mm256_mul_pd(x, _mm256_set1_pd(t->inv_h2));
-            const __m256d f1 = _mm256_mul_pd(_mm256_sub_pd(x, _mm256_set1_pd(t->x_lo)), _mm256_set1_pd(t->inv_h1));
-            const __m128i k2 = _mm_min_epi32(_mm256_cvttpd_epi32(_mm256_min_pd(_mm256_max_pd(f2, small), big)), _mm_set1_epi32(t->n2 - 1));
-            const __m128i k1 = _mm_min_epi32(_mm256_cvttpd_epi32(_mm256_min_pd(_mm256_max_pd(f1, small), big)), _mm_set1_epi32(t->n1 - 1));
-            const __m256i c2 = _mm256_add_epi64(_mm256_cvtepi32_epi64(k2), _mm256_set1_epi64x(t->n1));
-            const __m256i c1 = _mm256_cvtepi32_epi64(k1);
-            __m256i row = _mm256_and_si256(c1, _mm256_castpd_si256(r1));
-            row = _mm256_blendv_epi8(row, c2, _mm256_castpd_si256(r2));
-            row = _mm256_blendv_epi8(row, k3, _mm256_castpd_si256(r3));
-            row = _mm256_and_si256(row, _mm256_castpd_si256(end)); /* other lanes read cell 0, unused */
-            long long rows[4];
-            _mm256_storeu_si256((__m256i *)rows, row);
-            /* each lane's cell: its ten numbers in three loads, transposed */
-            const double *c0p = t->cell + rows[0] * BFB_PGP_TABLE_STRIDE, *c1p = t->cell + rows[1] * BFB_PGP_TABLE_STRIDE;
-            const double *c2p = t->cell + rows[2] * BFB_PGP_TABLE_STRIDE, *c3p = t->cell + rows[3] * BFB_PGP_TABLE_STRIDE;
-            __m256d centre, inv_half_width, a0, a1, a2, a3, a4, a5;
-            transpose4(_mm256_loadu_pd(c0p), _mm256_loadu_pd(c1p), _mm256_loadu_pd(c2p), _mm256_loadu_pd(c3p), &centre,
-                       &inv_half_width, &a0, &a1);
-            transpose4(_mm256_loadu_pd(c0p + 4), _mm256_loadu_pd(c1p + 4), _mm256_loadu_pd(c2p + 4),
-                       _mm256_loadu_pd(c3p + 4), &a2, &a3, &a4, &a5);
-            const __m256d tail02 = _mm256_insertf128_pd(_mm256_castpd128_pd256(_mm_loadu_pd(c0p + 8)), _mm_loadu_pd(c2p + 8), 1);
-            const __m256d tail13 = _mm256_insertf128_pd(_mm256_castpd128_pd256(_mm_loadu_pd(c1p + 8)), _mm_loadu_pd(c3p + 8), 1);
-            const __m256d a6 = _mm256_unpacklo_pd(tail02, tail13), a7 = _mm256_unpackhi_pd(tail02, tail13);
-            const __m256d v = _mm256_blendv_pd(x, y, r3);
-            const __m256d u = _mm256_mul_pd(_mm256_sub_pd(v, centre), inv_half_width);
-            /* Estrin, as bfb_heat_pgp_table_integral_inline */
-            const __m256d u2 = _mm256_mul_pd(u, u), u4 = _mm256_mul_pd(u2, u2);
-            const __m256d p01 = _mm256_add_pd(a0, _mm256_mul_pd(a1, u)), p23 = _mm256_add_pd(a2, _mm256_mul_pd(a3, u));
-            const __m256d p45 = _mm256_add_pd(a4, _mm256_mul_pd(a5, u)), p67 = _mm256_add_pd(a6, _mm256_mul_pd(a7, u));
-            const __m256d poly = _mm256_add_pd(_mm256_add_pd(p01, _mm256_mul_pd(p23, u2)),
-                                               _mm256_mul_pd(_mm256_add_pd(p45, _mm256_mul_pd(p67, u2)), u4));
-            integral = _mm256_and_pd(_mm256_mul_pd(poly, _mm256_sub_pd(_mm256_set1_pd(t->x_end), x)), end);
+            /* bfb_heat_pgp_table_w_inline: the segment and cell of each lane, from
+             * w = rsq - (ri + rj)^2 */
+            const __m256d w = _mm256_sub_pd(rsq, _mm256_set1_pd(t->sum_sq));
+            const __m256d end = _mm256_and_pd(_mm256_cmp_pd(w, _mm256_set1_pd(t->w_end), _CMP_LT_OQ), in);
+            /* segment 1: the overlaps not deeper than the table */
+            const __m256d r1 = _mm256_and_pd(_mm256_cmp_pd(w, zero, _CMP_LT_OQ),
+                                             _mm256_cmp_pd(w, _mm256_set1_pd(t->w_lo), _CMP_GE_OQ));
+            int fallback_bits = 0; /* lanes for the closed form */
+            __m256d v = w; /* the cell variable: w, or in segment 3 w/w_s */
+            int cells[4];  /* offsets of the lanes' cells, doubles */
+            /* A packed bed's four lanes (its list puts the pairs in contact first) mostly lie
+             * in one cell of segment 1 or one of segment 2, the overlaps and gaps being far
+             * smaller than those cells: its numbers are then broadcast, with no transpose. */
+            const double *shared = NULL;
+            const int not1 = _mm256_movemask_pd(_mm256_andnot_pd(r1, end));
+            __m256d r2 = zero; /* segment 2, needed only if not all in segment 1 */
+            int not2 = 1;
+            if (not1) {
+                r2 = _mm256_and_pd(_mm256_cmp_pd(w, zero, _CMP_GE_OQ), _mm256_cmp_pd(w, _mm256_set1_pd(t->w_s), _CMP_LT_OQ));
+                not2 = _mm256_movemask_pd(_mm256_andnot_pd(r2, end));
+            }
+            if (!not1 || !not2) {
+                /* every lane in the lens in segment 1, or every one in segment 2 (v = w in
+                 * both): the cells as the scalar code finds them; the lanes beyond the lens
+                 * read cell 0, unused */
+                const __m256d f = !not1 ? _mm256_mul_pd(_mm256_sub_pd(w, _mm256_set1_pd(t->w_lo)), _mm256_set1_pd(t->inv_h1))
+                                        : _mm256_mul_pd(w, _mm256_set1_pd(t->inv_h2));
+                const __m128i k = _mm_add_epi32(_mm_min_epi32(_mm256_cvttpd_epi32(_mm256_and_pd(f, end)),
+                                                              _mm_set1_epi32((!not1 ? t->n1 : t->n2) - 1)),
+                                                _mm_set1_epi32(!not1 ? 0 : t->n1));
+                if (_mm_movemask_epi8(_mm_cmpeq_epi32(k, _mm_shuffle_epi32(k, 0))) == 0xffff)
+                    shared = t->cell + _mm_cvtsi128_si32(k) * BFB_PGP_TABLE_STRIDE;
+                else
+                    _mm_storeu_si128((__m128i *)cells, _mm_mullo_epi32(k, _mm_set1_epi32(BFB_PGP_TABLE_STRIDE)));
+            } else {
+                const __m256d r3 = _mm256_cmp_pd(w, _mm256_set1_pd(t->w_s), _CMP_GE_OQ);
+                fallback_bits = _mm256_movemask_pd(_mm256_andnot_pd(_mm256_or_pd(_mm256_or_pd(r1, r2), r3), end));
+                const __m256d y = _mm256_mul_pd(w, _mm256_set1_pd(t->inv_w_s));
+                __m256i k3 = _mm256_sub_epi64(_mm256_srl_epi64(_mm256_castpd_si256(y), _mm_cvtsi32_si128(t->shift)),
+                                              _mm256_set1_epi64x(t->base));
+                const __m256i n3 = _mm256_set1_epi64x(t->n3 - 1);
+                k3 = _mm256_blendv_epi8(k3, n3, _mm256_cmpgt_epi64(k3, n3));
+                k3 = _mm256_blendv_epi8(k3, _mm256_setzero_si256(), _mm256_cmpgt_epi64(_mm256_setzero_si256(), k3));
+                k3 = _mm256_add_epi64(k3, _mm256_set1_epi64x(t->n1 + t->n2));
+                /* converted within int range in every lane (no invalid-conversion exception) */
+                const __m256d big = _mm256_set1_pd(1e9), small = _mm256_set1_pd(-1e9);
+                const __m256d f2 = _mm256_mul_pd(w, _mm256_set1_pd(t->inv_h2));
+                const __m256d f1 = _mm256_mul_pd(_mm256_sub_pd(w, _mm256_set1_pd(t->w_lo)), _mm256_set1_pd(t->inv_h1));
+                const __m128i k2 = _mm_min_epi32(_mm256_cvttpd_epi32(_mm256_min_pd(_mm256_max_pd(f2, small), big)), _mm_set1_epi32(t->n2 - 1));
+                const __m128i k1 = _mm_min_epi32(_mm256_cvttpd_epi32(_mm256_min_pd(_mm256_max_pd(f1, small), big)), _mm_set1_epi32(t->n1 - 1));
+                const __m256i c2 = _mm256_add_epi64(_mm256_cvtepi32_epi64(k2), _mm256_set1_epi64x(t->n1));
+                const __m256i c1 = _mm256_cvtepi32_epi64(k1);
+                __m256i row = _mm256_and_si256(c1, _mm256_castpd_si256(r1));
+                row = _mm256_blendv_epi8(row, c2, _mm256_castpd_si256(r2));
+                row = _mm256_blendv_epi8(row, k3, _mm256_castpd_si256(r3));
+                row = _mm256_and_si256(row, _mm256_castpd_si256(end)); /* other lanes read cell 0, unused */
+                /* the 64-bit cell numbers' low halves (below n1 + n2 + n3), times the stride */
+                const __m128i row32 = _mm256_castsi256_si128(_mm256_permutevar8x32_epi32(row, _mm256_setr_epi32(0, 2, 4, 6, 1, 3, 5, 7)));
+                _mm_storeu_si128((__m128i *)cells, _mm_mullo_epi32(row32, _mm_set1_epi32(BFB_PGP_TABLE_STRIDE)));
+                v = _mm256_blendv_pd(w, y, r3);
+            }
+            __m256d poly;
+            if (shared) {
+                poly = cell_polynomial(v, _mm256_broadcast_sd(shared), _mm256_broadcast_sd(shared + 1),
+                                       _mm256_broadcast_sd(shared + 2), _mm256_broadcast_sd(shared + 3),
+                                       _mm256_broadcast_sd(shared + 4), _mm256_broadcast_sd(shared + 5),
+                                       _mm256_broadcast_sd(shared + 6), _mm256_broadcast_sd(shared + 7),
+                                       _mm256_broadcast_sd(shared + 8), _mm256_broadcast_sd(shared + 9));
+            } else {
+                /* each lane's cell: its ten numbers in three loads, transposed */
+                const double *c0p = t->cell + cells[0], *c1p = t->cell + cells[1];
+                const double *c2p = t->cell + cells[2], *c3p = t->cell + cells[3];
+                __m256d centre, inv_half_width, a0, a1, a2, a3, a4, a5;
+                transpose4(_mm256_loadu_pd(c0p), _mm256_loadu_pd(c1p), _mm256_loadu_pd(c2p), _mm256_loadu_pd(c3p),
+                           &centre, &inv_half_width, &a0, &a1);
+                transpose4(_mm256_loadu_pd(c0p + 4), _mm256_loadu_pd(c1p + 4), _mm256_loadu_pd(c2p + 4),
+                           _mm256_loadu_pd(c3p + 4), &a2, &a3, &a4, &a5);
+                const __m256d tail02 = _mm256_insertf128_pd(_mm256_castpd128_pd256(_mm_loadu_pd(c0p + 8)), _mm_loadu_pd(c2p + 8), 1);
+                const __m256d tail13 = _mm256_insertf128_pd(_mm256_castpd128_pd256(_mm_loadu_pd(c1p + 8)), _mm_loadu_pd(c3p + 8), 1);
+                poly = cell_polynomial(v, centre, inv_half_width, a0, a1, a2, a3, a4, a5, _mm256_unpacklo_pd(tail02, tail13),
+                                       _mm256_unpackhi_pd(tail02, tail13));
+            }
+            __m256d integral = _mm256_and_pd(_mm256_mul_pd(poly, _mm256_sub_pd(_mm256_set1_pd(t->w_end), w)), end);
             if (fallback_bits) {
-                double integral_lane[4], l_lane[4];
+                double integral_lane[4], rsq_lane[4];
                 _mm256_storeu_pd(integral_lane, integral);
-                _mm256_storeu_pd(l_lane, l);
+                _mm256_storeu_pd(rsq_lane, rsq);
                 for (int k = 0; k < 4; ++k)
-                    if (fallback_bits >> k & 1) integral_lane[k] = bfb_heat_pgp_integral(t->ri, t->rj, l_lane[k], &t->lens);
+                    if (fallback_bits >> k & 1)
+                        integral_lane[k] = bfb_heat_pgp_integral(t->ri, t->rj, sqrt(rsq_lane[k]), &t->lens);
                 integral = _mm256_loadu_pd(integral_lane);
             }
-            h_pgp = _mm256_mul_pd(_mm256_mul_pd(half, _mm256_add_pd(A.kg, B.kg)), integral);
+            __m256d kg_half = kg_half_u;
+            if (kg) {
+                const __m256d kA = _mm256_setr_pd(kg[q[0].i], kg[q[1].i], kg[q[2].i], kg[q[3].i]);
+                const __m256d kB = _mm256_setr_pd(kg[q[0].j], kg[q[1].j], kg[q[2].j], kg[q[3].j]);
+                kg_half = _mm256_mul_pd(half, _mm256_add_pd(kA, kB));
+            }
+            h_pgp = _mm256_mul_pd(kg_half, integral);
         }
         __m256d phi = one;
         if (m->exact) {
-            const __m256d xx = _mm256_mul_pd(_mm256_mul_pd(_mm256_add_pd(h_pp, h_pgp), _mm256_add_pd(A.inv_c, B.inv_c)), h);
+            const __m256d lambda = uniform ? lambda_u : _mm256_mul_pd(_mm256_add_pd(AA.inv_c, BB.inv_c), h);
+            const __m256d xx = _mm256_mul_pd(_mm256_add_pd(h_pp, h_pgp), lambda);
             phi = _mm256_add_pd(one, _mm256_mul_pd(xx, _mm256_add_pd(s1, _mm256_mul_pd(xx, _mm256_sub_pd(s2, _mm256_mul_pd(xx, s3))))));
             const __m256d series = _mm256_and_pd(_mm256_cmp_pd(xx, limit, _CMP_LT_OQ), _mm256_cmp_pd(xx, zero, _CMP_GE_OQ));
             const int other = _mm256_movemask_pd(_mm256_andnot_pd(series, in));
@@ -301,31 +413,45 @@ __attribute__((target("avx2"))) static int sum_avx2(const bfb_heat_pairs_model *
                 phi = _mm256_loadu_pd(phi_lane);
             }
         }
-        const __m256d dT = _mm256_sub_pd(B.T, A.T);
-        double qpp[4], qpgp[4], touched[4];
-        _mm256_storeu_pd(qpp, _mm256_mul_pd(_mm256_mul_pd(h_pp, phi), dT));
-        _mm256_storeu_pd(qpgp, _mm256_mul_pd(_mm256_mul_pd(h_pgp, phi), dT));
-        _mm256_storeu_pd(touched, _mm256_and_pd(touch, one)); /* 1 or 0 */
-        /* No branch on the data (touching or not, a new i or not): a mispredicted branch
-         * would stall the overlap of consecutive blocks, whose latency chains (division,
-         * square roots, the polynomial) set the cost.  The same additions, in the same order,
-         * as sum_scalar's: bit-identical sums. */
+        /* Lanes out of reach have h = 0, so q = +-0: adding it changes no sum (no sum is
+         * ever -0). */
+        const __m256d phi_dT = _mm256_mul_pd(phi, _mm256_sub_pd(B.T, A.T));
+        const __m256d qpp = _mm256_mul_pd(h_pp, phi_dT), qpgp = _mm256_mul_pd(h_pgp, phi_dT);
+        const __m256d touched = _mm256_and_pd(touch, one); /* 1 or 0 */
+        /* Each lane's (q_pp, q_pgp, contacts, 0) is one row of the transpose: every atom's
+         * sums are one 32-byte read-modify-write per lane (six scalar ones would cost more
+         * stores).  No branch on the data: a mispredicted one would stall the overlap of
+         * consecutive blocks.  The lanes in pair order, i before j, and j's flux subtracted
+         * as the negated row added (a - q == a + (-q)): the same additions in the same
+         * order as sum_scalar's, so bit-identical sums.  Modes that are off add zeros. */
+        __m256d row[4];
+        transpose4(cond ? qpp : zero, pgp ? qpgp : zero, touched, zero, &row[0], &row[1], &row[2], &row[3]);
         for (int k = 0; k < 4; ++k) {
-            if (!(in_bits >> k & 1)) continue; /* predictable: in a bed almost every listed pair is in reach */
-            bfb_heat_sums *si = sums + q[k].i, *sj = sums + q[k].j;
-            if (cond) {
-                si->pp += qpp[k];
-                sj->pp -= qpp[k];
-            }
-            if (pgp) {
-                si->pgp += qpgp[k];
-                sj->pgp -= qpgp[k];
-            }
-            si->contacts += touched[k];
-            sj->contacts += touched[k];
+            double *si = (double *)((char *)sums + oi[k]), *sj = (double *)((char *)sums + oj[k]);
+            _mm256_storeu_pd(si, _mm256_add_pd(_mm256_loadu_pd(si), row[k]));
+            _mm256_storeu_pd(sj, _mm256_add_pd(_mm256_loadu_pd(sj), _mm256_xor_pd(row[k], flip)));
         }
     }
     return done;
+}
+
+BFB_AVX2 static int sum_avx2(const bfb_heat_pairs_model *m, const bfb_heat_particles *P, const bfb_pair *pairs, int n,
+                             bfb_heat_sums *sums)
+{
+    /* one conductivity factor for every type pair (one material): no lookup per lane */
+    int uniform_factor = 1;
+    for (int k = m->ntypes1 + 1; k < m->ntypes1 * m->ntypes1; ++k)
+        if (k % m->ntypes1 && m->contact_factor[k] != m->contact_factor[m->ntypes1 + 1]) uniform_factor = 0;
+    const int cond = m->conduction != 0, pgp = m->pgp != 0;
+    const int uniform = m->uniform_r > 0.0 && m->uniform_inv_c > 0.0 && (uniform_factor || !cond);
+    if (uniform) {
+        if (cond && pgp) return sum_avx2_body(m, P, pairs, n, sums, uniform_factor, 1, 1, 1);
+        if (cond) return sum_avx2_body(m, P, pairs, n, sums, uniform_factor, 1, 0, 1);
+        return sum_avx2_body(m, P, pairs, n, sums, uniform_factor, 0, 1, 1);
+    }
+    if (cond && pgp) return sum_avx2_body(m, P, pairs, n, sums, uniform_factor, 1, 1, 0);
+    if (cond) return sum_avx2_body(m, P, pairs, n, sums, uniform_factor, 1, 0, 0);
+    return sum_avx2_body(m, P, pairs, n, sums, uniform_factor, 0, 1, 0);
 }
 
 #endif
@@ -339,8 +465,8 @@ int bfb_heat_pairs_simd_available(void)
 #endif
 }
 
-void bfb_heat_pairs_sum(const bfb_heat_pairs_model *model, const bfb_heat_atom *atoms, const bfb_pair *pairs,
-                        int n, int across, bfb_heat_sums *sums)
+void bfb_heat_pairs_sum(const bfb_heat_pairs_model *model, const bfb_heat_particles *particles,
+                        const bfb_pair *pairs, int n, int across, bfb_heat_sums *sums)
 {
     if (n <= 0 || !(model->conduction || model->pgp)) return;
     int done = 0;
@@ -348,7 +474,7 @@ void bfb_heat_pairs_sum(const bfb_heat_pairs_model *model, const bfb_heat_atom *
     static int available = -1;
     if (available < 0) available = bfb_heat_pairs_simd_available();
     if (model->simd && available && !across && !model->group_only && (!model->pgp || model->table))
-        done = sum_avx2(model, atoms, pairs, n, sums);
+        done = sum_avx2(model, particles, pairs, n, sums);
 #endif
-    sum_scalar_dispatch(model, across, atoms, pairs + done, n - done, sums);
+    sum_scalar_dispatch(model, across, particles, pairs + done, n - done, sums);
 }

@@ -10,7 +10,9 @@
  * Which pairs: i local (index < nlocal) and j local or ghost, with centre distance
  *   |x_i - x_j| < r_i + r_j + reach_extra max(r_i, r_j) + skin   (m),
  * local-local pairs once (i < j), then the local-ghost pairs, each once from the local
- * side.  A pair is found on both ranks that hold one of its particles, so no reverse
+ * side.  The local-local pairs in contact when the list is built come first, those apart
+ * after them, each grouped by i: a four-pair loop then mostly meets four pairs of one kind
+ * at a time (in a packed bed, whose contacts persist, four in one cell of the lens table).  A pair is found on both ranks that hold one of its particles, so no reverse
  * communication is needed: each rank adds only to its local particles. */
 #ifndef BFB_PAIR_LIST_H
 #define BFB_PAIR_LIST_H
@@ -28,9 +30,10 @@ typedef struct {
     int n_pairs;      /* all pairs */
     int n_local_pairs; /* pairs with both particles local */
     int capacity;     /* allocated pairs */
-    /* scratch kept between builds: the local-ghost pairs while building, and the bins */
-    bfb_pair *ghost_pairs;
-    int ghost_capacity;
+    /* scratch kept between builds: the local pairs apart and the local-ghost pairs while
+     * building, and the bins */
+    bfb_pair *ghost_pairs, *apart_pairs;
+    int ghost_capacity, apart_capacity;
     int *bin_start, *bin_atoms, *atom_bin;
     int bins_capacity, bin_atoms_capacity, atom_bin_capacity;
 } bfb_pair_list;
@@ -38,11 +41,12 @@ typedef struct {
 void bfb_pair_list_init(bfb_pair_list *list);
 void bfb_pair_list_free(bfb_pair_list *list);
 
-/* Builds the list from particle records: the k-th particle's x, y, z, r (m) are
- * record[k * stride + 0..3] (stride in doubles, >= 4).  reach_extra >= 0 (dimensionless),
- * skin >= 0 (m).  Returns 0, or -1 if memory ran out (the list is then empty). */
-int bfb_pair_list_build(bfb_pair_list *list, const double *record, int stride, int nlocal, int nall,
-                        double reach_extra, double skin);
+/* Builds the list: the k-th particle's x, y, z (m) are position[k * position_stride +
+ * 0..2], its radius (m) radius[k * radius_stride] (strides in doubles).  reach_extra >= 0
+ * (dimensionless), skin >= 0 (m).  Returns 0, or -1 if memory ran out (the list is then
+ * empty). */
+int bfb_pair_list_build(bfb_pair_list *list, const double *position, int position_stride, const double *radius,
+                        int radius_stride, int nlocal, int nall, double reach_extra, double skin);
 
 #ifdef __cplusplus
 }

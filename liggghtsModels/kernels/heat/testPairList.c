@@ -6,7 +6,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-enum { STRIDE = 8 }; /* as fix heat/gran/bfb's 64-byte records: x, y, z, r, then others */
+enum { STRIDE = 8 }; /* records of x, y, z, r, then others (the radii read through their own stride) */
 
 static double uniform(unsigned *state)
 {
@@ -35,7 +35,7 @@ static void check_against_brute_force(int nlocal, int nall, double extent_m, dou
     }
     bfb_pair_list l;
     bfb_pair_list_init(&l);
-    BFB_CHECK(bfb_pair_list_build(&l, rec, STRIDE, nlocal, nall, reach_extra, skin) == 0);
+    BFB_CHECK(bfb_pair_list_build(&l, rec, STRIDE, rec + 3, STRIDE, nlocal, nall, reach_extra, skin) == 0);
     int expected_local = 0, expected_all = 0, missing = 0, wrong_section = 0;
     for (int i = 0; i < nlocal; ++i)
         for (int j = 0; j < nall; ++j) {
@@ -62,7 +62,7 @@ static void check_against_brute_force(int nlocal, int nall, double extent_m, dou
            nlocal, nall - nlocal, l.n_pairs, l.n_local_pairs, expected_all, missing);
     /* a rebuild on the same buffers gives the same list */
     const int n_before = l.n_pairs;
-    BFB_CHECK(bfb_pair_list_build(&l, rec, STRIDE, nlocal, nall, reach_extra, skin) == 0);
+    BFB_CHECK(bfb_pair_list_build(&l, rec, STRIDE, rec + 3, STRIDE, nlocal, nall, reach_extra, skin) == 0);
     BFB_CHECK(l.n_pairs == n_before);
     bfb_pair_list_free(&l);
     free(rec);
@@ -84,8 +84,8 @@ int main(void)
     bfb_pair_list l;
     bfb_pair_list_init(&l);
     double one[STRIDE] = {0.0, 0.0, 0.0, r};
-    BFB_CHECK(bfb_pair_list_build(&l, one, STRIDE, 0, 1, 0.4, 0.0) == 0 && l.n_pairs == 0);
-    BFB_CHECK(bfb_pair_list_build(&l, one, STRIDE, 1, 1, 0.4, 0.0) == 0 && l.n_pairs == 0);
+    BFB_CHECK(bfb_pair_list_build(&l, one, STRIDE, one + 3, STRIDE, 0, 1, 0.4, 0.0) == 0 && l.n_pairs == 0);
+    BFB_CHECK(bfb_pair_list_build(&l, one, STRIDE, one + 3, STRIDE, 1, 1, 0.4, 0.0) == 0 && l.n_pairs == 0);
     bfb_pair_list_free(&l);
     return bfb_check_summary("testPairList");
 }
