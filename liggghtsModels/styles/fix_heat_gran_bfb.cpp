@@ -561,35 +561,21 @@ void FixHeatGranBfb::final_integrate()
     const double *const capacity = capacity_.data();
     double *const temp = temp_, *const qgp = qgp_, *const heatFlux = heatFlux_;
     const double *const heatSource = heatSource_;
-    const double *const qpp = qpp_, *const qpgp = qpgp_, *const qrad = qrad_;
+    double *const qpp = qpp_, *const qpgp = qpgp_, *const contacts = contacts_;
+    const double *const qrad = qrad_;
     const int bit = groupbit;
     const bool added = heldFluxesBeforePostForce_;
     const bool needOwn = !added || qgp; // the held fluxes are read only if not yet in heatFlux, or for q_gp
-    if (sumsPending_) {
-        // This step's pair sums (and no fix has added them to heatFlux): written out and
-        // added in one pass, the same additions as below.
-        bfb_heat_sums *const acc = accumulators_;
-        double *const qppOut = qpp_, *const qpgpOut = qpgp_, *const contacts = contacts_;
-        for (int i = 0; i < nlocal; ++i) {
-            const bfb_heat_sums sums = acc[i];
-            acc[i] = bfb_heat_sums{0.0, 0.0, 0.0, 0.0}; // for the next evaluation
-            if (qppOut) qppOut[i] = sums.pp;
-            if (qpgpOut) qpgpOut[i] = sums.pgp;
-            contacts[i] = sums.contacts;
-            if (!(mask[i] & bit)) continue;
-            double own = 0.0;
-            if (qppOut) own += sums.pp;
-            if (qpgpOut) own += sums.pgp;
-            if (qrad) own += qrad[i];
-            const double total = heatFlux[i] + own; // W
-            if (qgp) qgp[i] = total - own;
-            heatFlux[i] = total;
-            temp[i] = bfb_heat_advance(temp[i], total + heatSource[i], rmass[i] * capacity[type[i]], dt);
-        }
-        sumsPending_ = false;
-        return;
-    }
+    // this step's pair sums, if still in the accumulators: written out in this pass
+    bfb_heat_sums *const pending = sumsPending_ ? accumulators_ : nullptr;
+    sumsPending_ = false;
     for (int i = 0; i < nlocal; ++i) {
+        if (pending) {
+            if (qpp) qpp[i] = pending[i].pp;
+            if (qpgp) qpgp[i] = pending[i].pgp;
+            contacts[i] = pending[i].contacts;
+            pending[i] = bfb_heat_sums{0.0, 0.0, 0.0, 0.0}; // for the next evaluation
+        }
         if (!(mask[i] & bit)) continue;
         double own = 0.0;
         if (needOwn) {
