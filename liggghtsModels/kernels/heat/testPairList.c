@@ -54,12 +54,24 @@ static void check_against_brute_force(int nlocal, int nall, double extent_m, dou
         }
     for (int k = 0; k < l.n_pairs; ++k)
         if ((k < l.n_local_pairs) != (l.pairs[k].j < nlocal) || l.pairs[k].i >= nlocal) ++wrong_section;
+    /* the local pairs in contact first, then those apart */
+    int apart_seen = 0, contact_after_apart = 0, in_contact = 0;
+    for (int k = 0; k < l.n_local_pairs; ++k) {
+        const double *a = rec + l.pairs[k].i * STRIDE, *b = rec + l.pairs[k].j * STRIDE;
+        const double dx = a[0] - b[0], dy = a[1] - b[1], dz = a[2] - b[2], contact = a[3] + b[3];
+        const int touching = dx * dx + dy * dy + dz * dz < contact * contact;
+        in_contact += touching;
+        contact_after_apart += touching && apart_seen;
+        apart_seen |= !touching;
+    }
+    BFB_CHECK(contact_after_apart == 0);
     BFB_CHECK(l.n_local_pairs == expected_local);
     BFB_CHECK(l.n_pairs == expected_all); /* with none missing: none extra, none twice */
     BFB_CHECK(missing == 0);
     BFB_CHECK(wrong_section == 0);
-    printf("pair list: %d local + %d ghost particles, %d pairs (%d local-local), brute force %d, missing %d\n",
-           nlocal, nall - nlocal, l.n_pairs, l.n_local_pairs, expected_all, missing);
+    printf("pair list: %d local + %d ghost particles, %d pairs (%d local-local, %d of them in contact, first), "
+           "brute force %d, missing %d\n",
+           nlocal, nall - nlocal, l.n_pairs, l.n_local_pairs, in_contact, expected_all, missing);
     /* a rebuild on the same buffers gives the same list */
     const int n_before = l.n_pairs;
     BFB_CHECK(bfb_pair_list_build(&l, rec, STRIDE, rec + 3, STRIDE, nlocal, nall, reach_extra, skin) == 0);
