@@ -66,7 +66,7 @@ FixHeatGranBfb::FixHeatGranBfb(LAMMPS *lmp, int narg, char **arg)
       fixGasConductivity_(nullptr), fixTenv_(nullptr), fixCapacity_(nullptr),
       fixConductivity_(nullptr), temp_(nullptr), heatFlux_(nullptr), heatSource_(nullptr),
       qpp_(nullptr), qpgp_(nullptr), qrad_(nullptr), qgp_(nullptr), contacts_(nullptr),
-      usePgpTable_(true), simd_(true), heldFluxesBeforePostForce_(true), sumsPending_(false), pairListBuilds_(-1), packedLocal_(-1), packedAll_(-1),
+      usePgpTable_(true), simd_(true), heldFluxesBeforePostForce_(true), sumsPending_(false), radiationPending_(false), environmentMean4_(0.0), pairListBuilds_(-1), packedLocal_(-1), packedAll_(-1),
       radiusLo_(0.0), radiusHi_(0.0), uniformInvC_(0.0), ghostCutoff_(0.0),
       savedGhostCutoff_(0.0), packedState_(nullptr), packed_(nullptr), accumulators_(nullptr), pairBufferSize_(0)
 {
@@ -342,6 +342,7 @@ void FixHeatGranBfb::init()
         updatePointers();
         writeSums(atom->nlocal);
     }
+    if (radiationPending_) computeRadiation();
     // Each run starts with a fresh evaluation; 'every' counts from there.
     nextEvaluation_ = -1;
     // fix bfb/exchange (heat yes) reads heatFlux in post_force as the other heat flows
@@ -484,28 +485,23 @@ void FixHeatGranBfb::evaluate()
         if (heldFluxesBeforePostForce_) writeSums(nlocal);
     }
     if (radiation_) {
-        updatePointers();
-        // locals, not members: the loops then vectorize (no aliasing with this)
-        const double *const tenvAtom = fixTenv_ ? fixTenv_->vector_atom : nullptr;
-        const double *const temp = temp_;
-        double *const qrad = qrad_;
-        const double emissivity = emissivity_, tenv = tenv_;
-        const int bit = groupbit;
-        if (tenvMode_ == TENV_MEAN) {
-            const double mean4 = environmentMeanTemperature();
-            const double c = emissivity * BFB_STEFAN_BOLTZMANN * 4.0 * M_PI;
-            for (int i = 0; i < nlocal; ++i) {
-                const double t2 = temp[i] * temp[i];
-                qrad[i] = (mask[i] & bit) ? c * radius[i] * radius[i] * (mean4 - t2 * t2) : 0.0;
-            }
-        } else if (tenvAtom) {
-            for (int i = 0; i < nlocal; ++i)
-                qrad[i] = (mask[i] & bit) ? bfb_heat_radiation_inline(emissivity, radius[i], temp[i], tenvAtom[i]) : 0.0;
-        } else {
-            for (int i = 0; i < nlocal; ++i)
-                qrad[i] = (mask[i] & bit) ? bfb_heat_radiation_inline(emissivity, radius[i], temp[i], tenv) : 0.0;
-        }
+        // T_env^4 of 'tenv mean' from the T of this evaluation
+        if (tenvMode_ == TENV_MEAN) environmentMean4_ = environmentMeanTemperature();
+        radiationPending_ = true;
+        if (heldFluxesBeforePostForce_) computeRadiation();
     }
+}
+
+void FixHeatGranBfb::computeRadiation()
+{
+    updatePointers();
+    const int nlocal = atom->nlocal;
+    const int *const mask = atom->mask;
+    const double *const radius = atom->radius, *const temp = temp_;
+    const double *const tenvAtom = fixTenv_ ? fixTenv_->vector_atom : nullptr;
+    double *const qrad = qrad_;
+    for (int i = 0; i < nlocal; ++i) qrad[i] = (mask[i] & groupbit) ? radiationFlux(radius[i], temp[i], tenvAtom, i) : 0.0;
+    radiationPending_ = false;
 }
 
 void FixHeatGranBfb::writeSums(int nlocal)
@@ -569,6 +565,12 @@ void FixHeatGranBfb::final_integrate()
     // this step's pair sums, if still in the accumulators: written out in this pass
     bfb_heat_sums *const pending = sumsPending_ ? accumulators_ : nullptr;
     sumsPending_ = false;
+    // and its q_rad, if not yet computed: here, from the same T (one pass fewer)
+    const bool radiationNow = radiationPending_;
+    radiationPending_ = false;
+    const double *const radius = atom->radius;
+    const double *const tenvAtom = fixTenv_ ? fixTenv_->vector_atom : nullptr;
+    double *const qradOut = radiationNow ? qrad_ : nullptr;
     for (int i = 0; i < nlocal; ++i) {
         if (pending) {
             if (qpp) qpp[i] = pending[i].pp;
@@ -576,7 +578,11 @@ void FixHeatGranBfb::final_integrate()
             contacts[i] = pending[i].contacts;
             pending[i] = bfb_heat_sums{0.0, 0.0, 0.0, 0.0}; // for the next evaluation
         }
-        if (!(mask[i] & bit)) continue;
+        if (!(mask[i] & bit)) {
+            if (qradOut) qradOut[i] = 0.0;
+            continue;
+        }
+        if (qradOut) qradOut[i] = radiationFlux(radius[i], temp[i], tenvAtom, i);
         double own = 0.0;
         if (needOwn) {
             if (qpp) own += qpp[i];

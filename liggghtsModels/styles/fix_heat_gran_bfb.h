@@ -56,6 +56,7 @@ extern "C" {
 #include "bfbPairList.h"
 }
 
+#include <cmath>
 #include <string>
 #include <utility>
 #include <vector>
@@ -113,6 +114,20 @@ private:
     bool heldFluxesBeforePostForce_; // a later fix reads heatFlux in post_force
     bool sumsPending_;               // this step's pair sums not yet written out (final_integrate does)
     void writeSums(int nlocal);      // accumulators to q_pp, q_pgp, nContacts, and zeroed
+    // q_rad of this step's evaluation, if not yet computed: final_integrate computes it in
+    // its own pass over the atoms (T is the evaluation's still), unless a post_force fix
+    // reads the held fluxes first; environmentMean4_: T_env^4 for 'tenv mean', K^4
+    bool radiationPending_;
+    double environmentMean4_;
+    void computeRadiation();
+    double radiationFlux(double radius, double temperature, const double *tenvAtom, int i) const
+    {
+        if (tenvMode_ == TENV_MEAN) {
+            const double t2 = temperature * temperature;
+            return emissivity_ * BFB_STEFAN_BOLTZMANN * 4.0 * M_PI * radius * radius * (environmentMean4_ - t2 * t2);
+        }
+        return bfb_heat_radiation_inline(emissivity_, radius, temperature, tenvAtom ? tenvAtom[i] : tenv_);
+    }
     std::vector<double> contactFactor_;
     bool reservePairBuffers(int n); // true if the buffers moved (their contents lost)
     double pairReach(double rmax) const; // m: the longest centre distance of a pair

@@ -146,9 +146,17 @@ def radiation(a):
     coef = e * SIGMA * 4 * math.pi * RADIUS**2 / (MASS * cp)
     tau = 1.0 / (4 * coef * te**3)
     dt, steps = tau / 2e6, 2000000  # lambda dt = 5e-7 at T_env: explicit Euler, error ~ 2e-7
-    wd = tempfile.mkdtemp(dir=a.workdir, prefix="radiation_")
     fix = "fix heat all heat/gran/bfb initial_temperature 300 radiation yes emissivity %g tenv %g" % (e, te)
-    run(a, wd, dict(T0=t0, cp=cp, dt=dt, steps=steps, dumpEvery=100000, heatFix=fix), "in.heatSingle")
+    # q_rad is computed in the pass that advances T, or, when fix bfb/exchange reads the held
+    # fluxes in post_force (here with hA = 0: it adds nothing), before it: the same numbers
+    dumps = {}
+    exchange = "fix exchange all bfb/exchange momentum no heat yes hA 0 gas_temperature 300 particles fixed"
+    for label, fixes in (("alone", fix), ("before the exchange fix", 'if "1 > 0" then "%s" "%s"' % (fix, exchange))):
+        wd = tempfile.mkdtemp(dir=a.workdir, prefix="radiation_")
+        run(a, wd, dict(T0=t0, cp=cp, dt=dt, steps=steps, dumpEvery=100000, heatFix=fixes), "in.heatSingle")
+        dumps[label] = open(os.path.join(wd, "temps.dump")).read()
+    check(dumps["alone"] == dumps["before the exchange fix"], "radiation: T(t) identical to the last digit with "
+          "q_rad computed in the pass that advances T and before fix bfb/exchange's post_force")
     fr = read_dump(os.path.join(wd, "temps.dump"))
 
     def time_of(temp):

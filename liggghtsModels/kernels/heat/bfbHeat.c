@@ -135,7 +135,8 @@ double bfb_heat_radiation(double emissivity, double radius, double temperature, 
 #include <stdlib.h>
 #include <string.h>
 
-/* Interpolant of table_f on [a, b] in the variable v (w, or w/w_s if scaled) through 8
+/* Interpolant of f = G/(w_end - w) (bfbHeat.h) on [a, b] in the variable v (w, or w/w_s
+ * if scaled: the open gaps, where G = I) through 8
  * points at the Chebyshev nodes, each moved to the v that the table computes from the l
  * there (bfb_heat_pgp_table_w_of_l, or that times 1/w_s), so that the table reproduces
  * the closed form at the l it is evaluated at; solved for the monomial coefficients in
@@ -155,7 +156,9 @@ static void fit_cell(const bfb_heat_pgp_table *t, double a, double b, int scaled
         const long double tk = ((long double)v - centre) * inv_half;
         long double p = 1.0L;
         for (int d = 0; d < N; ++d, p *= tk) m[k][d] = p;
-        m[k][N] = span > 0.0 ? bfb_heat_pgp_integral(t->ri, t->rj, l, &t->lens) / (long double)span : 0.0L;
+        /* near contact the table holds G = I + (pi/s) u_in, smooth through contact */
+        const double g = bfb_heat_pgp_integral(t->ri, t->rj, l, &t->lens) + (scaled ? 0.0 : bfb_heat_pgp_table_overlap_term(t, w, l));
+        m[k][N] = span > 0.0 ? g / (long double)span : 0.0L;
     }
     for (int col = 0; col < N; ++col) { /* Gaussian elimination, partial pivoting */
         int piv = col;
@@ -206,7 +209,8 @@ void bfb_heat_pgp_table_free(bfb_heat_pgp_table *table)
 {
     free(table->cell);
     table->cell = NULL;
-    table->n1 = table->n2 = table->n3 = 0;
+    table->home = NULL;
+    table->n_near = table->n_open = 0;
 }
 
 static double bits_to_double(unsigned long long b)
@@ -223,6 +227,20 @@ static unsigned long long double_to_bits(double v)
     return b;
 }
 
+/* The smallest w in (a, b] at which the near-contact cell index reaches 'cell' (it is
+ * below at a, at or above at b): the index is a monotone function of w in floating point,
+ * so bisection down to neighbouring doubles finds the exact boundary the evaluation has. */
+static double near_cell_start(const bfb_heat_pgp_table *t, double a, double b, const double *cell)
+{
+    while (nextafter(a, b) < b) {
+        double mid = a + 0.5 * (b - a);
+        if (!(mid > a && mid < b)) mid = nextafter(a, b);
+        if (bfb_heat_pgp_table_near_cell(t, mid) >= cell) b = mid;
+        else a = mid;
+    }
+    return b;
+}
+
 int bfb_heat_pgp_table_build(bfb_heat_pgp_table *t, double ri, double rj, const bfb_heat_lens *lens, double tol)
 {
     memset(t, 0, sizeof *t);
@@ -232,6 +250,7 @@ int bfb_heat_pgp_table_build(bfb_heat_pgp_table *t, double ri, double rj, const 
     const double rl = rb + lens->lens * 2.0 * rb;
     t->ri = ri;
     t->rj = rj;
+    t->equal = ri == rj;
     t->lens = *lens;
     t->sum = ri + rj;
     t->sum_sq = t->sum * t->sum;
@@ -243,6 +262,8 @@ int bfb_heat_pgp_table_build(bfb_heat_pgp_table *t, double ri, double rj, const 
     t->w_lo = bfb_heat_pgp_table_w_of_l(t, t->sum + t->x_lo);
     t->w_s = bfb_heat_pgp_table_w_of_l(t, t->sum + t->s);
     t->inv_w_s = 1.0 / t->w_s;
+    t->overlap_slope = M_PI / t->s;
+    t->overlap_quarter = 0.25 * M_PI / t->s;
     /* the segments must not contain the kinks of the deep-overlap branches (the smaller
      * sphere wholly inside the layer, l <= rl - rs) and must have open gaps past s */
     if (!(rl - rs < t->sum + t->x_lo) || !(t->x_end > 4.0 * t->s)) return 0;
@@ -252,40 +273,45 @@ int bfb_heat_pgp_table_build(bfb_heat_pgp_table *t, double ri, double rj, const 
     t->floor = 1e-3 * bfb_heat_pgp_integral(ri, rj, t->sum, lens);
     const double y_end = t->w_end * t->inv_w_s;
     for (int level = 0; level < 7; ++level) {
-        const int n1 = 4 << level, n2 = 1 << level, k = 1 + level; /* 2^k cells per octave */
+        /* near contact: cells of width h from w_lo, w = 0 in the middle of cell m - 1 */
+        const int m = 4 << level, k = 1 + level; /* 2^k cells per octave in the open gaps */
+        const double w_lo = t->w_lo, h = -w_lo / (m - 0.5);
+        const int n_near = (int)ceil((t->w_s - w_lo) / h);
         t->shift = 52 - k;
         t->base = (long long)(double_to_bits(1.0) >> t->shift);
-        const int n3 = (int)((long long)(double_to_bits(y_end) >> t->shift) - t->base) + 1;
+        const int n_open = (int)((long long)(double_to_bits(y_end) >> t->shift) - t->base) + 1;
         free(t->cell);
-        t->cell = (double *)malloc(sizeof(double) * BFB_PGP_TABLE_STRIDE * (size_t)(n1 + n2 + n3));
+        t->cell = (double *)malloc(sizeof(double) * BFB_PGP_TABLE_STRIDE * (size_t)(n_near + n_open));
         if (!t->cell) return 0;
-        t->n1 = n1;
-        t->n2 = n2;
-        t->n3 = n3;
-        const double w_lo = t->w_lo, h1 = -w_lo / n1, h2 = t->w_s / n2;
-        t->inv_h1 = 1.0 / h1;
-        t->inv_h2 = 1.0 / h2;
-        for (int c = 0; c < n1; ++c)
-            fit_cell(t, w_lo + c * h1, c + 1 == n1 ? 0.0 : w_lo + (c + 1) * h1, 0, t->cell + (size_t)c * BFB_PGP_TABLE_STRIDE);
-        for (int c = 0; c < n2; ++c)
-            fit_cell(t, c * h2, c + 1 == n2 ? t->w_s : (c + 1) * h2, 0, t->cell + (size_t)(n1 + c) * BFB_PGP_TABLE_STRIDE);
-        for (int c = 0; c < n3; ++c) {
-            const double a = bits_to_double((unsigned long long)(t->base + c) << t->shift);
-            const double b = fmin(bits_to_double((unsigned long long)(t->base + c + 1) << t->shift), y_end);
-            fit_cell(t, a, b, 1, t->cell + (size_t)(n1 + n2 + c) * BFB_PGP_TABLE_STRIDE);
-        }
+        t->n_near = n_near;
+        t->n_open = n_open;
+        t->inv_h_near = 1.0 / h;
         double worst = 0.0;
-        for (int c = 0; c < n1; ++c)
-            worst = fmax(worst, check_cell(t, w_lo + c * h1, c + 1 == n1 ? 0.0 : w_lo + (c + 1) * h1, 0));
-        for (int c = 0; c < n2; ++c)
-            worst = fmax(worst, check_cell(t, c * h2, c + 1 == n2 ? t->w_s : (c + 1) * h2, 0));
-        for (int c = 0; c < n3; ++c) {
-            const double a = bits_to_double((unsigned long long)(t->base + c) << t->shift);
-            const double b = fmin(bits_to_double((unsigned long long)(t->base + c + 1) << t->shift), y_end);
-            worst = fmax(worst, check_cell(t, a, b, 1));
+        for (int pass = 0; pass < 2; ++pass) { /* fit every cell, then check every cell */
+            for (int c = 0; c < n_near; ++c) {
+                const double a = w_lo + c * h, b = c + 1 == n_near ? t->w_s : w_lo + (c + 1) * h;
+                if (pass == 0) fit_cell(t, a, b, 0, t->cell + (size_t)c * BFB_PGP_TABLE_STRIDE);
+                else worst = fmax(worst, check_cell(t, a, b, 0));
+            }
+            for (int c = 0; c < n_open; ++c) {
+                const double a = bits_to_double((unsigned long long)(t->base + c) << t->shift);
+                const double b = fmin(bits_to_double((unsigned long long)(t->base + c + 1) << t->shift), y_end);
+                if (pass == 0) fit_cell(t, a, b, 1, t->cell + (size_t)(n_near + c) * BFB_PGP_TABLE_STRIDE);
+                else worst = fmax(worst, check_cell(t, a, b, 1));
+            }
         }
         t->max_rel_error = worst;
-        if (worst <= tol) return 1;
+        if (worst <= tol) {
+            /* the home cell, the one that holds w = 0, and the exact range of w the
+             * evaluation finds in it (within the segment, [w_lo, w_s)) */
+            t->home = bfb_heat_pgp_table_near_cell(t, 0.0);
+            const double *next = t->home + BFB_PGP_TABLE_STRIDE;
+            t->home_lo = t->home == t->cell ? w_lo : near_cell_start(t, w_lo, 0.0, t->home);
+            t->home_hi = next == t->cell + (size_t)n_near * BFB_PGP_TABLE_STRIDE ? t->w_s
+                                                                                : near_cell_start(t, 0.0, t->w_s, next);
+            if (t->home_lo < w_lo) t->home_lo = w_lo;
+            return 1;
+        }
     }
     bfb_heat_pgp_table_free(t);
     return 0;

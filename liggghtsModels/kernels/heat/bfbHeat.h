@@ -63,14 +63,22 @@ double bfb_heat_pgp_range(double ri, double rj, const bfb_heat_lens *lens);
  * closed form above costs a logarithm, two square roots and several divisions per pair).
  * The table's variable is w = l^2 - (ri + rj)^2 (m^2), which a pair loop has from the
  * squared distance without a square root; w_end = l_end^2 - (ri + rj)^2 at the end of the
- * lens, l_end = R_L + r_s.  It holds f(w) = I/(w_end - w) (smooth and non-zero up to the
- * end of the lens) as piecewise polynomials of degree BFB_PGP_TABLE_DEGREE (Chebyshev
- * interpolants, stored as monomials in the cell variable t in [-1, 1]) on three segments
- * that end at the kinks of I, with x = l - (ri + rj) the signed gap:
- *   overlaps x in [x_lo, 0), x_lo = -0.1 r_s (cells uniform in w; deeper overlaps use the
- *   closed form), the clamped gaps x in [0, s) (uniform in w), and the open gaps
- *   [s, x_end), with cells uniform in log2(w/w_s) (2^k per octave, found from the bits of
- *   w/w_s: no logarithm; w_s is w at x = s).
+ * lens, l_end = R_L + r_s.  With x = l - (ri + rj) the signed gap, two segments end at
+ * the kinks of I:
+ * - near contact, x in [x_lo, s), x_lo = -0.1 r_s (deeper overlaps use the closed form):
+ *   wherever the gap is below s, including the contact itself.  There I has a kink at
+ *   contact, where R_in jumps from 0 to R_c: I = G - (pi/s) u_in, u_in = R_c^2 when
+ *   overlapping, 0 apart, and G = pi [u_s/s + the integral from s] is smooth through
+ *   contact (u_s, where the gap is s, and the integral above s do not depend on R_in).
+ *   The table holds G, and the evaluation subtracts (pi/s) R_c^2, for equal spheres
+ *   -(pi/(4 s)) w exactly.  Cells uniform in w, one of them centred on w = 0: a packed
+ *   bed's pairs, all within a small fraction of s of contact, lie in that one cell
+ *   (home_lo <= w < home_hi) on both sides of contact;
+ * - the open gaps [s, x_end): cells uniform in log2(w/w_s) (2^k per octave, found from
+ *   the bits of w/w_s: no logarithm; w_s is w at x = s).
+ * In each cell the table holds f = G/(w_end - w) (smooth and non-zero up to the end of
+ * the lens), as a polynomial of degree BFB_PGP_TABLE_DEGREE (a Chebyshev interpolant,
+ * stored as monomials in the cell variable t in [-1, 1]).
  * Build doubles the resolution until the table matches the closed form within 'tol'
  * relative to max(I, 1e-3 I(contact)) (I -> 0 at the end of the lens) at 9 points per
  * cell (none of them an interpolation node) and at both cell ends, and returns 0 (no
@@ -83,16 +91,20 @@ enum { BFB_PGP_TABLE_DEGREE = 7, BFB_PGP_TABLE_STRIDE = BFB_PGP_TABLE_DEGREE + 3
 typedef char bfb_heat_pgp_table_degree_is_7[BFB_PGP_TABLE_DEGREE == 7 ? 1 : -1];
 typedef struct {
     double ri, rj;       /* the size pair, as given */
+    int equal;           /* ri == rj: R_c^2 = -w/4 */
     bfb_heat_lens lens;
     double sum, sum_sq;  /* ri + rj (m), its square (m^2) */
     double l_end;        /* R_L + r_s (m) */
     double x_end, x_lo, s; /* m */
     double w_end, w_lo, w_s, inv_w_s; /* m^2, 1/m^2 */
-    int n1, n2, n3;      /* cells per segment */
-    double inv_h1, inv_h2; /* 1/m^2 */
-    int shift;           /* segment 3: cell = (bits(w/w_s) >> shift) - base */
+    double overlap_slope, overlap_quarter; /* pi/s and pi/(4 s), 1/m */
+    int n_near, n_open;  /* cells per segment */
+    double inv_h_near;   /* 1/m^2 */
+    int shift;           /* open gaps: cell = (bits(w/w_s) >> shift) - base */
     long long base;
-    double *cell;        /* (n1 + n2 + n3) x STRIDE: centre, 1/half-width, coefficients a0..aD */
+    double *cell;        /* (n_near + n_open) x STRIDE: centre, 1/half-width, coefficients a0..aD */
+    double home_lo, home_hi; /* m^2: the w the evaluation finds in the near cell that holds w = 0 */
+    const double *home;  /* that cell */
     double floor;        /* 1e-3 I(contact): the error scale near the end of the lens */
     double max_rel_error;
 } bfb_heat_pgp_table;
@@ -198,8 +210,25 @@ static inline double bfb_heat_exchange_factor_inline(double x)
     return -__builtin_expm1(-x) / x;
 }
 
-/* I (m) from the table at w (m^2); l (m) is used only by the closed form of the overlaps
- * deeper than the table. */
+/* The table's near-contact cell for w (m^2) in [w_lo, w_s) (bfb_heat_pgp_table). */
+static inline const double *bfb_heat_pgp_table_near_cell(const bfb_heat_pgp_table *t, double w)
+{
+    int k = (int)((w - t->w_lo) * t->inv_h_near);
+    if (k >= t->n_near) k = t->n_near - 1;
+    return t->cell + (long long)k * BFB_PGP_TABLE_STRIDE;
+}
+
+/* (pi/s) u_in, what the near-contact segment subtracts from G (bfb_heat_pgp_table): 0
+ * apart; overlapping, pi R_c^2/s, for equal spheres -(pi/(4 s)) w exactly (as the pair
+ * loops' R_c^2 = ((ri + rj)^2 - l^2)/4), else from the product form at l. */
+static inline double bfb_heat_pgp_table_overlap_term(const bfb_heat_pgp_table *t, double w, double l)
+{
+    if (!(w < 0.0)) return 0.0;
+    return t->equal ? t->overlap_quarter * -w : t->overlap_slope * bfb_heat_circle_radius_sq_inline(t->ri, t->rj, l);
+}
+
+/* I (m) from the table at w (m^2); l (m) is used by the overlap term of unequal spheres
+ * and by the closed form of the overlaps deeper than the table. */
 static inline double bfb_heat_pgp_table_w_inline(const bfb_heat_pgp_table *t, double w, double l)
 {
     if (!(w < t->w_end)) return 0.0;
@@ -210,19 +239,12 @@ static inline double bfb_heat_pgp_table_w_inline(const bfb_heat_pgp_table *t, do
         unsigned long long bits;
         __builtin_memcpy(&bits, &y, sizeof bits);
         long long k = (long long)(bits >> t->shift) - t->base;
-        if (k >= t->n3) k = t->n3 - 1;
+        if (k >= t->n_open) k = t->n_open - 1;
         if (k < 0) k = 0;
-        c = t->cell + (long long)(t->n1 + t->n2 + k) * BFB_PGP_TABLE_STRIDE;
+        c = t->cell + (long long)(t->n_near + k) * BFB_PGP_TABLE_STRIDE;
         v = y;
-    } else if (w >= 0.0) {
-        int k = (int)(w * t->inv_h2);
-        if (k >= t->n2) k = t->n2 - 1;
-        c = t->cell + (long long)(t->n1 + k) * BFB_PGP_TABLE_STRIDE;
-        v = w;
     } else if (w >= t->w_lo) {
-        int k = (int)((w - t->w_lo) * t->inv_h1);
-        if (k >= t->n1) k = t->n1 - 1;
-        c = t->cell + (long long)k * BFB_PGP_TABLE_STRIDE;
+        c = bfb_heat_pgp_table_near_cell(t, w);
         v = w;
     } else {
         return bfb_heat_pgp_integral(t->ri, t->rj, l, &t->lens);
@@ -234,7 +256,8 @@ static inline double bfb_heat_pgp_table_w_inline(const bfb_heat_pgp_table *t, do
     const double *a = c + 2, u2 = u * u, u4 = u2 * u2;
     const double p01 = a[0] + a[1] * u, p23 = a[2] + a[3] * u, p45 = a[4] + a[5] * u, p67 = a[6] + a[7] * u;
     const double p = (p01 + p23 * u2) + (p45 + p67 * u2) * u4;
-    return p * (t->w_end - w);
+    /* the four-pair path adds -(pi/(4 s)) min(w, 0), the same: + 0 changes no I >= 0 */
+    return p * (t->w_end - w) - bfb_heat_pgp_table_overlap_term(t, w, l);
 }
 
 /* w at the centre distance l, as the difference of squares factored (exact to rounding

@@ -154,10 +154,19 @@ typedef struct {
 
 BFB_AVX2 static inline void load_state4(const bfb_heat_state *s, const size_t offset[4], state4 *out)
 {
+    /* halves of records 0|2 and 1|3 loaded into one register each (the insert from memory
+     * is no shuffle), then in-lane unpacks: half the shuffles of a register transpose */
     const char *base = (const char *)s;
-    transpose4(_mm256_loadu_pd((const double *)(base + offset[0])), _mm256_loadu_pd((const double *)(base + offset[1])),
-               _mm256_loadu_pd((const double *)(base + offset[2])), _mm256_loadu_pd((const double *)(base + offset[3])),
-               &out->x, &out->y, &out->z, &out->T);
+    const double *r0 = (const double *)(base + offset[0]), *r1 = (const double *)(base + offset[1]);
+    const double *r2 = (const double *)(base + offset[2]), *r3 = (const double *)(base + offset[3]);
+    const __m256d xy02 = _mm256_insertf128_pd(_mm256_castpd128_pd256(_mm_loadu_pd(r0)), _mm_loadu_pd(r2), 1);
+    const __m256d xy13 = _mm256_insertf128_pd(_mm256_castpd128_pd256(_mm_loadu_pd(r1)), _mm_loadu_pd(r3), 1);
+    const __m256d zT02 = _mm256_insertf128_pd(_mm256_castpd128_pd256(_mm_loadu_pd(r0 + 2)), _mm_loadu_pd(r2 + 2), 1);
+    const __m256d zT13 = _mm256_insertf128_pd(_mm256_castpd128_pd256(_mm_loadu_pd(r1 + 2)), _mm_loadu_pd(r3 + 2), 1);
+    out->x = _mm256_unpacklo_pd(xy02, xy13);
+    out->y = _mm256_unpackhi_pd(xy02, xy13);
+    out->z = _mm256_unpacklo_pd(zT02, zT13);
+    out->T = _mm256_unpackhi_pd(zT02, zT13);
 }
 
 typedef struct {
@@ -224,6 +233,16 @@ BFB_AVX2 BFB_INLINE int sum_avx2_body(const bfb_heat_pairs_model *m, const bfb_h
     const __m256d reach_sq_u = _mm256_set1_pd(reach_one * reach_one);
     const __m256d lambda_u = _mm256_set1_pd((m->uniform_inv_c + m->uniform_inv_c) * m->h);
     const __m256d kg_half_u = _mm256_set1_pd(0.5 * (m->kg + m->kg));
+    /* pgp: the table's home cell (bfb_heat_pgp_table) and the overlap term's slope */
+    __m256d home[BFB_PGP_TABLE_STRIDE], home_lo = zero, home_hi = zero, overlap_quarter = zero;
+    for (int k = 0; k < BFB_PGP_TABLE_STRIDE; ++k) home[k] = pgp ? _mm256_set1_pd(t->home[k]) : zero;
+    if (pgp) {
+        home_lo = _mm256_set1_pd(t->home_lo);
+        home_hi = _mm256_set1_pd(t->home_hi);
+        overlap_quarter = _mm256_set1_pd(t->overlap_quarter);
+    }
+    /* read once: the compiler cannot keep them across the sums' stores (they might alias) */
+    const int exact = m->exact, liggghts_length = m->contact_mode == BFB_HEAT_CONTACT_LIGGGHTS;
     const int done = n & ~3;
     for (int p = 0; p < done; p += 4) {
         const bfb_pair *q = pairs + p;
@@ -284,7 +303,7 @@ BFB_AVX2 BFB_INLINE int sum_avx2_body(const bfb_heat_pairs_model *m, const bfb_h
                 rc = _mm256_blendv_pd(rc, _mm256_min_pd(a, b), inside);
                 rc = _mm256_and_pd(rc, _mm256_and_pd(within, in));
             }
-            const __m256d length = m->contact_mode == BFB_HEAT_CONTACT_LIGGGHTS
+            const __m256d length = liggghts_length
                                        ? _mm256_sqrt_pd(_mm256_mul_pd(_mm256_mul_pd(pi, rc), rc))
                                        : rc;
             __m256d factor = factor_all;
@@ -297,89 +316,77 @@ BFB_AVX2 BFB_INLINE int sum_avx2_body(const bfb_heat_pairs_model *m, const bfb_h
             h_pp = _mm256_mul_pd(factor, length);
         }
         if (pgp) {
-            /* bfb_heat_pgp_table_w_inline: the segment and cell of each lane, from
-             * w = rsq - (ri + rj)^2 */
+            /* bfb_heat_pgp_table_w_inline from w = rsq - (ri + rj)^2 */
             const __m256d w = _mm256_sub_pd(rsq, _mm256_set1_pd(t->sum_sq));
             const __m256d end = _mm256_and_pd(_mm256_cmp_pd(w, _mm256_set1_pd(t->w_end), _CMP_LT_OQ), in);
-            /* segment 1: the overlaps not deeper than the table */
-            const __m256d r1 = _mm256_and_pd(_mm256_cmp_pd(w, zero, _CMP_LT_OQ),
-                                             _mm256_cmp_pd(w, _mm256_set1_pd(t->w_lo), _CMP_GE_OQ));
+            /* A packed bed's pairs are all within a small fraction of s of contact, on either
+             * side: in the table's home cell, whose numbers the loop holds. */
+            const __m256d at_home = _mm256_and_pd(_mm256_cmp_pd(w, home_lo, _CMP_GE_OQ), _mm256_cmp_pd(w, home_hi, _CMP_LT_OQ));
             int fallback_bits = 0; /* lanes for the closed form */
-            __m256d v = w; /* the cell variable: w, or in segment 3 w/w_s */
-            int cells[4];  /* offsets of the lanes' cells, doubles */
-            /* A packed bed's four lanes (its list puts the pairs in contact first) mostly lie
-             * in one cell of segment 1 or one of segment 2, the overlaps and gaps being far
-             * smaller than those cells: its numbers are then broadcast, with no transpose. */
-            const double *shared = NULL;
-            const int not1 = _mm256_movemask_pd(_mm256_andnot_pd(r1, end));
-            __m256d r2 = zero; /* segment 2, needed only if not all in segment 1 */
-            int not2 = 1;
-            if (not1) {
-                r2 = _mm256_and_pd(_mm256_cmp_pd(w, zero, _CMP_GE_OQ), _mm256_cmp_pd(w, _mm256_set1_pd(t->w_s), _CMP_LT_OQ));
-                not2 = _mm256_movemask_pd(_mm256_andnot_pd(r2, end));
-            }
-            if (!not1 || !not2) {
-                /* every lane in the lens in segment 1, or every one in segment 2 (v = w in
-                 * both): the cells as the scalar code finds them; the lanes beyond the lens
-                 * read cell 0, unused */
-                const __m256d f = !not1 ? _mm256_mul_pd(_mm256_sub_pd(w, _mm256_set1_pd(t->w_lo)), _mm256_set1_pd(t->inv_h1))
-                                        : _mm256_mul_pd(w, _mm256_set1_pd(t->inv_h2));
-                const __m128i k = _mm_add_epi32(_mm_min_epi32(_mm256_cvttpd_epi32(_mm256_and_pd(f, end)),
-                                                              _mm_set1_epi32((!not1 ? t->n1 : t->n2) - 1)),
-                                                _mm_set1_epi32(!not1 ? 0 : t->n1));
-                if (_mm_movemask_epi8(_mm_cmpeq_epi32(k, _mm_shuffle_epi32(k, 0))) == 0xffff)
-                    shared = t->cell + _mm_cvtsi128_si32(k) * BFB_PGP_TABLE_STRIDE;
-                else
-                    _mm_storeu_si128((__m128i *)cells, _mm_mullo_epi32(k, _mm_set1_epi32(BFB_PGP_TABLE_STRIDE)));
-            } else {
-                const __m256d r3 = _mm256_cmp_pd(w, _mm256_set1_pd(t->w_s), _CMP_GE_OQ);
-                fallback_bits = _mm256_movemask_pd(_mm256_andnot_pd(_mm256_or_pd(_mm256_or_pd(r1, r2), r3), end));
-                const __m256d y = _mm256_mul_pd(w, _mm256_set1_pd(t->inv_w_s));
-                __m256i k3 = _mm256_sub_epi64(_mm256_srl_epi64(_mm256_castpd_si256(y), _mm_cvtsi32_si128(t->shift)),
-                                              _mm256_set1_epi64x(t->base));
-                const __m256i n3 = _mm256_set1_epi64x(t->n3 - 1);
-                k3 = _mm256_blendv_epi8(k3, n3, _mm256_cmpgt_epi64(k3, n3));
-                k3 = _mm256_blendv_epi8(k3, _mm256_setzero_si256(), _mm256_cmpgt_epi64(_mm256_setzero_si256(), k3));
-                k3 = _mm256_add_epi64(k3, _mm256_set1_epi64x(t->n1 + t->n2));
-                /* converted within int range in every lane (no invalid-conversion exception) */
-                const __m256d big = _mm256_set1_pd(1e9), small = _mm256_set1_pd(-1e9);
-                const __m256d f2 = _mm256_mul_pd(w, _mm256_set1_pd(t->inv_h2));
-                const __m256d f1 = _mm256_mul_pd(_mm256_sub_pd(w, _mm256_set1_pd(t->w_lo)), _mm256_set1_pd(t->inv_h1));
-                const __m128i k2 = _mm_min_epi32(_mm256_cvttpd_epi32(_mm256_min_pd(_mm256_max_pd(f2, small), big)), _mm_set1_epi32(t->n2 - 1));
-                const __m128i k1 = _mm_min_epi32(_mm256_cvttpd_epi32(_mm256_min_pd(_mm256_max_pd(f1, small), big)), _mm_set1_epi32(t->n1 - 1));
-                const __m256i c2 = _mm256_add_epi64(_mm256_cvtepi32_epi64(k2), _mm256_set1_epi64x(t->n1));
-                const __m256i c1 = _mm256_cvtepi32_epi64(k1);
-                __m256i row = _mm256_and_si256(c1, _mm256_castpd_si256(r1));
-                row = _mm256_blendv_epi8(row, c2, _mm256_castpd_si256(r2));
-                row = _mm256_blendv_epi8(row, k3, _mm256_castpd_si256(r3));
-                row = _mm256_and_si256(row, _mm256_castpd_si256(end)); /* other lanes read cell 0, unused */
-                /* the 64-bit cell numbers' low halves (below n1 + n2 + n3), times the stride */
-                const __m128i row32 = _mm256_castsi256_si128(_mm256_permutevar8x32_epi32(row, _mm256_setr_epi32(0, 2, 4, 6, 1, 3, 5, 7)));
-                _mm_storeu_si128((__m128i *)cells, _mm_mullo_epi32(row32, _mm_set1_epi32(BFB_PGP_TABLE_STRIDE)));
-                v = _mm256_blendv_pd(w, y, r3);
-            }
             __m256d poly;
-            if (shared) {
-                poly = cell_polynomial(v, _mm256_broadcast_sd(shared), _mm256_broadcast_sd(shared + 1),
-                                       _mm256_broadcast_sd(shared + 2), _mm256_broadcast_sd(shared + 3),
-                                       _mm256_broadcast_sd(shared + 4), _mm256_broadcast_sd(shared + 5),
-                                       _mm256_broadcast_sd(shared + 6), _mm256_broadcast_sd(shared + 7),
-                                       _mm256_broadcast_sd(shared + 8), _mm256_broadcast_sd(shared + 9));
+            if (!_mm256_movemask_pd(_mm256_andnot_pd(at_home, end))) {
+                poly = cell_polynomial(w, home[0], home[1], home[2], home[3], home[4], home[5], home[6], home[7], home[8], home[9]);
             } else {
-                /* each lane's cell: its ten numbers in three loads, transposed */
-                const double *c0p = t->cell + cells[0], *c1p = t->cell + cells[1];
-                const double *c2p = t->cell + cells[2], *c3p = t->cell + cells[3];
-                __m256d centre, inv_half_width, a0, a1, a2, a3, a4, a5;
-                transpose4(_mm256_loadu_pd(c0p), _mm256_loadu_pd(c1p), _mm256_loadu_pd(c2p), _mm256_loadu_pd(c3p),
-                           &centre, &inv_half_width, &a0, &a1);
-                transpose4(_mm256_loadu_pd(c0p + 4), _mm256_loadu_pd(c1p + 4), _mm256_loadu_pd(c2p + 4),
-                           _mm256_loadu_pd(c3p + 4), &a2, &a3, &a4, &a5);
-                const __m256d tail02 = _mm256_insertf128_pd(_mm256_castpd128_pd256(_mm_loadu_pd(c0p + 8)), _mm_loadu_pd(c2p + 8), 1);
-                const __m256d tail13 = _mm256_insertf128_pd(_mm256_castpd128_pd256(_mm_loadu_pd(c1p + 8)), _mm_loadu_pd(c3p + 8), 1);
-                poly = cell_polynomial(v, centre, inv_half_width, a0, a1, a2, a3, a4, a5, _mm256_unpacklo_pd(tail02, tail13),
-                                       _mm256_unpackhi_pd(tail02, tail13));
+                const __m256d near = _mm256_and_pd(_mm256_cmp_pd(w, _mm256_set1_pd(t->w_lo), _CMP_GE_OQ),
+                                                   _mm256_cmp_pd(w, _mm256_set1_pd(t->w_s), _CMP_LT_OQ));
+                const __m256d open = _mm256_cmp_pd(w, _mm256_set1_pd(t->w_s), _CMP_GE_OQ);
+                /* the near cells as bfb_heat_pgp_table_near_cell finds them, converted within
+                 * int range in every lane (no invalid-conversion exception); lanes beyond
+                 * the lens or in the other segments read cell 0, unused */
+                const __m256d f = _mm256_mul_pd(_mm256_sub_pd(w, _mm256_set1_pd(t->w_lo)), _mm256_set1_pd(t->inv_h_near));
+                const __m128i k_near = _mm_min_epi32(_mm256_cvttpd_epi32(_mm256_and_pd(_mm256_min_pd(f, _mm256_set1_pd(1e9)), near)),
+                                                     _mm_set1_epi32(t->n_near - 1));
+                __m256d v = w; /* the cell variable: w, or in the open gaps w/w_s */
+                int cells[4];  /* offsets of the lanes' cells, doubles */
+                const double *shared = NULL;
+                if (!_mm256_movemask_pd(_mm256_andnot_pd(near, end))) {
+                    /* every lane in the lens near contact: one cell is common still */
+                    if (_mm_movemask_epi8(_mm_cmpeq_epi32(k_near, _mm_shuffle_epi32(k_near, 0))) == 0xffff)
+                        shared = t->cell + _mm_cvtsi128_si32(k_near) * BFB_PGP_TABLE_STRIDE;
+                    else
+                        _mm_storeu_si128((__m128i *)cells, _mm_mullo_epi32(k_near, _mm_set1_epi32(BFB_PGP_TABLE_STRIDE)));
+                } else {
+                    fallback_bits = _mm256_movemask_pd(_mm256_andnot_pd(_mm256_or_pd(near, open), end));
+                    const __m256d y = _mm256_mul_pd(w, _mm256_set1_pd(t->inv_w_s));
+                    __m256i k_open = _mm256_sub_epi64(_mm256_srl_epi64(_mm256_castpd_si256(y), _mm_cvtsi32_si128(t->shift)),
+                                                      _mm256_set1_epi64x(t->base));
+                    const __m256i last = _mm256_set1_epi64x(t->n_open - 1);
+                    k_open = _mm256_blendv_epi8(k_open, last, _mm256_cmpgt_epi64(k_open, last));
+                    k_open = _mm256_blendv_epi8(k_open, _mm256_setzero_si256(), _mm256_cmpgt_epi64(_mm256_setzero_si256(), k_open));
+                    k_open = _mm256_add_epi64(k_open, _mm256_set1_epi64x(t->n_near));
+                    __m256i row = _mm256_blendv_epi8(_mm256_cvtepi32_epi64(k_near), k_open, _mm256_castpd_si256(open));
+                    row = _mm256_and_si256(row, _mm256_castpd_si256(end));
+                    /* the 64-bit cell numbers' low halves (below n_near + n_open), times the stride */
+                    const __m128i row32 = _mm256_castsi256_si128(_mm256_permutevar8x32_epi32(row, _mm256_setr_epi32(0, 2, 4, 6, 1, 3, 5, 7)));
+                    _mm_storeu_si128((__m128i *)cells, _mm_mullo_epi32(row32, _mm_set1_epi32(BFB_PGP_TABLE_STRIDE)));
+                    v = _mm256_blendv_pd(w, y, open);
+                }
+                if (shared) {
+                    poly = cell_polynomial(v, _mm256_broadcast_sd(shared), _mm256_broadcast_sd(shared + 1),
+                                           _mm256_broadcast_sd(shared + 2), _mm256_broadcast_sd(shared + 3),
+                                           _mm256_broadcast_sd(shared + 4), _mm256_broadcast_sd(shared + 5),
+                                           _mm256_broadcast_sd(shared + 6), _mm256_broadcast_sd(shared + 7),
+                                           _mm256_broadcast_sd(shared + 8), _mm256_broadcast_sd(shared + 9));
+                } else {
+                    /* each lane's cell: its ten numbers in three loads, transposed */
+                    const double *c0p = t->cell + cells[0], *c1p = t->cell + cells[1];
+                    const double *c2p = t->cell + cells[2], *c3p = t->cell + cells[3];
+                    __m256d centre, inv_half_width, a0, a1, a2, a3, a4, a5;
+                    transpose4(_mm256_loadu_pd(c0p), _mm256_loadu_pd(c1p), _mm256_loadu_pd(c2p), _mm256_loadu_pd(c3p),
+                               &centre, &inv_half_width, &a0, &a1);
+                    transpose4(_mm256_loadu_pd(c0p + 4), _mm256_loadu_pd(c1p + 4), _mm256_loadu_pd(c2p + 4),
+                               _mm256_loadu_pd(c3p + 4), &a2, &a3, &a4, &a5);
+                    const __m256d tail02 = _mm256_insertf128_pd(_mm256_castpd128_pd256(_mm_loadu_pd(c0p + 8)), _mm_loadu_pd(c2p + 8), 1);
+                    const __m256d tail13 = _mm256_insertf128_pd(_mm256_castpd128_pd256(_mm_loadu_pd(c1p + 8)), _mm_loadu_pd(c3p + 8), 1);
+                    poly = cell_polynomial(v, centre, inv_half_width, a0, a1, a2, a3, a4, a5, _mm256_unpacklo_pd(tail02, tail13),
+                                           _mm256_unpackhi_pd(tail02, tail13));
+                }
             }
-            __m256d integral = _mm256_and_pd(_mm256_mul_pd(poly, _mm256_sub_pd(_mm256_set1_pd(t->w_end), w)), end);
+            /* G (w_end - w) less the overlap term -(pi/(4 s)) min(w, 0) of equal spheres
+             * (bfb_heat_pgp_table_overlap_term; the other lanes add 0) */
+            __m256d integral = _mm256_add_pd(_mm256_mul_pd(poly, _mm256_sub_pd(_mm256_set1_pd(t->w_end), w)),
+                                             _mm256_mul_pd(overlap_quarter, _mm256_min_pd(w, zero)));
+            integral = _mm256_and_pd(integral, end);
             if (fallback_bits) {
                 double integral_lane[4], rsq_lane[4];
                 _mm256_storeu_pd(integral_lane, integral);
@@ -398,7 +405,7 @@ BFB_AVX2 BFB_INLINE int sum_avx2_body(const bfb_heat_pairs_model *m, const bfb_h
             h_pgp = _mm256_mul_pd(kg_half, integral);
         }
         __m256d phi = one;
-        if (m->exact) {
+        if (exact) {
             const __m256d lambda = uniform ? lambda_u : _mm256_mul_pd(_mm256_add_pd(AA.inv_c, BB.inv_c), h);
             const __m256d xx = _mm256_mul_pd(_mm256_add_pd(h_pp, h_pgp), lambda);
             phi = _mm256_add_pd(one, _mm256_mul_pd(xx, _mm256_add_pd(s1, _mm256_mul_pd(xx, _mm256_sub_pd(s2, _mm256_mul_pd(xx, s3))))));
@@ -473,7 +480,7 @@ void bfb_heat_pairs_sum(const bfb_heat_pairs_model *model, const bfb_heat_partic
 #ifdef BFB_HEAT_PAIRS_AVX2
     static int available = -1;
     if (available < 0) available = bfb_heat_pairs_simd_available();
-    if (model->simd && available && !across && !model->group_only && (!model->pgp || model->table))
+    if (model->simd && available && !across && !model->group_only && (!model->pgp || (model->table && model->table->equal)))
         done = sum_avx2(model, particles, pairs, n, sums);
 #endif
     sum_scalar_dispatch(model, across, particles, pairs + done, n - done, sums);

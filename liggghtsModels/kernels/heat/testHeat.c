@@ -219,6 +219,14 @@ static void test_pgp_table(void)
             BFB_CHECK(built);
             if (!built) continue;
             BFB_CHECK(t.max_rel_error <= tols[m]);
+            /* the home cell holds w = 0, and [home_lo, home_hi) is exactly where the
+             * evaluation finds it (the four-pair path tests these bounds instead) */
+            BFB_CHECK(t.home == bfb_heat_pgp_table_near_cell(&t, 0.0));
+            BFB_CHECK(t.home_lo < 0.0 && t.home_hi > 0.0 && t.home_hi <= t.w_s && t.home_lo >= t.w_lo);
+            BFB_CHECK(bfb_heat_pgp_table_near_cell(&t, t.home_lo) == t.home);
+            BFB_CHECK(bfb_heat_pgp_table_near_cell(&t, nextafter(t.home_hi, 0.0)) == t.home);
+            BFB_CHECK(t.home_lo == t.w_lo || bfb_heat_pgp_table_near_cell(&t, nextafter(t.home_lo, -1.0)) != t.home);
+            BFB_CHECK(t.home_hi == t.w_s || bfb_heat_pgp_table_near_cell(&t, t.home_hi) != t.home);
             double worst = 0.0;
             const double lo = ri + rj - 0.2 * fmin(ri, rj), hi = bfb_heat_pgp_range(ri, rj, &lenses[m]) * 1.01;
             for (int n = 0; n <= 200000; ++n) {
@@ -242,8 +250,8 @@ static void test_pgp_table(void)
                 BFB_CHECK_CLOSE(bfb_heat_pgp_table_integral(&t, (ri + rj) * (1 - 1e-12)), at, 1e-6);
                 BFB_CHECK_CLOSE(bfb_heat_pgp_table_integral(&t, (ri + rj) * (1 + 1e-12)), at, 1e-6);
             }
-            printf("pgp table r %.2f/%.2f lens %.1f min_gap %.0e: %d+%d+%d cells, build check %.1e, sweep %.1e\n",
-                   ri / R, rj / R, lenses[m].lens, lenses[m].min_gap, t.n1, t.n2, t.n3, t.max_rel_error, worst);
+            printf("pgp table r %.2f/%.2f lens %.1f min_gap %.0e: %d+%d cells, build check %.1e, sweep %.1e\n",
+                   ri / R, rj / R, lenses[m].lens, lenses[m].min_gap, t.n_near, t.n_open, t.max_rel_error, worst);
             bfb_heat_pgp_table_free(&t);
         }
 }
