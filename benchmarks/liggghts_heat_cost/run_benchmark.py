@@ -68,6 +68,11 @@ def loop_times(log):
             for t, n in re.findall(r"Loop time of (\S+) on \d+ procs for (\d+) steps", log)]
 
 
+def pair_times(log):
+    """seconds per step in the pair style (LIGGGHTS's 'Pair time') of every run, in order"""
+    return [float(t) for t in re.findall(r"^Pair  time \(%\) = (\S+)", log, re.M)]
+
+
 def loop_time(log):
     return loop_times(log)[-1][0]
 
@@ -138,10 +143,10 @@ def main():
             v = dict(restart=restart, steps=a.steps, rounds=a.repeat, dumpEvery=0, hasTemp=0,
                      heatFix='print "paired measurement: %s"' % name, testFix=test, undoFix=undo)
             log = liggghts(a.launcher, "in.paired", os.path.join(HERE, "runs", "cost", name.replace(" ", "_")), v)
-            loops = [t for t, n in loop_times(log) if n == a.steps]
-            if len(loops) != 2 * a.repeat:
-                sys.exit("%s: expected %d measured runs, found %d" % (name, 2 * a.repeat, len(loops)))
-            return loops[0::2], loops[1::2]
+            runs = [(t, p / n if n else 0.0) for (t, n), p in zip(loop_times(log), pair_times(log)) if n == a.steps]
+            if len(runs) != 2 * a.repeat:
+                sys.exit("%s: expected %d measured runs, found %d" % (name, 2 * a.repeat, len(runs)))
+            return runs[0::2], runs[1::2]
 
         names = list(configs)
         if a.only:
@@ -150,17 +155,26 @@ def main():
             if unknown:
                 sys.exit("--only: unknown configuration(s) %s; allowed: %s" % (unknown, ", ".join(names)))
             names = wanted
-        ratios, times, plains = {}, {}, {}
+        # Beside the ratio of loop times, LIGGGHTS's own breakdown: the fixes add nothing to
+        # the pair style's time (its ratio is reported), so the time outside the pair style
+        # that a configuration adds, over plain's loop time, estimates the same ratio without
+        # the pair style's share of the host's noise (most of a step).
+        ratios, times, plains, pair_ratios, outside_ratios = {}, {}, {}, {}, {}
         for name in names:
-            plain_t, test_t = paired(name, configs[name])
+            plain_runs, test_runs = paired(name, configs[name])
+            plain_t, test_t = [t for t, _ in plain_runs], [t for t, _ in test_runs]
             ratios[name] = [t / p for t, p in zip(test_t, plain_t)]
+            pair_ratios[name] = [tp / pp for (_, tp), (_, pp) in zip(test_runs, plain_runs)]
+            outside_ratios[name] = [1.0 + ((t - tp) - (p - pp)) / p for (t, tp), (p, pp) in zip(test_runs, plain_runs)]
             times[name], plains[name] = test_t, plain_t
-            print("%-22s ratio median %.3f (pairs %s); plain %.3e .. %.3e s/step"
+            print("%-22s ratio median %.3f (pairs %s); pair style %.3f; outside it %.3f; plain %.3e .. %.3e s/step"
                   % (name, statistics.median(ratios[name]), " ".join("%.3f" % r for r in ratios[name]),
+                     statistics.median(pair_ratios[name]), statistics.median(outside_ratios[name]),
                      min(plain_t), max(plain_t)), flush=True)
         result["cost_focus" if a.only else "cost"] = {"steps": a.steps, "repeat": a.repeat, "method": "paired in one process (in.paired)",
                           "seconds_per_step": times, "plain_seconds_per_step": plains, "ratios": ratios,
-                          "median_ratio": {k: statistics.median(v) for k, v in ratios.items()}}
+                          "median_ratio": {k: statistics.median(v) for k, v in ratios.items()},
+                          "pair_style_ratios": pair_ratios, "outside_pair_style_ratios": outside_ratios}
         json.dump(result, open(out_json, "w"), indent=1)
 
     if not a.skip_error:
@@ -218,13 +232,24 @@ def main():
                % ("A closer look: " if key == "cost_focus" else "", c["repeat"], c["steps"]),
                "", "In one process per configuration (in.paired): %d steps of plain LIGGGHTS, then %d with the "
                "configuration, %d times; ratio of each pair's loop times (setup excluded). Median and range over "
-               "the pairs." % (c["steps"], c["steps"], c["repeat"]), "",
-               "| configuration | plain s/step (median) | s/step (median) | ratio (median) | ratio range |",
-               "|---|---|---|---|---|"]
+               "the pairs. From LIGGGHTS's timer breakdown of the same runs: the pair style's time, configuration "
+               "over plain (the fixes leave it alone), and 1 + (the time the configuration adds outside the pair "
+               "style) / (plain's loop time): the same ratio without the noise of the pair style's share of the "
+               "step." % (c["steps"], c["steps"], c["repeat"]), "",
+               "| configuration | plain s/step (median) | s/step (median) | ratio (median) | ratio range "
+               "| pair style's time ratio | added outside the pair style, as a ratio |",
+               "|---|---|---|---|---|---|---|"]
         for k, v in c["ratios"].items():
-            md.append("| %s | %.4e | %.4e | %.3f | %.3f-%.3f |" % (
+            extra = ""
+            if "outside_pair_style_ratios" in c:
+                o = c["outside_pair_style_ratios"][k]
+                extra = "%.3f | %.3f (%.3f-%.3f)" % (statistics.median(c["pair_style_ratios"][k]), statistics.median(o),
+                                                    min(o), max(o))
+            else:
+                extra = "- | -"
+            md.append("| %s | %.4e | %.4e | %.3f | %.3f-%.3f | %s |" % (
                 k, statistics.median(c["plain_seconds_per_step"][k]), statistics.median(c["seconds_per_step"][k]),
-                c["median_ratio"][k], min(v), max(v)))
+                c["median_ratio"][k], min(v), max(v), extra))
         md.append("")
     if "error" in result:
         e = result["error"]

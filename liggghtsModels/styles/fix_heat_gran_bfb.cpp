@@ -66,7 +66,9 @@ FixHeatGranBfb::FixHeatGranBfb(LAMMPS *lmp, int narg, char **arg)
       fixGasConductivity_(nullptr), fixTenv_(nullptr), fixCapacity_(nullptr),
       fixConductivity_(nullptr), temp_(nullptr), heatFlux_(nullptr), heatSource_(nullptr),
       qpp_(nullptr), qpgp_(nullptr), qrad_(nullptr), qgp_(nullptr), contacts_(nullptr),
-      usePgpTable_(true), simd_(true), heldFluxesBeforePostForce_(true), sumsPending_(false), radiationPending_(false), environmentMean4_(0.0), pairListBuilds_(-1), packedLocal_(-1), packedAll_(-1),
+      usePgpTable_(true), simd_(true), heldFluxesBeforePostForce_(true), sumsPending_(false),
+      radiationPending_(false), environmentMean4_(0.0), inverseCapacityBuilds_(-1), inverseCapacityAtoms_(-1),
+      pairListBuilds_(-1), packedLocal_(-1), packedAll_(-1),
       radiusLo_(0.0), radiusHi_(0.0), uniformInvC_(0.0), ghostCutoff_(0.0),
       savedGhostCutoff_(0.0), packedState_(nullptr), packed_(nullptr), accumulators_(nullptr), pairBufferSize_(0)
 {
@@ -338,6 +340,7 @@ void FixHeatGranBfb::init()
         comm->cutghostuser = ghostCutoff_;
     }
     pairListBuilds_ = -1; // a new run: records and list afresh
+    inverseCapacityBuilds_ = -1;
     if (sumsPending_) { // a run stopped between pre_force and final_integrate
         updatePointers();
         writeSums(atom->nlocal);
@@ -492,15 +495,36 @@ void FixHeatGranBfb::evaluate()
     }
 }
 
+const double *FixHeatGranBfb::inverseCapacities()
+{
+    const int nlocal = atom->nlocal;
+    if (neighbor->ncalls == inverseCapacityBuilds_ && nlocal == inverseCapacityAtoms_) return inverseCapacity_.data();
+    if ((int)inverseCapacity_.size() < nlocal) inverseCapacity_.resize(nlocal);
+    const double *const rmass = atom->rmass, *const capacity = capacity_.data();
+    const int *const type = atom->type;
+    double *const inverse = inverseCapacity_.data();
+    for (int i = 0; i < nlocal; ++i) inverse[i] = 1.0 / (rmass[i] * capacity[type[i]]); // as the pair records'
+    inverseCapacityBuilds_ = neighbor->ncalls;
+    inverseCapacityAtoms_ = nlocal;
+    return inverse;
+}
+
+FixHeatGranBfb::Radiation FixHeatGranBfb::radiation() const
+{
+    return Radiation{tenvMode_ == TENV_MEAN, emissivity_, tenv_, environmentMean4_,
+                     fixTenv_ ? fixTenv_->vector_atom : nullptr};
+}
+
 void FixHeatGranBfb::computeRadiation()
 {
     updatePointers();
     const int nlocal = atom->nlocal;
     const int *const mask = atom->mask;
     const double *const radius = atom->radius, *const temp = temp_;
-    const double *const tenvAtom = fixTenv_ ? fixTenv_->vector_atom : nullptr;
     double *const qrad = qrad_;
-    for (int i = 0; i < nlocal; ++i) qrad[i] = (mask[i] & groupbit) ? radiationFlux(radius[i], temp[i], tenvAtom, i) : 0.0;
+    const Radiation rad = radiation();
+    const int bit = groupbit;
+    for (int i = 0; i < nlocal; ++i) qrad[i] = (mask[i] & bit) ? rad.flux(radius[i], temp[i], i) : 0.0;
     radiationPending_ = false;
 }
 
@@ -552,9 +576,8 @@ void FixHeatGranBfb::final_integrate()
     updatePointers();
     const double dt = update->dt;
     const int nlocal = atom->nlocal;
-    const int *mask = atom->mask, *type = atom->type;
-    const double *rmass = atom->rmass;
-    const double *const capacity = capacity_.data();
+    const int *mask = atom->mask;
+    const double *const inverseCapacity = inverseCapacities();
     double *const temp = temp_, *const qgp = qgp_, *const heatFlux = heatFlux_;
     const double *const heatSource = heatSource_;
     double *const qpp = qpp_, *const qpgp = qpgp_, *const contacts = contacts_;
@@ -569,8 +592,8 @@ void FixHeatGranBfb::final_integrate()
     const bool radiationNow = radiationPending_;
     radiationPending_ = false;
     const double *const radius = atom->radius;
-    const double *const tenvAtom = fixTenv_ ? fixTenv_->vector_atom : nullptr;
     double *const qradOut = radiationNow ? qrad_ : nullptr;
+    const Radiation rad = radiation();
     for (int i = 0; i < nlocal; ++i) {
         if (pending) {
             if (qpp) qpp[i] = pending[i].pp;
@@ -582,7 +605,7 @@ void FixHeatGranBfb::final_integrate()
             if (qradOut) qradOut[i] = 0.0;
             continue;
         }
-        if (qradOut) qradOut[i] = radiationFlux(radius[i], temp[i], tenvAtom, i);
+        if (qradOut) qradOut[i] = rad.flux(radius[i], temp[i], i);
         double own = 0.0;
         if (needOwn) {
             if (qpp) own += qpp[i];
@@ -592,7 +615,7 @@ void FixHeatGranBfb::final_integrate()
         const double total = added ? heatFlux[i] : heatFlux[i] + own; // W
         if (qgp) qgp[i] = total - own;
         heatFlux[i] = total;
-        temp[i] = bfb_heat_advance(temp[i], total + heatSource[i], rmass[i] * capacity[type[i]], dt);
+        temp[i] = bfb_heat_advance(temp[i], total + heatSource[i], inverseCapacity[i], dt);
     }
 }
 

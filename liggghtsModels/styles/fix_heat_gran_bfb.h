@@ -120,14 +120,29 @@ private:
     bool radiationPending_;
     double environmentMean4_;
     void computeRadiation();
-    double radiationFlux(double radius, double temperature, const double *tenvAtom, int i) const
-    {
-        if (tenvMode_ == TENV_MEAN) {
-            const double t2 = temperature * temperature;
-            return emissivity_ * BFB_STEFAN_BOLTZMANN * 4.0 * M_PI * radius * radius * (environmentMean4_ - t2 * t2);
+    // q_rad of one atom (W): the parameters as locals of the caller's loop (members would
+    // be reloaded after every store to a double array, which might alias them)
+    struct Radiation {
+        bool mean;
+        double emissivity, tenv, mean4; // -, K, K^4
+        const double *tenvAtom;         // K, or null
+        double flux(double radius, double temperature, int i) const
+        {
+            if (mean) {
+                const double t2 = temperature * temperature;
+                return emissivity * BFB_STEFAN_BOLTZMANN * 4.0 * M_PI * radius * radius * (mean4 - t2 * t2);
+            }
+            return bfb_heat_radiation_inline(emissivity, radius, temperature, tenvAtom ? tenvAtom[i] : tenv);
         }
-        return bfb_heat_radiation_inline(emissivity_, radius, temperature, tenvAtom ? tenvAtom[i] : tenv_);
-    }
+    };
+    Radiation radiation() const;
+    // 1/(m c_p) of each local atom, 1/(J/K), for the pass that advances T (a product, not a
+    // division per atom): recomputed at each re-neighbouring, when atoms change index (as
+    // the pair records' are; masses are taken to change only then), and each run
+    const double *inverseCapacities();
+    std::vector<double> inverseCapacity_;
+    bigint inverseCapacityBuilds_;
+    int inverseCapacityAtoms_;
     std::vector<double> contactFactor_;
     bool reservePairBuffers(int n); // true if the buffers moved (their contents lost)
     double pairReach(double rmax) const; // m: the longest centre distance of a pair

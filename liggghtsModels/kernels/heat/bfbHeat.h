@@ -285,11 +285,12 @@ static inline double bfb_heat_radiation_inline(double emissivity, double radius,
     return emissivity * BFB_STEFAN_BOLTZMANN * area * diff4;
 }
 
-/* Explicit update of one particle over h: T + h (q_total)/(m c_p).  Inline: a DEM code
- * calls it for every atom at every step. */
-static inline double bfb_heat_advance(double temperature, double q_total, double heat_capacity, double h)
+/* Explicit update of one particle over h: T + h q_total/(m c_p), with 1/(m c_p) given (K/J):
+ * the per-atom loops keep the inverse, a product instead of a division per atom.  Inline:
+ * a DEM code calls it for every atom at every step. */
+static inline double bfb_heat_advance(double temperature, double q_total, double inverse_capacity, double h)
 {
-    return temperature + h * q_total / heat_capacity;
+    return temperature + h * q_total * inverse_capacity;
 }
 
 #ifdef __cplusplus

@@ -329,8 +329,8 @@ static void test_pair_and_exchange(void)
         bfb_heat_pair_flux f;
         bfb_heat_pair(&model, &a, &b, l, h, &f);
         const double q = f.q_pp + f.q_pgp;
-        ta = bfb_heat_advance(ta, q, a.heat_capacity, h);
-        tb = bfb_heat_advance(tb, -q, b.heat_capacity, h);
+        ta = bfb_heat_advance(ta, q, 1.0 / a.heat_capacity, h);
+        tb = bfb_heat_advance(tb, -q, 1.0 / b.heat_capacity, h);
     }
     BFB_CHECK_CLOSE(ta - tb, 600.0 * exp(-lambda * 20 * h), 1e-12);
     BFB_CHECK_CLOSE(ta * a.heat_capacity + tb * b.heat_capacity, 900.0 * a.heat_capacity + 300.0 * b.heat_capacity, 1e-15);
@@ -342,8 +342,8 @@ static void test_pair_and_exchange(void)
         a.temperature = ta; b.temperature = tb;
         bfb_heat_pair_flux f;
         bfb_heat_pair(&model, &a, &b, l, h2, &f);
-        ta = bfb_heat_advance(ta, f.q_pp + f.q_pgp, a.heat_capacity, h2);
-        tb = bfb_heat_advance(tb, -(f.q_pp + f.q_pgp), b.heat_capacity, h2);
+        ta = bfb_heat_advance(ta, f.q_pp + f.q_pgp, 1.0 / a.heat_capacity, h2);
+        tb = bfb_heat_advance(tb, -(f.q_pp + f.q_pgp), 1.0 / b.heat_capacity, h2);
     }
     BFB_CHECK_CLOSE(ta - tb, 600.0 * pow(1 - 0.01, 50), 1e-12);
     /* modes off: nothing */
