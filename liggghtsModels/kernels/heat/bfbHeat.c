@@ -310,6 +310,21 @@ int bfb_heat_pgp_table_build(bfb_heat_pgp_table *t, double ri, double rj, const 
             t->home_hi = next == t->cell + (size_t)n_near * BFB_PGP_TABLE_STRIDE ? t->w_s
                                                                                 : near_cell_start(t, 0.0, t->w_s, next);
             if (t->home_lo < w_lo) t->home_lo = w_lo;
+            /* I is largest about contact: sampled uniformly in l from one centre inside the
+             * other sphere (I = 0) to the end of the lens, and geometrically in the gap on
+             * both sides of contact and of s; twice that is the bound */
+            double largest = 0.0;
+            for (int k = 0; k <= 4000; ++k) {
+                const double l = rb + (t->l_end - rb) * k / 4000.0;
+                largest = fmax(largest, bfb_heat_pgp_integral(ri, rj, l, lens));
+            }
+            for (int k = -60; k <= 8; ++k)
+                for (int side = -1; side <= 1; side += 2) {
+                    const double gap = side * t->s * ldexp(1.0, k);
+                    largest = fmax(largest, bfb_heat_pgp_integral(ri, rj, t->sum + gap, lens));
+                    largest = fmax(largest, bfb_heat_pgp_integral(ri, rj, t->sum + t->s + gap, lens));
+                }
+            t->max_integral = 2.0 * largest;
             return 1;
         }
     }

@@ -106,6 +106,9 @@ typedef struct {
     double home_lo, home_hi; /* m^2: the w the evaluation finds in the near cell that holds w = 0 */
     const double *home;  /* that cell */
     double floor;        /* 1e-3 I(contact): the error scale near the end of the lens */
+    double max_integral; /* m: twice the largest I over all l (sampled through both kinks and
+                          * the deep overlaps): a bound, so that a pair loop may know that
+                          * the exchange factor's argument stays small */
     double max_rel_error;
 } bfb_heat_pgp_table;
 

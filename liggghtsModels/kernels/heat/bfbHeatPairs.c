@@ -143,30 +143,24 @@ __attribute__((target("avx2"))) static inline void transpose4(__m256d a, __m256d
 
 #define BFB_AVX2 __attribute__((target("avx2")))
 
-/* Four particles' per-step records: one 32-byte load each (not four gathers), transposed.
- * 'offset': each particle's byte offset, 32 per index, the same in the sums (the offsets
- * are computed once per lane: they are integer work on the ports the vectors use).
- * Unaligned loads: the caller's records need no particular alignment (the fix's are
- * 64-byte aligned, where these cost the same as aligned ones). */
+/* Four pairs' differences of their per-step records, i's less j's: (dx, dy, dz, T_i - T_j)
+ * as one 32-byte subtraction per pair, transposed once into four vectors (fewer
+ * instructions than transposing both sides' records and subtracting).  'oi', 'oj': the
+ * atoms' byte offsets, 32 per index, the same in the sums (computed once per lane: they
+ * are integer work on the ports the vectors use).  Unaligned loads: the caller's records
+ * need no particular alignment (the fix's are 64-byte aligned, where these cost the same
+ * as aligned ones). */
 typedef struct {
-    __m256d x, y, z, T;
-} state4;
+    __m256d dx, dy, dz, dT;
+} diff4;
 
-BFB_AVX2 static inline void load_state4(const bfb_heat_state *s, const size_t offset[4], state4 *out)
+BFB_AVX2 static inline void load_differences4(const bfb_heat_state *s, const size_t oi[4], const size_t oj[4], diff4 *out)
 {
-    /* halves of records 0|2 and 1|3 loaded into one register each (the insert from memory
-     * is no shuffle), then in-lane unpacks: half the shuffles of a register transpose */
     const char *base = (const char *)s;
-    const double *r0 = (const double *)(base + offset[0]), *r1 = (const double *)(base + offset[1]);
-    const double *r2 = (const double *)(base + offset[2]), *r3 = (const double *)(base + offset[3]);
-    const __m256d xy02 = _mm256_insertf128_pd(_mm256_castpd128_pd256(_mm_loadu_pd(r0)), _mm_loadu_pd(r2), 1);
-    const __m256d xy13 = _mm256_insertf128_pd(_mm256_castpd128_pd256(_mm_loadu_pd(r1)), _mm_loadu_pd(r3), 1);
-    const __m256d zT02 = _mm256_insertf128_pd(_mm256_castpd128_pd256(_mm_loadu_pd(r0 + 2)), _mm_loadu_pd(r2 + 2), 1);
-    const __m256d zT13 = _mm256_insertf128_pd(_mm256_castpd128_pd256(_mm_loadu_pd(r1 + 2)), _mm_loadu_pd(r3 + 2), 1);
-    out->x = _mm256_unpacklo_pd(xy02, xy13);
-    out->y = _mm256_unpackhi_pd(xy02, xy13);
-    out->z = _mm256_unpacklo_pd(zT02, zT13);
-    out->T = _mm256_unpackhi_pd(zT02, zT13);
+    __m256d d[4];
+    for (int k = 0; k < 4; ++k)
+        d[k] = _mm256_sub_pd(_mm256_loadu_pd((const double *)(base + oi[k])), _mm256_loadu_pd((const double *)(base + oj[k])));
+    transpose4(d[0], d[1], d[2], d[3], &out->dx, &out->dy, &out->dz, &out->dT);
 }
 
 typedef struct {
@@ -243,18 +237,28 @@ BFB_AVX2 BFB_INLINE int sum_avx2_body(const bfb_heat_pairs_model *m, const bfb_h
     }
     /* read once: the compiler cannot keep them across the sums' stores (they might alias) */
     const int exact = m->exact, liggghts_length = m->contact_mode == BFB_HEAT_CONTACT_LIGGGHTS;
+    /* The exchange factor's series serves x = lambda H below 1e-3 (bfb_heat_exchange_factor_inline).
+     * In a bed of one size, one material and one k_g, H is at most factor r (sqrt(pi) r for
+     * LIGGGHTS's length) + k_g max_integral: when lambda times that is below 1e-3, every
+     * lane's x is, and no lane needs the range check. */
+    int phi_checked = 1;
+    if (uniform && !kg) {
+        const double length_max = liggghts_length ? sqrt(3.14159265358979323846) * r_one : r_one;
+        const double h_max = (cond ? m->contact_factor[m->ntypes1 + 1] * length_max : 0.0)
+                             + (pgp ? 0.5 * (m->kg + m->kg) * t->max_integral : 0.0);
+        phi_checked = !((m->uniform_inv_c + m->uniform_inv_c) * m->h * h_max < 1e-3);
+    }
     const int done = n & ~3;
     for (int p = 0; p < done; p += 4) {
         const bfb_pair *q = pairs + p;
-        state4 A, B;
+        diff4 D;
         size_t oi[4], oj[4]; /* bytes */
         for (int k = 0; k < 4; ++k) {
             oi[k] = (size_t)(unsigned)q[k].i * sizeof(bfb_heat_state);
             oj[k] = (size_t)(unsigned)q[k].j * sizeof(bfb_heat_state);
         }
-        load_state4(state, oi, &A);
-        load_state4(state, oj, &B);
-        const __m256d dx = _mm256_sub_pd(A.x, B.x), dy = _mm256_sub_pd(A.y, B.y), dz = _mm256_sub_pd(A.z, B.z);
+        load_differences4(state, oi, oj, &D);
+        const __m256d dx = D.dx, dy = D.dy, dz = D.dz;
         const __m256d rsq = _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(dx, dx), _mm256_mul_pd(dy, dy)), _mm256_mul_pd(dz, dz));
         atom4 AA, BB;
         __m256d ri = r_u, rj = r_u, contact = contact_u, reach_sq = reach_sq_u;
@@ -409,8 +413,11 @@ BFB_AVX2 BFB_INLINE int sum_avx2_body(const bfb_heat_pairs_model *m, const bfb_h
             const __m256d lambda = uniform ? lambda_u : _mm256_mul_pd(_mm256_add_pd(AA.inv_c, BB.inv_c), h);
             const __m256d xx = _mm256_mul_pd(_mm256_add_pd(h_pp, h_pgp), lambda);
             phi = _mm256_add_pd(one, _mm256_mul_pd(xx, _mm256_add_pd(s1, _mm256_mul_pd(xx, _mm256_sub_pd(s2, _mm256_mul_pd(xx, s3))))));
-            const __m256d series = _mm256_and_pd(_mm256_cmp_pd(xx, limit, _CMP_LT_OQ), _mm256_cmp_pd(xx, zero, _CMP_GE_OQ));
-            const int other = _mm256_movemask_pd(_mm256_andnot_pd(series, in));
+            int other = 0; /* lanes beyond the series */
+            if (phi_checked) {
+                const __m256d series = _mm256_and_pd(_mm256_cmp_pd(xx, limit, _CMP_LT_OQ), _mm256_cmp_pd(xx, zero, _CMP_GE_OQ));
+                other = _mm256_movemask_pd(_mm256_andnot_pd(series, in));
+            }
             if (other) {
                 double x_lane[4], phi_lane[4];
                 _mm256_storeu_pd(x_lane, xx);
@@ -422,7 +429,8 @@ BFB_AVX2 BFB_INLINE int sum_avx2_body(const bfb_heat_pairs_model *m, const bfb_h
         }
         /* Lanes out of reach have h = 0, so q = +-0: adding it changes no sum (no sum is
          * ever -0). */
-        const __m256d phi_dT = _mm256_mul_pd(phi, _mm256_sub_pd(B.T, A.T));
+        /* T_j - T_i = -(T_i - T_j) exactly: the sign bit flipped */
+        const __m256d phi_dT = _mm256_mul_pd(phi, _mm256_xor_pd(D.dT, _mm256_set1_pd(-0.0)));
         const __m256d qpp = _mm256_mul_pd(h_pp, phi_dT), qpgp = _mm256_mul_pd(h_pgp, phi_dT);
         const __m256d touched = _mm256_and_pd(touch, one); /* 1 or 0 */
         /* Each lane's (q_pp, q_pgp, contacts, 0) is one row of the transpose: every atom's

@@ -227,7 +227,7 @@ static void test_pgp_table(void)
             BFB_CHECK(bfb_heat_pgp_table_near_cell(&t, nextafter(t.home_hi, 0.0)) == t.home);
             BFB_CHECK(t.home_lo == t.w_lo || bfb_heat_pgp_table_near_cell(&t, nextafter(t.home_lo, -1.0)) != t.home);
             BFB_CHECK(t.home_hi == t.w_s || bfb_heat_pgp_table_near_cell(&t, t.home_hi) != t.home);
-            double worst = 0.0;
+            double worst = 0.0, largest = 0.0;
             const double lo = ri + rj - 0.2 * fmin(ri, rj), hi = bfb_heat_pgp_range(ri, rj, &lenses[m]) * 1.01;
             for (int n = 0; n <= 200000; ++n) {
                 /* uniform in l, and geometric in the gap (the cells near s are small) */
@@ -235,10 +235,13 @@ static void test_pgp_table(void)
                                        : ri + rj + t.s * pow(1.0 + t.x_end / t.s, n / 200000.0) - t.s * 0.5;
                 const double exact = bfb_heat_pgp_integral(ri, rj, l, &lenses[m]);
                 const double got = bfb_heat_pgp_table_integral(&t, l);
+                largest = fmax(largest, exact);
                 if (exact == 0.0) { BFB_CHECK(got == 0.0); continue; }
                 worst = fmax(worst, fabs(got - exact) / fmax(exact, t.floor));
             }
             BFB_CHECK(worst <= tols[m]);
+            /* max_integral bounds I (twice its sampled maximum; the sweep finds no more) */
+            BFB_CHECK(largest <= 0.5 * t.max_integral * (1.0 + 1e-9));
             if (m == 0) {
                 for (size_t g = 0; g < sizeof gaps / sizeof gaps[0]; ++g) {
                     const double l = ri + rj + gaps[g] * db;

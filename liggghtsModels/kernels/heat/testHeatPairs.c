@@ -265,6 +265,9 @@ int main(void)
     test_against_pair_kernel_and_simd(1, 1, 1, 5e-8, BFB_HEAT_CONTACT_PAPER, 0.3, 10.0, 1, 0);
     test_against_pair_kernel_and_simd(1, 1, 1, 5e-8, BFB_HEAT_CONTACT_PAPER, 0.3, 10.0, 0, 0); /* uniform */
     test_against_pair_kernel_and_simd(1, 1, 1, 5e-5, BFB_HEAT_CONTACT_PAPER, 0.3, 20.0, 1, 0);
+    /* uniform with one k_g: every 1 is within the bound that spares the series' range
+     * check (above), every 1000 is not */
+    test_against_pair_kernel_and_simd(1, 1, 1, 5e-5, BFB_HEAT_CONTACT_PAPER, 0.3, 10.0, 0, 0);
     test_against_pair_kernel_and_simd(1, 0, 1, 5e-8, BFB_HEAT_CONTACT_LIGGGHTS, 0.3, 20.0, 0, 0);
     test_against_pair_kernel_and_simd(1, 0, 1, 5e-8, BFB_HEAT_CONTACT_LIGGGHTS, 0.3, 10.0, 0, 0);
     test_against_pair_kernel_and_simd(1, 0, 1, 5e-8, BFB_HEAT_CONTACT_PAPER, 0.3, 10.0, 0, 1); /* two sizes */
