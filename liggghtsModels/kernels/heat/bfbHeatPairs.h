@@ -12,9 +12,10 @@
  *
  * On x86-64 CPUs with AVX2 the local pairs are evaluated four at a time, with no fused
  * multiply-add: the same operations in the same order as the scalar code, so the results
- * are bit-identical to it (tested): conduction + pgp 6.5 ns per pair against 15-16 ns
+ * are bit-identical to it (tested): conduction + pgp 4.5 ns per pair against 15-16 ns
  * scalar on the settled 5e4-particle bed (bfbHeatPairsBench, 2026-12-17).  An eight-pair
- * AVX-512 form of an earlier kernel gained 5% and was left out.  No lane raises a
+ * AVX-512 form of an earlier kernel gained 5% and was left out, as did compiling this one
+ * for AVX-512VL's 32 registers (no gain).  No lane raises a
  * floating-point exception (OpenFOAM traps them; tested with the traps on).  All SI: m, K,
  * W, W/K, J/K, s. */
 #ifndef BFB_HEAT_PAIRS_H
