@@ -427,9 +427,8 @@ BFB_AVX2 BFB_INLINE int sum_avx2_body(const bfb_heat_pairs_model *m, const bfb_h
                 phi = _mm256_loadu_pd(phi_lane);
             }
         }
-        /* Lanes out of reach have h = 0, so q = +-0: adding it changes no sum (no sum is
-         * ever -0). */
-        /* T_j - T_i = -(T_i - T_j) exactly: the sign bit flipped */
+        /* T_j - T_i = -(T_i - T_j) exactly: the sign bit flipped.  Lanes out of reach have
+         * h = 0, so q = +-0: adding it changes no sum (no sum is ever -0). */
         const __m256d phi_dT = _mm256_mul_pd(phi, _mm256_xor_pd(D.dT, _mm256_set1_pd(-0.0)));
         const __m256d qpp = _mm256_mul_pd(h_pp, phi_dT), qpgp = _mm256_mul_pd(h_pgp, phi_dT);
         const __m256d touched = _mm256_and_pd(touch, one); /* 1 or 0 */
