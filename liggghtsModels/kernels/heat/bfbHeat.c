@@ -263,7 +263,6 @@ int bfb_heat_pgp_table_build(bfb_heat_pgp_table *t, double ri, double rj, const 
     t->w_s = bfb_heat_pgp_table_w_of_l(t, t->sum + t->s);
     t->inv_w_s = 1.0 / t->w_s;
     t->overlap_slope = M_PI / t->s;
-    t->overlap_quarter = 0.25 * M_PI / t->s;
     /* the segments must not contain the kinks of the deep-overlap branches (the smaller
      * sphere wholly inside the layer, l <= rl - rs) and must have open gaps past s */
     if (!(rl - rs < t->sum + t->x_lo) || !(t->x_end > 4.0 * t->s)) return 0;

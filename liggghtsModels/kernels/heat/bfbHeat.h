@@ -97,7 +97,7 @@ typedef struct {
     double l_end;        /* R_L + r_s (m) */
     double x_end, x_lo, s; /* m */
     double w_end, w_lo, w_s, inv_w_s; /* m^2, 1/m^2 */
-    double overlap_slope, overlap_quarter; /* pi/s and pi/(4 s), 1/m */
+    double overlap_slope; /* pi/s, 1/m */
     int n_near, n_open;  /* cells per segment */
     double inv_h_near;   /* 1/m^2 */
     int shift;           /* open gaps: cell = (bits(w/w_s) >> shift) - base */
@@ -227,7 +227,9 @@ static inline const double *bfb_heat_pgp_table_near_cell(const bfb_heat_pgp_tabl
 static inline double bfb_heat_pgp_table_overlap_term(const bfb_heat_pgp_table *t, double w, double l)
 {
     if (!(w < 0.0)) return 0.0;
-    return t->equal ? t->overlap_quarter * -w : t->overlap_slope * bfb_heat_circle_radius_sq_inline(t->ri, t->rj, l);
+    /* R_c^2 = -w/4 of equal spheres; the quarter is exact, so the four-pair path's
+     * (pi/(4 s)) w is the same number */
+    return t->overlap_slope * (t->equal ? -0.25 * w : bfb_heat_circle_radius_sq_inline(t->ri, t->rj, l));
 }
 
 /* I (m) from the table at w (m^2); l (m) is used by the overlap term of unequal spheres

@@ -233,7 +233,7 @@ BFB_AVX2 BFB_INLINE int sum_avx2_body(const bfb_heat_pairs_model *m, const bfb_h
     if (pgp) {
         home_lo = _mm256_set1_pd(t->home_lo);
         home_hi = _mm256_set1_pd(t->home_hi);
-        overlap_quarter = _mm256_set1_pd(t->overlap_quarter);
+        overlap_quarter = _mm256_set1_pd(0.25 * t->overlap_slope); /* pi/(4 s), 1/m */
     }
     /* read once: the compiler cannot keep them across the sums' stores (they might alias) */
     const int exact = m->exact, liggghts_length = m->contact_mode == BFB_HEAT_CONTACT_LIGGGHTS;
