@@ -1,7 +1,8 @@
 # chemistry/: libbfbchem (C11 thermochemistry of the methanation bed), the bfbChem CLI,
 # their tests, and a sanitizer (ASan + UBSan) build of the same tests.
 set(BFBCHEM_SOURCES
-  src/core.c src/parse.c src/thermo.c src/kinetics.c src/equil.c src/integrate.c)
+  src/core.c src/parse.c src/thermo.c src/kinetics.c src/equil.c src/integrate.c
+  src/integrate_cvode.c)
 set(BFBCHEM_DATA_DIR ${CMAKE_CURRENT_SOURCE_DIR}/data)
 
 # SUNDIALS CVODE (Debian libsundials-dev, 6.x) for the second integrator backend.
@@ -69,7 +70,8 @@ set(BFBCHEM_TESTS
   "kinetics\;unit\;unit"
   "equilibrium\;unit\;unit"
   "integrator\;unit\;unit"
-  "stiff\;unit\;unit")
+  "stiff\;unit\;unit"
+  "cell_thermal\;unit\;unit")
 foreach(entry ${BFBCHEM_TESTS})
   list(GET entry 0 t)
   list(GET entry 1 lab)

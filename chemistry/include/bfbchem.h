@@ -178,6 +178,22 @@ int bfbchem_set_max_steps(bfbchem_t *chem, long max_steps);
 int bfbchem_cell_advance(bfbchem_t *chem, double *T_K, double p_Pa, double Y[BFBCHEM_NSP],
                          double cat_kg_m3, double dt_s, int adiabatic, bfbchem_stats_t *stats);
 
+/* As bfbchem_cell_advance with the gas temperature evolving (adiabatic), while the gas also
+ * exchanges heat with the catalyst it flows through: in a dense bed cell the catalyst holds
+ * thousands of times the gas's heat capacity and takes the heat of reaction from it within
+ * microseconds, so the gas alone would heat by several K over one CFD step.
+ *   cat_cp_J_m3K       catalyst heat capacity per unit volume of gas,
+ *                      m_cat c_cat/(eps_g V_cell) [J/(m^3 K)]
+ *   conductance_W_m3K  gas-catalyst heat transfer coefficient per unit volume of gas,
+ *                      sum_i h_i A_i/(eps_g V_cell) [W/(m^3 K)]
+ *   *T_cat_K           the catalyst's (lumped) temperature, in/out
+ * Both ratios to the gas mass are frozen for the step, like cat_kg_m3. conductance 0 is
+ * bfbchem_cell_advance adiabatic (T_cat unchanged); conductance > 0 needs cat_cp > 0.
+ * The gas's enthalpy plus the catalyst's heat is conserved to round-off. */
+int bfbchem_cell_advance_coupled(bfbchem_t *chem, double *T_K, double *T_cat_K, double p_Pa,
+                                 double Y[BFBCHEM_NSP], double cat_kg_m3, double cat_cp_J_m3K,
+                                 double conductance_W_m3K, double dt_s, bfbchem_stats_t *stats);
+
 /* ---- equilibrium (Gibbs-energy minimisation in reaction-extent space) ---- */
 /* At fixed T and p: X0 (mole fractions) -> Xeq. */
 int bfbchem_equilibrate_TP(bfbchem_t *chem, double T_K, double p_Pa, const double X0[BFBCHEM_NSP],

@@ -31,7 +31,8 @@ static const double bfb_nu[BFBCHEM_NSP][BFBCHEM_NRX] = {
 };
 static const double bfb_dnu[BFBCHEM_NRX] = {-2.0, 0.0}; /* sum over species of nu */
 
-struct bfb_cvode; /* CVODE work space (integrate.c), one per state dimension */
+struct bfb_cvode; /* CVODE work space (integrate_cvode.c), one per state dimension */
+#define BFB_CVODE_SLOTS 3 /* state dimensions 2 (isothermal), 3 (adiabatic), 4 (coupled) */
 
 struct bfbchem_s {
   char errmsg[640];
@@ -55,7 +56,7 @@ struct bfbchem_s {
   bfbchem_rosenbrock_t ros_method;
   double rtol, atol;
   long max_steps;
-  struct bfb_cvode *cv[2]; /* index 0: isothermal (2 states), 1: adiabatic (3 states) */
+  struct bfb_cvode *cv[BFB_CVODE_SLOTS]; /* index: number of states - 2 */
 };
 
 /* Error helper: formats into chem->errmsg (and the global create message if chem NULL). */
@@ -95,10 +96,19 @@ void bfb_rates_tf(const bfbchem_t *c, const bfb_tfun_t *tf, const double p_bar[B
 void bfb_rates_kernel(const bfbchem_t *c, double T, const double p_bar[BFBCHEM_NSP],
                       double r[2], double rfwd[2], double drdp[2][BFBCHEM_NSP], double drdT[2]);
 
+/* The catalyst a gas exchanges heat with during an integration, per unit basis:
+ * conductance sum h A [W/K], heat capacity m c [J/K], temperature [K] (in/out). */
+typedef struct {
+  double G_W_K, C_J_K, T_K;
+} bfb_catalyst_heat_t;
+
 /* Extent-space integrator core (integrate.c): amounts n0 (mol per unit basis), catalyst
- * per unit basis sigma [kg_cat per basis], time t_s; extents xi (out), T (in/out). */
+ * per unit basis sigma [kg_cat per basis], time t_s; extents xi (out), T (in/out).
+ * adiabatic: the gas temperature evolves; cat (adiabatic only; NULL or G = 0: none): the
+ * gas also exchanges heat with the catalyst, whose temperature evolves too. */
 int bfb_integrate(bfbchem_t *c, const double n0[BFBCHEM_NSP], double *T, double p_Pa,
-                  double sigma, double t_s, int adiabatic, double xi[2], bfbchem_stats_t *st);
+                  double sigma, double t_s, int adiabatic, bfb_catalyst_heat_t *cat,
+                  double xi[2], bfbchem_stats_t *st);
 void bfb_cvode_free(bfbchem_t *c);
 
 #endif

@@ -1,55 +1,42 @@
 /* The cell integrator, the batch and plug-flow reactors.
  *
  * State: the two reaction extents xi = (xi_METH, xi_WGS) [mol per unit basis], plus T when
- * the energy equation is on. Amounts are n = n0 + nu xi, so C, H, O and Ar are conserved
- * exactly by construction (to round-off of one multiply-add) whatever the step. The ODE is
+ * the energy equation is on, plus the catalyst temperature T_c when the gas exchanges heat
+ * with the catalyst. Amounts are n = n0 + nu xi, so C, H, O and Ar are conserved exactly by
+ * construction (to round-off of one multiply-add) whatever the step. The ODE is
  *     dxi_j/dt = sigma r_j(T, p, x(xi)),   x = n / sum(n),
- *     dT/dt    = -sum_j dH_j(T) dxi_j/dt / sum_i n_i cp_i(T)      (adiabatic, constant p)
+ *     dT/dt    = -[sum_j dH_j(T) dxi_j/dt + G (T - T_c)] / sum_i n_i cp_i(T)   (constant p)
+ *     dT_c/dt  = G (T - T_c) / C_c
  * with sigma the catalyst mass per unit basis (kg_cat per kg gas for a cell or batch,
- * 1 for the plug-flow reactor whose "time" is W/F).
+ * 1 for the plug-flow reactor whose "time" is W/F), and G, C_c the gas-catalyst
+ * conductance and the catalyst heat capacity per unit basis (G = 0: the adiabatic gas).
+ *
+ * Why the catalyst: in a bed cell the catalyst holds thousands of times the gas's heat
+ * capacity and exchanges heat with it on a time scale C_gas/G of microseconds, close to a
+ * CFD step. The adiabatic gas alone heats by several K within one step near the
+ * distributor and overestimates the rates by percents; a frozen T misses the transient
+ * towards the quasi-steady T - T_c = q/G. Integrating both is exact for either limit.
  *
  * Backends:
  *  - Rosenbrock: RODAS4 (default, order 4(3), 6 stages) or RODAS3 (order 3(2), 4 stages),
  *    both stiffly accurate and L-stable, with the analytic Jacobian, one LU of the 2x2
- *    (3x3) matrix per step and step-size control h_new = h min(6, max(0.2, 0.9 err^(-1/q))).
+ *    (up to 4x4) matrix per step and step-size control h_new = h min(6, max(0.2, 0.9 err^(-1/q))).
  *    L-stability makes any step length stable; the error control makes it accurate.
- *  - CVODE (SUNDIALS): variable-order BDF, Newton with the dense direct solver and the
- *    same analytic Jacobian, CVodeReInit per call.
+ *  - CVODE (SUNDIALS, integrate_cvode.c): variable-order BDF, Newton with the dense direct
+ *    solver and the same analytic Jacobian, CVodeReInit per call.
  * Positivity: a Rosenbrock step whose amounts fall below -ptol = -1e-14 N0 is rejected and
- * cut; a CVODE result below it is moved to the nearest feasible extents (project_feasible); the
- * remaining |n_i| <= ptol round-off negatives are clipped on output, which changes element
- * mass fractions by at most ~1e-14 relative.
+ * cut; a CVODE result below it is moved to the nearest feasible extents; the remaining
+ * |n_i| <= ptol round-off negatives are clipped on output, which changes element mass
+ * fractions by at most ~1e-14 relative.
  */
-#include "bfbchem_internal.h"
+#include "integrate_ode.h"
 
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
-#ifdef BFBCHEM_HAVE_CVODE
-#include <cvode/cvode.h>
-#include <nvector/nvector_serial.h>
-#include <sundials/sundials_context.h>
-#include <sunlinsol/sunlinsol_dense.h>
-#include <sunmatrix/sunmatrix_dense.h>
-#endif
-
-typedef struct {
-  const bfbchem_t *c;
-  double n0[BFBCHEM_NSP];
-  double P_bar;
-  double sigma;
-  double T_fixed;
-  int adiabatic;
-  int dim;
-  double ptol; /* positivity tolerance on amounts */
-  double rtol, atol, N0; /* error weights (err_scales) */
-  long nf, nj;
-  bfb_tfun_t tf; /* T-dependent rate factors, fixed for an isothermal integration */
-} ode_t;
-
-/* f = dy/dt and (if J != NULL) J = df/dy, row-major dim x dim. */
-static void ode_eval(ode_t *o, const double *y, double *f, double *J) {
+/* f = dy/dt and (if J != NULL) J = df/dy, row-major dim x dim (integrate_ode.h). */
+void bfb_ode_eval(ode_t *o, const double *y, double *f, double *J) {
   const bfbchem_t *c = o->c;
   const double T = o->adiabatic ? y[2] : o->T_fixed;
   double np[BFBCHEM_NSP], on[BFBCHEM_NSP], N = 0.0;
@@ -68,6 +55,9 @@ static void ode_eval(ode_t *o, const double *y, double *f, double *J) {
   o->nf++;
   f[0] = o->sigma * r[0];
   f[1] = o->sigma * r[1];
+  /* the heat the gas gives the catalyst, W per unit basis (0 without one) */
+  const int coupled = o->dim == 4;
+  const double G = o->G_W_K, Qcat = coupled ? G * (T - y[3]) : 0.0;
   double dH[2] = {0, 0}, dCp[2] = {0, 0}, Cp = 0.0, dCpdT = 0.0, cpR[BFBCHEM_NSP];
   if (o->adiabatic) {
     for (int i = 0; i < BFBCHEM_NSP; ++i) {
@@ -80,11 +70,13 @@ static void ode_eval(ode_t *o, const double *y, double *f, double *J) {
       Cp += np[i] * cpR[i] * BFB_R_J_MOLK;
       dCpdT += np[i] * dcp * BFB_R_J_MOLK;
     }
-    f[2] = -(dH[0] * f[0] + dH[1] * f[1]) / Cp;
+    f[2] = -(dH[0] * f[0] + dH[1] * f[1] + Qcat) / Cp;
+    if (coupled) f[3] = Qcat / o->Ccat_J_K;
   }
   if (!J) return;
   o->nj++;
   const int d = o->dim;
+  for (int i = 0; i < d * d; ++i) J[i] = 0.0;
   double dnu[2] = {0, 0};
   for (int i = 0; i < BFBCHEM_NSP; ++i)
     for (int j = 0; j < 2; ++j) dnu[j] += on[i] * bfb_nu[i][j];
@@ -97,18 +89,24 @@ static void ode_eval(ode_t *o, const double *y, double *f, double *J) {
   if (o->adiabatic) {
     J[0 * d + 2] = o->sigma * drdT[0];
     J[1 * d + 2] = o->sigma * drdT[1];
-    const double A = dH[0] * f[0] + dH[1] * f[1];
+    const double A = dH[0] * f[0] + dH[1] * f[1] + Qcat;
     for (int j = 0; j < 2; ++j) {
       double dCp_dxi = 0.0;
       for (int i = 0; i < BFBCHEM_NSP; ++i) dCp_dxi += on[i] * bfb_nu[i][j] * cpR[i] * BFB_R_J_MOLK;
       J[2 * d + j] = -(dH[0] * J[0 * d + j] + dH[1] * J[1 * d + j]) / Cp + A / (Cp * Cp) * dCp_dxi;
     }
-    J[2 * d + 2] = -(dCp[0] * f[0] + dCp[1] * f[1] + dH[0] * J[0 * d + 2] + dH[1] * J[1 * d + 2]) / Cp +
+    J[2 * d + 2] = -(dCp[0] * f[0] + dCp[1] * f[1] + dH[0] * J[0 * d + 2] + dH[1] * J[1 * d + 2] +
+                     (coupled ? G : 0.0)) / Cp +
                    A / (Cp * Cp) * dCpdT;
+    if (coupled) {
+      J[2 * d + 3] = G / Cp;
+      J[3 * d + 2] = G / o->Ccat_J_K;
+      J[3 * d + 3] = -G / o->Ccat_J_K;
+    }
   }
 }
 
-static double min_amount(const ode_t *o, const double *y) {
+double bfb_ode_min_amount(const ode_t *o, const double *y) {
   double mn = 1e300;
   for (int i = 0; i < BFBCHEM_NSP; ++i) {
     double n = o->n0[i] + bfb_nu[i][0] * y[0] + bfb_nu[i][1] * y[1];
@@ -117,7 +115,7 @@ static double min_amount(const ode_t *o, const double *y) {
   return mn;
 }
 
-/* LU with partial pivoting of a d x d matrix (d <= 3), in place; solve. */
+/* LU with partial pivoting of a d x d matrix (d <= 4), in place; solve. */
 static int lu_factor(double *A, int d, int *piv) {
   for (int k = 0; k < d; ++k) {
     int p = k;
@@ -161,18 +159,18 @@ static void lu_solve(const double *A, int d, const int *piv, const double *rdiag
  * composition change integrated over the call, i.e. the CFD source term, relative to its
  * own size (atol in mole-fraction units times the total amount N0 is the absolute floor);
  * T against rtol |T| + atol * 1000 K. */
-static void err_scales(const ode_t *o, const double *y0, const double *y1, double rtol, double atol,
-                       double N0, double sc[3]) {
+void bfb_ode_err_scales(const ode_t *o, const double *y0, const double *y1, double rtol,
+                        double atol, double N0, double *sc) {
   double m = fmax(fmax(fabs(y0[0]), fabs(y0[1])), fmax(fabs(y1[0]), fabs(y1[1])));
   sc[0] = sc[1] = atol * N0 + rtol * m;
-  if (o->adiabatic) sc[2] = rtol * fmax(fabs(y0[2]), fabs(y1[2])) + atol * 1e3;
+  for (int j = 2; j < o->dim; ++j) sc[j] = rtol * fmax(fabs(y0[j]), fabs(y1[j])) + atol * 1e3;
 }
 
 /* Weighted RMS norm of an increment e of the state (xi_1, xi_2[, T]). */
 static double err_norm(const ode_t *o, const double *y0, const double *y1, const double *e,
                        double rtol, double atol, double N0) {
-  double sc[3], s = 0.0;
-  err_scales(o, y0, y1, rtol, atol, N0, sc);
+  double sc[BFB_ODE_MAXDIM], s = 0.0;
+  bfb_ode_err_scales(o, y0, y1, rtol, atol, N0, sc);
   for (int j = 0; j < o->dim; ++j) s += (e[j] / sc[j]) * (e[j] / sc[j]);
   return sqrt(s / o->dim);
 }
@@ -224,9 +222,10 @@ static int rosenbrock(bfbchem_t *c, ode_t *o, double *y, double tend, bfbchem_st
   const ros_tab_t *tb = c->ros_method == BFBCHEM_RODAS3 ? &RODAS3 : &RODAS4;
   const int d = o->dim, ns = tb->s;
   const double rtol = c->rtol, atol = c->atol, gam = tb->gamma, expo = -1.0 / tb->elo;
-  double f0[3], J[9], Mx[9], K[6][3], Yt[3], Ft[3], yn[3], er[3];
-  int piv[3];
-  ode_eval(o, y, f0, J);
+  enum { D = BFB_ODE_MAXDIM };
+  double f0[D], J[D * D], Mx[D * D], K[6][D], Yt[D], Ft[D], yn[D], er[D];
+  int piv[D];
+  bfb_ode_eval(o, y, f0, J);
   double t = 0.0;
   /* Initial step: a fraction rtol^(1/(q+1)) of the shortest depletion time n_i/|dn_i/dt| of
    * a consumed species (and of T/|dT/dt|), the time scale on which the smooth solution
@@ -264,7 +263,7 @@ static int rosenbrock(bfbchem_t *c, ode_t *o, double *y, double tend, bfbchem_st
       continue;
     }
     /* the pivots' reciprocals, so that the 6 solves of a step multiply instead of divide */
-    double rdiag[3];
+    double rdiag[BFB_ODE_MAXDIM];
     for (int i = 0; i < d; ++i) rdiag[i] = 1.0 / Mx[i * d + i];
     for (int is = 0; is < ns; ++is) {
       if (is == 0) {
@@ -275,7 +274,7 @@ static int rosenbrock(bfbchem_t *c, ode_t *o, double *y, double tend, bfbchem_st
           for (int j = 0; j < is; ++j) v += tb->A[is][j] * K[j][i];
           Yt[i] = v;
         }
-        ode_eval(o, Yt, Ft, NULL);
+        bfb_ode_eval(o, Yt, Ft, NULL);
       }
       for (int i = 0; i < d; ++i) {
         double v = Ft[i];
@@ -296,11 +295,11 @@ static int rosenbrock(bfbchem_t *c, ode_t *o, double *y, double tend, bfbchem_st
     double err = err_norm(o, y, yn, er, rtol, atol, N0);
     int finite = isfinite(err);
     for (int i = 0; i < d; ++i) finite = finite && isfinite(yn[i]);
-    if (finite && err <= 1.0 && min_amount(o, yn) >= -o->ptol) {
+    if (finite && err <= 1.0 && bfb_ode_min_amount(o, yn) >= -o->ptol) {
       t = last ? tend : t + h;
       memcpy(y, yn, sizeof(double) * (size_t)d);
       st->steps++;
-      if (t < tend) ode_eval(o, y, f0, J);
+      if (t < tend) bfb_ode_eval(o, y, f0, J);
       double fac = err > 0.0 ? 0.9 * pow(err, expo) : 6.0;
       if (fac > 6.0) fac = 6.0;
       if (fac < 0.2) fac = 0.2;
@@ -326,200 +325,33 @@ static int rosenbrock(bfbchem_t *c, ode_t *o, double *y, double tend, bfbchem_st
   return BFBCHEM_SUCCESS;
 }
 
-/* ---- CVODE backend ------------------------------------------------------ */
-#ifdef BFBCHEM_HAVE_CVODE
-struct bfb_cvode {
-  SUNContext ctx;
-  N_Vector y, abstol;
-  SUNMatrix A;
-  SUNLinearSolver LS;
-  void *mem;
-  ode_t ode;
-};
-
-static int cv_rhs(sunrealtype t, N_Vector y, N_Vector ydot, void *ud) {
-  (void)t;
-  ode_t *o = ud;
-  /* amounts are clipped at 0 inside ode_eval (a continuous extension of the rates); the
-   * result is brought back to n >= 0 after the call (cvode_integrate) */
-  ode_eval(o, N_VGetArrayPointer(y), N_VGetArrayPointer(ydot), NULL);
-  return 0;
-}
-
-/* CVODE error weights: the Rosenbrock weights at the current state (err_scales). */
-static int cv_ewt(N_Vector y, N_Vector ewt, void *ud) {
-  ode_t *o = ud;
-  double *yy = N_VGetArrayPointer(y), *w = N_VGetArrayPointer(ewt), sc[3];
-  err_scales(o, yy, yy, o->rtol, o->atol, o->N0, sc);
-  for (int j = 0; j < o->dim; ++j) w[j] = 1.0 / sc[j];
-  return 0;
-}
-
-static int cv_jac(sunrealtype t, N_Vector y, N_Vector fy, SUNMatrix Jm, void *ud, N_Vector t1,
-                  N_Vector t2, N_Vector t3) {
-  (void)t; (void)fy; (void)t1; (void)t2; (void)t3;
-  ode_t *o = ud;
-  double f[3], J[9];
-  ode_eval(o, N_VGetArrayPointer(y), f, J);
-  o->nf--; /* the Jacobian call's f is a by-product, not an RHS evaluation CVODE asked for */
-  for (int i = 0; i < o->dim; ++i)
-    for (int j = 0; j < o->dim; ++j) SM_ELEMENT_D(Jm, i, j) = J[i * o->dim + j];
-  return 0;
-}
-
-static void cv_err(int code, const char *module, const char *function, char *msg, void *ud) {
-  (void)code;
-  bfbchem_t *c = ud;
-  bfb_fail(c, BFBCHEM_ECVODE, "CVODE %s/%s: %s", module, function, msg);
-}
-
-static struct bfb_cvode *cv_create(bfbchem_t *c, int dim) {
-  struct bfb_cvode *w = calloc(1, sizeof *w);
-  if (!w) return NULL;
-  if (SUNContext_Create(NULL, &w->ctx) != 0) goto fail;
-  w->y = N_VNew_Serial(dim, w->ctx);
-  w->abstol = N_VNew_Serial(dim, w->ctx);
-  if (!w->y || !w->abstol) goto fail;
-  N_VConst(0.0, w->y);
-  w->mem = CVodeCreate(CV_BDF, w->ctx);
-  if (!w->mem) goto fail;
-  if (CVodeInit(w->mem, cv_rhs, 0.0, w->y) != CV_SUCCESS) goto fail;
-  w->A = SUNDenseMatrix(dim, dim, w->ctx);
-  w->LS = SUNLinSol_Dense(w->y, w->A, w->ctx);
-  if (!w->A || !w->LS) goto fail;
-  if (CVodeSetLinearSolver(w->mem, w->LS, w->A) != CV_SUCCESS) goto fail;
-  if (CVodeSetJacFn(w->mem, cv_jac) != CV_SUCCESS) goto fail;
-  CVodeSetUserData(w->mem, &w->ode);
-  CVodeSetErrHandlerFn(w->mem, cv_err, c);
-  return w;
-fail:
-  if (w->mem) CVodeFree(&w->mem);
-  if (w->LS) SUNLinSolFree(w->LS);
-  if (w->A) SUNMatDestroy(w->A);
-  if (w->y) N_VDestroy(w->y);
-  if (w->abstol) N_VDestroy(w->abstol);
-  if (w->ctx) SUNContext_Free(&w->ctx);
-  free(w);
-  return NULL;
-}
-
-void bfb_cvode_free(bfbchem_t *c) {
-  for (int i = 0; i < 2; ++i) {
-    struct bfb_cvode *w = c->cv[i];
-    if (!w) continue;
-    CVodeFree(&w->mem);
-    SUNLinSolFree(w->LS);
-    SUNMatDestroy(w->A);
-    N_VDestroy(w->y);
-    N_VDestroy(w->abstol);
-    SUNContext_Free(&w->ctx);
-    free(w);
-    c->cv[i] = NULL;
-  }
-}
-
-int bfbchem_cvode_available(void) { return 1; }
-
-static int cvode_run(bfbchem_t *c, ode_t *o, double *y, double tend, bfbchem_stats_t *st, double N0);
-
-/* Positivity for CVODE: BDF steps are not positivity preserving, and refusing negative
- * states in the right-hand side does not work (CVODE accepts corrector iterates it never
- * evaluates, then fails repeatedly). So CVODE integrates the clipped, continuous extension
- * of the rates, and a result with an amount below -ptol is replaced by the nearest point
- * (Euclidean, in extent space) of the feasible polygon {n0 + nu xi >= 0}: the minimiser of
- * this small QP lies on one constraint line or at a vertex, so the candidates are
- * enumerated. It stays in extent space -- elements are still conserved exactly -- and moves
- * the result by about the size of the violation, i.e. within the tolerance. */
-static void project_feasible(const ode_t *o, double *y) {
-  if (min_amount(o, y) >= -o->ptol) return;
-  double best[2] = {0.0, 0.0}, bestd = 1e300; /* xi = 0 (the start) is always feasible */
-  if (min_amount(o, best) >= -o->ptol) bestd = y[0] * y[0] + y[1] * y[1];
-  for (int a = 0; a < BFBCHEM_NSP - 1; ++a) {
-    const double *va = bfb_nu[a];
-    double na = o->n0[a] + va[0] * y[0] + va[1] * y[1], vv = va[0] * va[0] + va[1] * va[1];
-    double cand[2] = {y[0] - na / vv * va[0], y[1] - na / vv * va[1]}; /* onto line a */
-    double d = (cand[0] - y[0]) * (cand[0] - y[0]) + (cand[1] - y[1]) * (cand[1] - y[1]);
-    if (d < bestd && min_amount(o, cand) >= -o->ptol) { bestd = d; best[0] = cand[0]; best[1] = cand[1]; }
-    for (int b = a + 1; b < BFBCHEM_NSP - 1; ++b) { /* vertex a-b */
-      const double *vb = bfb_nu[b];
-      double det = va[0] * vb[1] - va[1] * vb[0];
-      if (fabs(det) < 1e-12) continue;
-      double v[2] = {(-o->n0[a] * vb[1] + o->n0[b] * va[1]) / det, (-o->n0[b] * va[0] + o->n0[a] * vb[0]) / det};
-      d = (v[0] - y[0]) * (v[0] - y[0]) + (v[1] - y[1]) * (v[1] - y[1]);
-      if (d < bestd && min_amount(o, v) >= -o->ptol) { bestd = d; best[0] = v[0]; best[1] = v[1]; }
+/* The gas temperature at which the final composition n has the enthalpy H0_R (J per unit
+ * basis, divided by R): Newton from T_start. */
+static int energy_temperature(bfbchem_t *c, const double n[BFBCHEM_NSP], double H0_R, double T_start,
+                              double *T_out) {
+  double Tn = T_start;
+  for (int it = 0; it < 50 && isfinite(Tn); ++it) {
+    double H = 0.0, Cp = 0.0;
+    for (int i = 0; i < BFBCHEM_NSP; ++i) {
+      double cpR, hRT;
+      bfb_nasa(c, i, Tn, &cpR, &hRT, NULL, NULL);
+      H += n[i] * hRT * Tn;
+      Cp += n[i] * cpR;
+    }
+    double dT = -(H - H0_R) / Cp;
+    Tn += dT;
+    if (Tn < 0.5 * c->Tmin) Tn = 0.5 * c->Tmin;
+    if (fabs(dT) < 1e-12 * Tn) {
+      if (Tn < c->Tmin || Tn > c->Tmax) break;
+      *T_out = Tn;
+      return BFBCHEM_SUCCESS;
     }
   }
-  y[0] = best[0];
-  y[1] = best[1];
+  return bfb_fail(c, BFBCHEM_ERANGE, "adiabatic temperature %g K left the data range [%g, %g] K", Tn, c->Tmin, c->Tmax);
 }
-
-/* A projection that moves the result by more than ~10 tolerances means CVODE left the
- * feasible set far (loose tolerances on a stiff, nonlinear cell): the call is repeated with
- * rtol and atol 100x tighter, at most twice. */
-static int cvode_integrate(bfbchem_t *c, ode_t *o, double *y, double tend, bfbchem_stats_t *st, double N0) {
-  const double y0[3] = {y[0], y[1], o->dim == 3 ? y[2] : 0.0};
-  const double rt0 = c->rtol, at0 = c->atol;
-  int rc = BFBCHEM_SUCCESS;
-  for (int attempt = 0; attempt < 3; ++attempt) {
-    double yt[3] = {y0[0], y0[1], y0[2]};
-    rc = cvode_run(c, o, yt, tend, st, N0);
-    if (rc) break;
-    double yp[3] = {yt[0], yt[1], yt[2]};
-    project_feasible(o, yp);
-    double moved = fabs(yp[0] - yt[0]) + fabs(yp[1] - yt[1]);
-    double tol = c->atol * N0 + c->rtol * fmax(fabs(yt[0]), fabs(yt[1]));
-    memcpy(y, yp, sizeof(double) * (size_t)o->dim);
-    if (moved <= 10.0 * tol || attempt == 2) break;
-    c->rtol *= 1e-2;
-    c->atol *= 1e-2;
-    o->rtol = c->rtol;
-    o->atol = c->atol;
-  }
-  c->rtol = o->rtol = rt0;
-  c->atol = o->atol = at0;
-  return rc;
-}
-
-static int cvode_run(bfbchem_t *c, ode_t *o, double *y, double tend, bfbchem_stats_t *st, double N0) {
-  int slot = o->dim == 3;
-  if (!c->cv[slot] && !(c->cv[slot] = cv_create(c, o->dim)))
-    return bfb_fail(c, BFBCHEM_ENOMEM, "CVODE: cannot create the work space");
-  struct bfb_cvode *w = c->cv[slot];
-  w->ode = *o;
-  double *yy = N_VGetArrayPointer(w->y);
-  for (int i = 0; i < o->dim; ++i) yy[i] = y[i];
-  (void)N0;
-  if (CVodeReInit(w->mem, 0.0, w->y) != CV_SUCCESS) return BFBCHEM_ECVODE;
-  CVodeWFtolerances(w->mem, cv_ewt);
-  CVodeSetMaxNumSteps(w->mem, c->max_steps);
-  CVodeSetStopTime(w->mem, tend);
-  sunrealtype tret = 0.0;
-  int flag = CVode(w->mem, tend, w->y, &tret, CV_NORMAL);
-  long ns = 0, nf = 0, nj = 0, netf = 0, ncf = 0;
-  CVodeGetNumSteps(w->mem, &ns);
-  CVodeGetNumRhsEvals(w->mem, &nf);
-  CVodeGetNumJacEvals(w->mem, &nj);
-  CVodeGetNumErrTestFails(w->mem, &netf);
-  CVodeGetNumNonlinSolvConvFails(w->mem, &ncf);
-  st->steps += ns;
-  st->rejected += netf + ncf;
-  o->nf += nf;
-  o->nj += nj;
-  if (flag < 0) {
-    if (flag == CV_TOO_MUCH_WORK)
-      return bfb_fail(c, BFBCHEM_EMAXSTEPS, "CVODE: more than %ld steps (t = %g of %g s)", c->max_steps, tret, tend);
-    return BFBCHEM_ECVODE; /* message set by cv_err */
-  }
-  for (int i = 0; i < o->dim; ++i) y[i] = yy[i];
-  return BFBCHEM_SUCCESS;
-}
-#else
-void bfb_cvode_free(bfbchem_t *c) { (void)c; }
-int bfbchem_cvode_available(void) { return 0; }
-#endif
 
 int bfb_integrate(bfbchem_t *c, const double n0[BFBCHEM_NSP], double *T, double p_Pa, double sigma,
-                  double t_s, int adiabatic, double xi[2], bfbchem_stats_t *st) {
+                  double t_s, int adiabatic, bfb_catalyst_heat_t *cat, double xi[2], bfbchem_stats_t *st) {
   ode_t o;
   memset(&o, 0, sizeof o);
   o.c = c;
@@ -529,18 +361,24 @@ int bfb_integrate(bfbchem_t *c, const double n0[BFBCHEM_NSP], double *T, double 
   o.sigma = sigma;
   o.T_fixed = *T;
   o.adiabatic = adiabatic != 0;
-  o.dim = adiabatic ? 3 : 2;
+  const int coupled = o.adiabatic && cat && cat->G_W_K > 0.0;
+  o.dim = coupled ? 4 : adiabatic ? 3 : 2;
+  if (coupled) {
+    o.G_W_K = cat->G_W_K;
+    o.Ccat_J_K = cat->C_J_K;
+  }
   o.ptol = 1e-14 * N0; /* independent of atol: the output clip must stay below 1e-12 */
   o.rtol = c->rtol;
   o.atol = c->atol;
   o.N0 = N0;
   bfb_tfun(c, *T, &o.tf);
-  double y[3] = {0.0, 0.0, *T};
+  double y[BFB_ODE_MAXDIM] = {0.0, 0.0, *T, coupled ? cat->T_K : 0.0};
   int rc = BFBCHEM_SUCCESS;
-  if (t_s > 0.0 && sigma > 0.0) {
+  /* With the catalyst, the gas relaxes towards it even where nothing reacts */
+  if (t_s > 0.0 && (sigma > 0.0 || coupled)) {
     if (c->backend == BFBCHEM_CVODE) {
 #ifdef BFBCHEM_HAVE_CVODE
-      rc = cvode_integrate(c, &o, y, t_s, st, N0);
+      rc = bfb_cvode_integrate(c, &o, y, t_s, st, N0);
 #else
       rc = bfb_fail(c, BFBCHEM_ENOBACKEND, "libbfbchem was built without CVODE");
 #endif
@@ -551,37 +389,24 @@ int bfb_integrate(bfbchem_t *c, const double n0[BFBCHEM_NSP], double *T, double 
   st->rhs_evals += o.nf;
   st->jac_evals += o.nj;
   if (rc) return rc;
-  for (int i = 0; i < 3; ++i)
+  for (int i = 0; i < o.dim; ++i)
     if (!isfinite(y[i])) return bfb_fail(c, BFBCHEM_ECONV, "integrator produced a non-finite state");
   if (adiabatic) {
     /* Energy is conserved exactly, like the elements: the final T is the one at which the
-     * final composition has the initial enthalpy, sum n_i h_i(T) = H0 (Newton from the
-     * integrated T, which agrees with it to the tolerance). */
-    double H0 = 0.0, n[BFBCHEM_NSP], Tn = y[2];
+     * final composition has the initial enthalpy less the heat the catalyst took,
+     * sum n_i h_i(T) = H0 - C_c (T_c - T_c0) (Newton from the integrated T, which agrees
+     * with it to the tolerance). */
+    double H0_R = 0.0, n[BFBCHEM_NSP];
     for (int i = 0; i < BFBCHEM_NSP; ++i) {
       double hRT;
       bfb_nasa(c, i, *T, NULL, &hRT, NULL, NULL);
-      H0 += n0[i] * hRT * *T;
+      H0_R += n0[i] * hRT * *T;
       double v = n0[i] + bfb_nu[i][0] * y[0] + bfb_nu[i][1] * y[1];
       n[i] = v > 0.0 ? v : 0.0;
     }
-    int ok = 0;
-    for (int it = 0; it < 50 && isfinite(Tn); ++it) {
-      double H = 0.0, Cp = 0.0;
-      for (int i = 0; i < BFBCHEM_NSP; ++i) {
-        double cpR, hRT;
-        bfb_nasa(c, i, Tn, &cpR, &hRT, NULL, NULL);
-        H += n[i] * hRT * Tn;
-        Cp += n[i] * cpR;
-      }
-      double dT = -(H - H0) / Cp;
-      Tn += dT;
-      if (Tn < 0.5 * c->Tmin) Tn = 0.5 * c->Tmin;
-      if (fabs(dT) < 1e-12 * Tn) { ok = 1; break; }
-    }
-    if (!ok || Tn < c->Tmin || Tn > c->Tmax)
-      return bfb_fail(c, BFBCHEM_ERANGE, "adiabatic temperature %g K left the data range [%g, %g] K", Tn, c->Tmin, c->Tmax);
-    *T = Tn;
+    if (coupled) H0_R -= cat->C_J_K * (y[3] - cat->T_K) / BFB_R_J_MOLK;
+    if ((rc = energy_temperature(c, n, H0_R, y[2], T))) return rc;
+    if (coupled) cat->T_K = y[3];
   }
   xi[0] = y[0];
   xi[1] = y[1];
@@ -607,8 +432,10 @@ static double element_change(const bfbchem_t *c, const double Y0[BFBCHEM_NSP], c
   return e;
 }
 
-int bfbchem_cell_advance(bfbchem_t *c, double *T_K, double p_Pa, double Y[BFBCHEM_NSP], double cat_kg_m3,
-                         double dt_s, int adiabatic, bfbchem_stats_t *stats) {
+/* The cell integration of bfbchem_cell_advance(_coupled): cat_heat NULL, or the catalyst
+ * per m3 of gas (G_W_K in W/(m3 K), C_J_K in J/(m3 K)) and its temperature (in/out). */
+static int cell_advance(bfbchem_t *c, double *T_K, double p_Pa, double Y[BFBCHEM_NSP], double cat_kg_m3,
+                        double dt_s, int adiabatic, bfb_catalyst_heat_t *cat_heat, bfbchem_stats_t *stats) {
   bfbchem_stats_t local;
   bfbchem_stats_t *st = stats ? stats : &local;
   memset(st, 0, sizeof *st);
@@ -630,7 +457,15 @@ int bfbchem_cell_advance(bfbchem_t *c, double *T_K, double p_Pa, double Y[BFBCHE
   for (int i = 0; i < BFBCHEM_NSP; ++i) Ninv += (n0[i] = Y[i] / c->M[i]); /* mol per kg gas */
   const double rho = p_Pa / (Ninv * BFB_R_J_MOLK * *T_K);                 /* kg/m3 */
   double xi[2], T = *T_K;
-  if ((rc = bfb_integrate(c, n0, &T, p_Pa, cat_kg_m3 / rho, dt_s, adiabatic, xi, st))) return rc;
+  /* per kg of gas, as the catalyst mass: the ratio to the gas is frozen over the step */
+  bfb_catalyst_heat_t per_kg, *cat = NULL;
+  if (cat_heat) {
+    per_kg.G_W_K = cat_heat->G_W_K / rho;
+    per_kg.C_J_K = cat_heat->C_J_K / rho;
+    per_kg.T_K = cat_heat->T_K;
+    cat = &per_kg;
+  }
+  if ((rc = bfb_integrate(c, n0, &T, p_Pa, cat_kg_m3 / rho, dt_s, adiabatic, cat, xi, st))) return rc;
   double n[BFBCHEM_NSP], Yn[BFBCHEM_NSP], m = 0.0;
   final_amounts(n0, xi, n);
   for (int i = 0; i < BFBCHEM_NSP; ++i) m += n[i] * c->M[i];
@@ -638,7 +473,32 @@ int bfbchem_cell_advance(bfbchem_t *c, double *T_K, double p_Pa, double Y[BFBCHE
   st->element_err = element_change(c, Y, Yn);
   memcpy(Y, Yn, sizeof Yn);
   *T_K = T;
+  if (cat_heat) cat_heat->T_K = per_kg.T_K;
   return BFBCHEM_SUCCESS;
+}
+
+int bfbchem_cell_advance(bfbchem_t *c, double *T_K, double p_Pa, double Y[BFBCHEM_NSP], double cat_kg_m3,
+                         double dt_s, int adiabatic, bfbchem_stats_t *stats) {
+  return cell_advance(c, T_K, p_Pa, Y, cat_kg_m3, dt_s, adiabatic, NULL, stats);
+}
+
+int bfbchem_cell_advance_coupled(bfbchem_t *c, double *T_K, double *T_cat_K, double p_Pa, double Y[BFBCHEM_NSP],
+                                 double cat_kg_m3, double cat_cp_J_m3K, double conductance_W_m3K, double dt_s,
+                                 bfbchem_stats_t *stats) {
+  if (!c || !T_cat_K) return BFBCHEM_EARG;
+  if (!(conductance_W_m3K >= 0.0) || !isfinite(conductance_W_m3K) || !(cat_cp_J_m3K >= 0.0) ||
+      !isfinite(cat_cp_J_m3K) || (conductance_W_m3K > 0.0 && !(cat_cp_J_m3K > 0.0)))
+    return bfb_fail(c, BFBCHEM_EARG,
+                    "cell_advance_coupled: conductance %g W/(m3 K) and catalyst heat capacity %g J/(m3 K) "
+                    "must be finite and >= 0, the heat capacity > 0 where the conductance is",
+                    conductance_W_m3K, cat_cp_J_m3K);
+  if (conductance_W_m3K > 0.0 && (!isfinite(*T_cat_K) || *T_cat_K < c->Tmin || *T_cat_K > c->Tmax))
+    return bfb_fail(c, BFBCHEM_ERANGE, "cell_advance_coupled: catalyst temperature %g K outside [%g, %g] K",
+                    *T_cat_K, c->Tmin, c->Tmax);
+  bfb_catalyst_heat_t cat = {conductance_W_m3K, cat_cp_J_m3K, *T_cat_K};
+  const int rc = cell_advance(c, T_K, p_Pa, Y, cat_kg_m3, dt_s, 1, &cat, stats);
+  if (rc == BFBCHEM_SUCCESS) *T_cat_K = cat.T_K;
+  return rc;
 }
 
 int bfbchem_batch(bfbchem_t *c, double *T_K, double p_Pa, double X[BFBCHEM_NSP], double cat_kg_per_kg,
@@ -656,7 +516,7 @@ int bfbchem_batch(bfbchem_t *c, double *T_K, double p_Pa, double X[BFBCHEM_NSP],
   for (int i = 0; i < BFBCHEM_NSP; ++i) M += X[i] * c->M[i];
   for (int i = 0; i < BFBCHEM_NSP; ++i) n0[i] = X[i] / M; /* mol per kg gas */
   double xi[2], T = *T_K;
-  if ((rc = bfb_integrate(c, n0, &T, p_Pa, cat_kg_per_kg, t_s, adiabatic, xi, st))) return rc;
+  if ((rc = bfb_integrate(c, n0, &T, p_Pa, cat_kg_per_kg, t_s, adiabatic, NULL, xi, st))) return rc;
   double n[BFBCHEM_NSP], N = 0.0;
   final_amounts(n0, xi, n);
   for (int i = 0; i < BFBCHEM_NSP; ++i) N += n[i];
@@ -681,7 +541,7 @@ int bfbchem_pfr(bfbchem_t *c, double T_K, double p_Pa, double X[BFBCHEM_NSP], do
   if ((rc = bfbchem_check_fractions(c, X))) return rc;
   /* Basis: one mole of feed; d xi_j / d(W/F) = r_j. */
   double xi[2], T = T_K, n[BFBCHEM_NSP], N = 0.0, Y0[BFBCHEM_NSP], Y1[BFBCHEM_NSP];
-  if ((rc = bfb_integrate(c, X, &T, p_Pa, 1.0, W_over_F, 0, xi, st))) return rc;
+  if ((rc = bfb_integrate(c, X, &T, p_Pa, 1.0, W_over_F, 0, NULL, xi, st))) return rc;
   final_amounts(X, xi, n);
   for (int i = 0; i < BFBCHEM_NSP; ++i) N += n[i];
   bfbchem_X_to_Y(c, X, Y0);
