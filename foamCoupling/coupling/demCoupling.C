@@ -4,6 +4,9 @@
 #include "fvm.H"
 #include "interpolationCellPoint.H"
 #include "zeroGradientFvPatchFields.H"
+#include "fixedValueFvPatchFields.H"
+#include "wallFvPatch.H"
+#include "IOmanip.H"
 
 extern "C"
 {
@@ -11,6 +14,7 @@ extern "C"
 #include "bfbExchange.h"
 #include "bfbGasParticleHeat.h"
 #include "bfbParticlesH5.h"
+#include "bfbFieldNames.h"
 }
 
 #include <chrono>
@@ -22,6 +26,38 @@ extern "C"
 
 namespace
 {
+    // The gas fraction on the boundary faces.  A fixed-velocity (fixedValue-type) patch
+    // that is not a wall is a feed: its U is the superficial velocity of gas leaving a particle-free plenum
+    // (Table 3's U_g), so the gas fraction on its faces is 1 and the feed's mass flow is
+    // rho_b U_b . S whatever the first cell row holds.  zeroGradient elsewhere (walls
+    // carry no flux; on outlets the gas leaves with the gas fraction of its cell).
+    // Patches whose U is not yet known (no U registered) are zeroGradient.
+    Foam::wordList voidfractionPatchTypes(const Foam::fvMesh& mesh)
+    {
+        using namespace Foam;
+        wordList types
+        (
+            mesh.boundary().size(), zeroGradientFvPatchScalarField::typeName
+        );
+        if (!mesh.foundObject<volVectorField>("U")) return types;
+        const volVectorField& U = mesh.lookupObject<volVectorField>("U");
+        forAll(mesh.boundary(), patchi)
+        {
+            const fvPatch& patch = mesh.boundary()[patchi];
+            // a prescribed velocity (fixedValue and what derives from it: uniform,
+            // table, flowRate inlets), not an inletOutlet/pressure-driven one
+            if
+            (
+                !patch.coupled() && !isA<wallFvPatch>(patch)
+             && isA<fixedValueFvPatchVectorField>(U.boundaryField()[patchi])
+            )
+            {
+                types[patchi] = fixedValueFvPatchScalarField::typeName;
+            }
+        }
+        return types;
+    }
+
     double now()
     {
         return std::chrono::duration<double>
@@ -136,7 +172,7 @@ Foam::bfb::demCoupling::demCoupling(const fvMesh& mesh)
         ),
         mesh,
         dimensionedScalar("one", dimless, 1.0),
-        zeroGradientFvPatchScalarField::typeName
+        voidfractionPatchTypes(mesh)
     ),
     Ksum_
     (
@@ -152,6 +188,8 @@ Foam::bfb::demCoupling::demCoupling(const fvMesh& mesh)
     ),
     uRef_(mesh.nCells(), Zero),
     Vsolid_(mesh.nCells(), Zero),
+    Vparticles_(mesh.nCells(), Zero),
+    solidScale_(mesh.nCells(), 1.0),
     heat_(false),
     envKappa_(false),
     envTenv_(false),
@@ -165,12 +203,24 @@ Foam::bfb::demCoupling::demCoupling(const fvMesh& mesh)
     loopStart_(0),
     impulseTotal_(Zero),
     pressureForceTotal_(Zero),
+    solidsForceTotal_(Zero),
+    clippedVolume_(0),
     pressureForceMoved_(Zero),
     pressureForceStranded_(Zero),
     gasMomentumTotal_(Zero),
     gasMomentumAtRef_(Zero)
 {
     readSettings();
+    {
+        wordList feeds;
+        for (const label patchi : feedPatches())
+        {
+            voidfraction_.boundaryFieldRef()[patchi] == 1.0;
+            feeds.append(mesh.boundary()[patchi].name());
+        }
+        Info<< "bfbCoupling: gas fraction 1 on the feed patches " << feeds
+            << " (fixed velocity: the gas leaves a particle-free plenum)" << endl;
+    }
     if (carryMismatch_)
     {
         IOobject io
@@ -281,6 +331,23 @@ Foam::bfb::demCoupling::demCoupling(const fvMesh& mesh)
     {
         heatA_.setSize(mesh.nCells(), 0);
         heatB_.setSize(mesh.nCells(), 0);
+        auto cellField = [&mesh](const char* name, const dimensionSet& dims)
+        {
+            return new volScalarField
+            (
+                IOobject(name, mesh.time().timeName(), mesh),
+                mesh,
+                dimensionedScalar(dims, Zero)
+            );
+        };
+        particleTemperature_.reset
+        (
+            cellField(BFB_FIELD_PARTICLE_TEMPERATURE, dimTemperature)
+        );
+        particleHeatTransfer_.reset
+        (
+            cellField(BFB_FIELD_PARTICLE_HEAT_TRANSFER, dimPower/dimVolume/dimTemperature)
+        );
     }
     {
         // Cell face neighbours (CSR): where the solids' pressure force of particle-free
@@ -328,6 +395,20 @@ Foam::bfb::demCoupling::demCoupling(const fvMesh& mesh)
 
 
 Foam::bfb::demCoupling::~demCoupling() = default;
+
+
+Foam::labelList Foam::bfb::demCoupling::feedPatches() const
+{
+    labelList feeds;
+    forAll(voidfraction_.boundaryField(), patchi)
+    {
+        if (isA<fixedValueFvPatchScalarField>(voidfraction_.boundaryField()[patchi]))
+        {
+            feeds.append(patchi);
+        }
+    }
+    return feeds;
+}
 
 
 void Foam::bfb::demCoupling::gatherParticles(bool withImpulses)
@@ -421,40 +502,94 @@ void Foam::bfb::demCoupling::locateParticles()
 }
 
 
-void Foam::bfb::demCoupling::computeVoidfraction()
+void Foam::bfb::demCoupling::computeWeights()
 {
-    diameter_.resize(radius_.size());
-    for (size_t i = 0; i < radius_.size(); ++i) diameter_[i] = 2*radius_[i];
-
-    scalarField eps(mesh_.nCells());
-    scalarField Vsolid(mesh_.nCells());
-    bfb_voidage_stats stats;
+    const size_t n = id_.size();
+    diameter_.resize(n);
+    for (size_t i = 0; i < n; ++i) diameter_[i] = 2*radius_[i];
+    weights_.offsets.resize(n + 1);
     int status;
     if (voidage_ == voidageModel::centre)
     {
-        status = bfb_voidage_centre
+        weights_.cells.resize(n);
+        weights_.weights.resize(n);
+        status = bfb_particle_weights_centre
         (
-            cell_.size(), cell_.data(), diameter_.data(), mesh_.nCells(), mesh_.V().cdata(),
-            epsMin_, epsMax_, eps.data(), Vsolid.data(), &stats
+            n, cell_.data(), mesh_.nCells(), weights_.offsets.data(), weights_.cells.data(),
+            weights_.weights.data()
         );
     }
     else
     {
+        weights_.cells.resize(BFB_SPHERE_QUAD_NPOINTS*n);
+        weights_.weights.resize(BFB_SPHERE_QUAD_NPOINTS*n);
         bfb_poly_locator locator{&polyMesh_, 1e-9*cbrt(gAverage(mesh_.V()))};
-        status = bfb_voidage_divided_sampled
+        status = bfb_particle_weights_sampled
         (
-            cell_.size(), x_.data(), diameter_.data(), cell_.data(), bfb_locate_fn_poly,
-            &locator, mesh_.nCells(), mesh_.V().cdata(), epsMin_, epsMax_,
-            eps.data(), Vsolid.data(), &stats
+            n, x_.data(), diameter_.data(), cell_.data(), bfb_locate_fn_poly, &locator,
+            mesh_.nCells(), weights_.offsets.data(), weights_.cells.data(),
+            weights_.weights.data(), nullptr
         );
     }
+    if (status != BFB_OK)
+    {
+        FatalErrorInFunction
+            << "particle cell weights: " << bfb_status_string(status) << exit(FatalError);
+    }
+    weightsIds_ = id_;
+}
+
+
+Foam::bfb::demCoupling::cellWeights Foam::bfb::demCoupling::reorderWeights
+(
+    const cellWeights& w,
+    const std::vector<long>& before
+) const
+{
+    // A particle's entries follow it by id; a particle new to the gather has none
+    std::vector<int32_t> indexById(lastCellById_.size(), -1);
+    for (size_t i = 0; i < before.size(); ++i) indexById[before[i]] = int32_t(i);
+    cellWeights r;
+    r.offsets.assign(1, 0);
+    for (const long id : id_)
+    {
+        const int32_t j = size_t(id) < indexById.size() ? indexById[id] : -1;
+        if (j >= 0)
+        {
+            for (size_t q = w.offsets[j]; q < w.offsets[j + 1]; ++q)
+            {
+                r.cells.push_back(w.cells[q]);
+                r.weights.push_back(w.weights[q]);
+            }
+        }
+        r.offsets.push_back(r.cells.size());
+    }
+    return r;
+}
+
+
+void Foam::bfb::demCoupling::computeVoidfraction()
+{
+    computeWeights();
+    scalarField eps(mesh_.nCells());
+    bfb_voidage_stats stats;
+    const int status = bfb_voidage_weighted
+    (
+        id_.size(), weights_.offsets.data(), weights_.cells.data(), weights_.weights.data(),
+        diameter_.data(), mesh_.nCells(), mesh_.V().cdata(), epsMin_, epsMax_, eps.data(),
+        Vparticles_.data(), solidScale_.data(), &stats
+    );
     if (status != BFB_OK)
     {
         FatalErrorInFunction
             << "voidage: " << bfb_status_string(status) << exit(FatalError);
     }
     nClipped_ = returnReduce(label(stats.n_clipped), sumOp<label>());
-    Vsolid_ = Vsolid;
+    clippedVolume_ = returnReduce(stats.V_clipped_m3, sumOp<scalar>());
+    // What the gas sees: a cell packed beyond eps_min holds (1 - eps_min) V_c of solids
+    // for the gas, and its particles' drag, heat transfer and pressure-force share are
+    // those of that solid fraction (solidScale_); the excess is reported.
+    Vsolid_ = (1 - eps)*mesh_.V();
     voidfraction_.primitiveFieldRef() = eps;
     voidfraction_.correctBoundaryConditions();
 }
@@ -574,9 +709,22 @@ void Foam::bfb::demCoupling::evolve
     t0 = now();
     step_.locate += t0 - t1;
 
+    // The start positions are those of the last voidage (the weights of its end) unless
+    // LIGGGHTS reordered its atoms since
+    if (weightsIds_ != id_) computeWeights();
+    const size_t n = id_.size();
+    // Each particle's share of the gas's view of its cells (1 outside clipped cells)
+    particleScale_.assign(n, 0.0);
+    for (size_t i = 0; i < n; ++i)
+    {
+        for (size_t q = weights_.offsets[i]; q < weights_.offsets[i + 1]; ++q)
+        {
+            particleScale_[i] += weights_.weights[q]*solidScale_[weights_.cells[q]];
+        }
+    }
+
     // Gas forces for the particles in this rank's cells; zero for the others,
     // so that a sum over ranks gives every particle its values.
-    const size_t n = id_.size();
     K_.assign(n, 0.0);
     uStar_.assign(3*n, 0.0);
     Fp_.assign(3*n, 0.0);
@@ -598,12 +746,19 @@ void Foam::bfb::demCoupling::evolve
                 << voidfraction_[c] << ", rho " << rho[c] << ", mu " << mu[c]
                 << exit(FatalError);
         }
-        K_[i] = res.K;
-        // Eq. (9), model A: -grad(p) V_p, as the cell's solids share
-        const vector Fp =
-            Vsolid_[c] > 0
-          ? vector(solidsForce[3*c], solidsForce[3*c + 1], solidsForce[3*c + 2])*Vp/Vsolid_[c]
-          : vector(Zero);
+        K_[i] = particleScale_[i]*res.K;
+        // Eq. (9), model A: -grad(p) V_p, as the share of its volume in each of its cells
+        // of that cell's solids force (the shares of a cell's particles add up to it)
+        vector Fp(Zero);
+        for (size_t q = weights_.offsets[i]; q < weights_.offsets[i + 1]; ++q)
+        {
+            const label cq = weights_.cells[q];
+            if (Vparticles_[cq] > 0)
+            {
+                Fp += vector(solidsForce[3*cq], solidsForce[3*cq + 1], solidsForce[3*cq + 2])
+                   *weights_.weights[q]*Vp/Vparticles_[cq];
+            }
+        }
         for (direction k = 0; k < 3; ++k)
         {
             uStar_[3*i + k] = up[k];
@@ -618,6 +773,12 @@ void Foam::bfb::demCoupling::evolve
     {
         for (direction k = 0; k < 3; ++k) pressureForceTotal_[k] += Fp_[3*i + k];
     }
+    solidsForceTotal_ = Zero;
+    for (label c = 0; c < mesh_.nCells(); ++c)
+    {
+        for (direction k = 0; k < 3; ++k) solidsForceTotal_[k] += solidsForce[3*c + k];
+    }
+    reduce(solidsForceTotal_, sumOp<vector>());
 
     const bool environment = (envKappa_ || envTenv_) && T && kappa;
     if (nSteps_ == 0 && (envKappa_ || envTenv_) && !environment)
@@ -630,6 +791,7 @@ void Foam::bfb::demCoupling::evolve
     if (heat_)
     {
         setParticleHeat(U, rho, mu, *T, *kappa, *cp);
+        setCellCatalystHeat(*T);
         TRef_ = T->primitiveField();
     }
     if (environment) setParticleEnvironment(*T, *kappa);
@@ -653,7 +815,6 @@ void Foam::bfb::demCoupling::evolve
             slipbyid[id_[i]] = slip_[i];
         }
     }
-    const std::vector<int32_t> startCellById(lastCellById_);
 
     // This rank's LIGGGHTS atoms are its slice of the gathered arrays
     {
@@ -670,14 +831,12 @@ void Foam::bfb::demCoupling::evolve
     t1 = now();
     step_.gather += t1 - t0;
     const size_t nAfter = id_.size();
-    std::vector<int32_t> startCell(nAfter);
+    startWeights_ = reorderWeights(weights_, weightsIds_);
     K_.resize(nAfter);
     for (size_t i = 0; i < nAfter; ++i)
     {
         const long id = id_[i];
-        const bool known = size_t(id) < startCellById.size();
-        startCell[i] = known ? startCellById[id] : -1;
-        K_[i] = known ? Kbyid[id] : 0.0;
+        K_[i] = size_t(id) < Kbyid.size() ? Kbyid[id] : 0.0;
     }
 
     if (heat_)
@@ -715,24 +874,25 @@ void Foam::bfb::demCoupling::evolve
             hAstep_[i] = x < 1e-12 ? hA_[i] : mc[i]*(-std::expm1(-x))/dtStep;
         }
         scalar Qsum = 0;
-        bfb_heat_exchange_assemble
+        bfb_heat_exchange_assemble_weighted
         (
-            nAfter, startCell.data(), hAstep_.data(), Q_.data(), mesh_.time().deltaTValue(),
-            mesh_.nCells(), mesh_.V().cdata(), TRef_.cdata(), heatA_.data(), heatB_.data(),
-            &Qsum
+            nAfter, startWeights_.offsets.data(), startWeights_.cells.data(),
+            startWeights_.weights.data(), hAstep_.data(), Q_.data(),
+            mesh_.time().deltaTValue(), mesh_.nCells(), mesh_.V().cdata(), TRef_.cdata(),
+            heatA_.data(), heatB_.data(), &Qsum
         );
         heatTotal_ = returnReduce(Qsum, sumOp<scalar>());
-        startCell_ = startCell;
     }
 
     uRef_ = U.primitiveField();
     scalarField A(mesh_.nCells());
     vectorField B(mesh_.nCells());
     bfb_exchange_stats stats;
-    bfb_exchange_assemble
+    bfb_exchange_assemble_weighted
     (
-        nAfter, startCell.data(), K_.data(), J_.data(), mesh_.time().deltaTValue(), mesh_.nCells(),
-        mesh_.V().cdata(), uRef_.cdata()->v_, A.data(), B.data()->v_, &stats
+        nAfter, startWeights_.offsets.data(), startWeights_.cells.data(),
+        startWeights_.weights.data(), K_.data(), J_.data(), mesh_.time().deltaTValue(),
+        mesh_.nCells(), mesh_.V().cdata(), uRef_.cdata()->v_, A.data(), B.data()->v_, &stats
     );
     if (carry_.valid())
     {
@@ -774,10 +934,13 @@ void Foam::bfb::demCoupling::evolve
 
     Info<< "bfbCoupling: " << nSubSteps_ << " DEM steps in " << step_.dem
         << " s, coupling " << step_.total() - step_.dem << " s; eps_g " << gMin(voidfraction_)
-        << " .. " << gMax(voidfraction_) << ", " << nClipped_ << " cells clipped, "
+        << " .. " << gMax(voidfraction_) << ", " << nClipped_ << " cells clipped ("
+        << clippedVolume_ << " m3 of particles beyond eps_min), "
         << returnReduce(nLost_, sumOp<label>()) << " particles outside the mesh; "
+        << setprecision(17)     // the tests check these sums to round-off
         << "gas-particle impulse " << impulseTotal_ << " N s, pressure force "
-        << pressureForceTotal_ << " N (" << pressureForceMoved_
+        << pressureForceTotal_ << " N of the solids' share " << solidsForceTotal_
+        << " N (" << pressureForceMoved_
         << " N from cells without particles";
     if (mag(pressureForceStranded_) > 0)
     {
@@ -785,7 +948,7 @@ void Foam::bfb::demCoupling::evolve
     }
     Info<< ")";
     if (heat_) Info<< ", heat " << heatTotal_ << " J";
-    Info<< endl;
+    Info<< setprecision(IOstream::defaultPrecision()) << endl;
 }
 
 
@@ -853,7 +1016,7 @@ void Foam::bfb::demCoupling::setParticleHeat
         slip_[i] = slip;
         Re_[i] = Re;
         Nu_[i] = Nu;
-        hA_[i] = bfb_heat_transfer_hA(Nu, kappa[c], dp);
+        hA_[i] = particleScale_[i]*bfb_heat_transfer_hA(Nu, kappa[c], dp);
         Tg[i] = T[c];
     }
     for (std::vector<double>* a : {&hA_, &Re_, &Nu_, &slip_, &Tg})
@@ -866,6 +1029,34 @@ void Foam::bfb::demCoupling::setParticleHeat
     // A particle outside the mesh keeps no gas contact: hA = 0 (and T_g irrelevant)
     dem_->setScalarProperty("bfbHeatTransferCoefficient", localSlice(hA_));
     dem_->setScalarProperty("bfbGasTemperature", localSlice(Tg));
+}
+
+
+void Foam::bfb::demCoupling::setCellCatalystHeat(const volScalarField& T)
+{
+    // Per cell: sum hA and the hA-weighted particle temperature, the lumped catalyst
+    // that exchanges sum hA (T_g - T_p) with the cell's gas.  A cell without particles
+    // gets the gas temperature (and no conductance).
+    scalarField& G = particleHeatTransfer_->primitiveFieldRef();
+    scalarField& Tp = particleTemperature_->primitiveFieldRef();
+    G = 0;
+    Tp = 0;
+    for (size_t i = 0; i < id_.size(); ++i)
+    {
+        for (size_t q = weights_.offsets[i]; q < weights_.offsets[i + 1]; ++q)
+        {
+            const label c = weights_.cells[q];
+            G[c] += weights_.weights[q]*hA_[i];
+            Tp[c] += weights_.weights[q]*hA_[i]*Tp_[i];
+        }
+    }
+    forAll(G, c)
+    {
+        Tp[c] = G[c] > 0 ? Tp[c]/G[c] : T[c];
+        G[c] /= mesh_.V()[c];
+    }
+    particleHeatTransfer_->correctBoundaryConditions();
+    particleTemperature_->correctBoundaryConditions();
 }
 
 
@@ -959,8 +1150,12 @@ void Foam::bfb::demCoupling::correctHeat(const volScalarField& he)
     );
     const size_t n = id_.size();
     std::vector<double> Dp(n, 0.0), work(mesh_.nCells());
-    bfb_heat_distribute(n, startCell_.data(), hAstep_.data(), mesh_.nCells(), Dc.cdata(),
-                        work.data(), Dp.data());
+    bfb_heat_distribute_weighted
+    (
+        n, startWeights_.offsets.data(), startWeights_.cells.data(),
+        startWeights_.weights.data(), hAstep_.data(), mesh_.nCells(), Dc.cdata(),
+        work.data(), Dp.data()
+    );
     if (n > 0)
     {
         MPI_Allreduce(MPI_IN_PLACE, Dp.data(), int(n), MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);

@@ -133,7 +133,24 @@ private:
     volScalarField Ksum_;       // A_c = sum K_i/V_c, kg/(m3 s)
     volVectorField Sexplicit_;  // B_c, N/m3
     vectorField uRef_;          // u at which the source was linearised, m/s
-    scalarField Vsolid_;        // particle volume per cell, m3 (the voidage's)
+    scalarField Vsolid_;        // solid volume per cell the gas sees, (1 - eps_g) V_c, m3
+
+    // Per-particle cell weights (CSR, bfbVoidage.h): each particle's share of its volume
+    // per cell, one entry for 'centre', the sampled split for 'divided'.  The voidage,
+    // the pressure force's hand-over and the momentum and heat exchange all use them, so
+    // that what a particle deposits and what it exchanges go to the same cells.
+    struct cellWeights
+    {
+        std::vector<size_t> offsets;
+        std::vector<int32_t> cells;
+        std::vector<double> weights;
+    };
+    cellWeights weights_;       // of the gathered particles at the last locate
+    std::vector<long> weightsIds_; // ... in this order of ids
+    cellWeights startWeights_;  // the step's start weights in the post-run order
+    scalarField Vparticles_;    // the particles' own volume per cell, m3
+    scalarField solidScale_;    // (1 - eps_g) V_c/Vparticles, 1 where not clipped
+    std::vector<double> particleScale_; // per particle: sum_c w_ic solidScale_c
     autoPtr<volVectorField> carry_; // pending linearisation mismatch M_c, kg m/s (carryMismatch only)
 
     // Heat exchange
@@ -149,9 +166,12 @@ private:
     scalarField TRef_;          // gas temperature the particles saw, K
     mutable scalarField heRef_; // he at T* of the composition of the last heatSource, J/kg
     mutable scalarField heatSp_;// A_c/c_p of the last heatSource, kg/(m3 s)
+    // The cell's catalyst as the chemistry's coupled cell integration sees it (registered,
+    // BFB_FIELD_PARTICLE_*: bfbFieldNames.h): h A-weighted mean particle temperature, K,
+    // and sum h_i A_i/V_c, W/(m3 K), of the step's start
+    autoPtr<volScalarField> particleTemperature_, particleHeatTransfer_;
     scalar heatTotal_;          // sum Q_i over the last step, J
     scalar heatCorrectionTotal_;// what correctHeat handed to the particles, J
-    std::vector<int32_t> startCell_; // each gathered particle's cell at the interval start
     std::vector<int32_t> cellNbrOffsets_, cellNbrs_; // cell face neighbours (CSR)
     autoPtr<OFstream> bedTemperatureFile_;
 
@@ -169,6 +189,8 @@ private:
     double loopStart_;          // wall clock at the first evolve(), s
     vector impulseTotal_;       // sum of J over the last step, N s
     vector pressureForceTotal_; // sum of the particles' -grad(p) V_p of the last step, N
+    vector solidsForceTotal_;   // the solids' share of -grad(p) over all cells, N
+    scalar clippedVolume_;      // particle volume beyond eps_min (not seen by the gas), m3
     vector pressureForceMoved_; // of it, moved from particle-free cells to neighbours, N
     vector pressureForceStranded_; // left in particle-free cells without such neighbours, N
     vector gasMomentumTotal_;   // momentum given to the gas over the last step, N s
@@ -181,6 +203,13 @@ private:
         void gatherParticles(bool withImpulses);
         void locateParticles();
         void computeVoidfraction();
+        //- weights_ of the current positions (x_, cell_) and particleScale_
+        void computeWeights();
+        //- w (in the order of the ids 'before') in the current order of id_
+        cellWeights reorderWeights
+        (
+            const cellWeights& w, const std::vector<long>& before
+        ) const;
         void reportDiagnostics(const volScalarField& mu) const;
         void gatherHeat();
         void gatherScalar(const std::vector<double>& local, std::vector<double>& all) const;
@@ -190,6 +219,8 @@ private:
             const volScalarField& T, const volScalarField& kappa, const volScalarField& cp
         );
         void setParticleEnvironment(const volScalarField& T, const volScalarField& kappa);
+        //- particleTemperature_ and particleHeatTransfer_ from this step's hA_ and Tp_
+        void setCellCatalystHeat(const volScalarField& T);
         //- This rank's atoms of a gathered per-particle array (nComponents per atom)
         std::vector<double> localSlice
         (
@@ -206,6 +237,10 @@ public:
 
     //- Gas fraction eps_g
     volScalarField& voidfraction() { return voidfraction_; }
+
+    //- The feed patches: fixed-velocity patches that are not walls, where the gas
+    //  leaves a particle-free plenum and eps_g = 1 on the faces
+    labelList feedPatches() const;
 
     //- Number of DEM sub-steps per CFD step
     label nSubSteps() const { return nSubSteps_; }

@@ -39,6 +39,71 @@ def copy_tutorial(name, dest):
     return dest
 
 
+FEED_LINE = re.compile(
+    r"^feed (\S+): mass flow (\S+) kg/s, psi_b p_b U_b\.S (\S+) kg/s \(area (\S+) m2, "
+    r"p_b (\S+) Pa, T_b (\S+) K, psi_b (\S+) s2/m2\)", re.M)
+
+
+def check_feed(log_text, what, velocity, area, molar_mass=None, tolerance=1e-10):
+    """The solver's 'feed <patch>: ...' lines (one per patch and CFD step): the inlet mass
+    flow equals rho_b U_g A at every step, with rho_b = psi_b p_b the inlet face's density
+    of that step; velocity(i) gives U_g (m/s) of the i-th line (a number: constant) and
+    area the patch area (m2).  With molar_mass (kg/mol) psi_b is also checked against the
+    ideal gas, M/(R T_b).  Returns the number of steps checked."""
+    lines = FEED_LINE.findall(log_text)
+    worst, worst_gas, n = 0.0, 0.0, len(lines)
+    for i, (patch, flow, _, a, p_b, T_b, psi_b) in enumerate(lines):
+        U = velocity(i) if callable(velocity) else velocity
+        ref = float(psi_b) * float(p_b) * U * area
+        worst = max(worst, abs(float(flow) - ref) / ref if ref > 0 else float("inf"))
+        if molar_mass is not None:
+            worst_gas = max(worst_gas, abs(float(psi_b) * 8.314462618 * float(T_b) / molar_mass - 1))
+    check(n > 0 and worst <= tolerance,
+          "%s: inlet mass flow = psi_b p_b U_g A at every one of %d steps, worst relative "
+          "difference %.1e (<= %.0e)" % (what, n, worst, tolerance))
+    if molar_mass is not None:
+        check(n > 0 and worst_gas < 1e-5,
+              "%s: psi_b = M/(R T_b) of the feed (ideal gas) within %.1e" % (what, worst_gas))
+    return n
+
+
+_VEC = r"\(([^ ]+) ([^ ]+) ([^ )]+)\)"
+COUPLING_LINE = re.compile(
+    r"pressure force " + _VEC + r" N of the solids' share " + _VEC + r" N \(" + _VEC +
+    r" N from cells without particles(?:, " + _VEC + r" N stranded)?\)")
+MOMENTUM_LINE = re.compile(
+    r"momentum exchange: particles received " + _VEC + r" N s, gas received " + _VEC + r" N s")
+
+
+def check_momentum(log_text, what, tolerance=1e-12):
+    """The coupling's per-step log: the pressure-gradient forces the particles received add
+    up to the solids' share of -grad(p) over the cells (less what was stranded in cells
+    without particles or particle neighbours), and the gas received minus the particles'
+    drag impulse at the velocity they saw, both to round-off relative to their size.
+    Returns the number of steps checked."""
+    vec = lambda g, k: np.array([float(v) for v in g[k:k + 3]]) if g[k] is not None else np.zeros(3)
+    worst_f, worst_j, n = 0.0, 0.0, 0
+    for m in COUPLING_LINE.finditer(log_text):
+        g = m.groups()
+        fp, share, stranded = vec(g, 0), vec(g, 3), vec(g, 9)
+        scale = max(np.abs(share).max(), 1e-300)
+        worst_f = max(worst_f, np.abs(fp - (share - stranded)).max() / scale)
+        n += 1
+    impulses = MOMENTUM_LINE.findall(log_text)
+    for g in impulses:
+        J, gas = vec(g, 0), vec(g, 3)
+        scale = np.abs(J).max()
+        if scale > 0:
+            worst_j = max(worst_j, np.abs(J + gas).max() / scale)
+    check(n > 0 and worst_f <= tolerance,
+          "%s: the particles' pressure forces add up to the solids' share of -grad(p) at every one "
+          "of %d steps (worst relative difference %.1e <= %.0e)" % (what, n, worst_f, tolerance))
+    check(len(impulses) > 0 and worst_j <= tolerance,
+          "%s: the gas received minus the particles' drag impulse at every step (worst relative "
+          "difference %.1e <= %.0e)" % (what, worst_j, tolerance))
+    return n
+
+
 def finish():
     """Prints the closing line and exits non-zero if any check failed."""
     print("%d passed, %d failed" % (_passed[0], len(_failed)))

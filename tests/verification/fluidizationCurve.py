@@ -9,6 +9,8 @@ periodic sideways, fluidized by a slow ramp of the superficial velocity U to abo
   - the measured U_mf (the fixed-bed line, through the origin, meets the plateau) is
     within 15% of Ergun's prediction at the simulated eps_mf (the bed's gas fraction
     just below U_mf); the Wen-Yu correlation is printed beside it.
+  - at every CFD step the inlet mass flow is rho_b U A (the bed rests on the inlet face,
+    as in the tutorials; the feed enters with gas fraction 1).
 usage: fluidizationCurve.py [--case DIR]  (DIR: an already run case, to re-check)
 
 Measured (2026-12-12): plateau +0.7% of the bed weight, U_mf +7.7% against Ergun at
@@ -33,13 +35,13 @@ import numpy as np
 from scipy.optimize import brentq
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "python"))
-from bfbtest import CATALYST, FEED_GAS, check, ergun_gradient, finish, read_scalar_field  # noqa: E402
+from bfbtest import CATALYST, FEED_GAS, check, check_feed, ergun_gradient, finish, read_scalar_field  # noqa: E402
 
 CASE = os.path.join(os.environ["BFB_PROJECT_DIR"], "tutorials", "verification", "fluidizationCurve")
 MU, D, RHO_P, G = FEED_GAS.mu, CATALYST.d, CATALYST.rho, 9.81
 RHO_G = FEED_GAS.rho
 AREA = 1e-6                     # m2, 1 x 1 mm
-Y_PROBES = (0.00025, 0.00775)   # m
+Y_PROBES = (0.0, 0.00775)       # m: the inlet face, the probe above the bed
 U_MAX, T_RAMP = 0.0125, 0.1     # 0/U: U = U_MAX t/T_RAMP
 NX, NY, NZ = 2, 16, 2
 def main():
@@ -63,9 +65,18 @@ def main():
     weight = n_particles * RHO_P * math.pi / 6 * D**3 * G * (1 - RHO_G / RHO_P) / AREA  # Pa
 
     probes = np.loadtxt(os.path.join(case, "postProcessing", "probes", "0", "p"))
-    t = probes[:, 0]
-    dp = probes[:, 1] - probes[:, 2] - RHO_G * G * (Y_PROBES[1] - Y_PROBES[0])
+    inlet = np.loadtxt(os.path.join(case, "postProcessing", "inletPressure", "0",
+                                    "surfaceFieldValue.dat"), comments="#")
+    n = min(len(probes), len(inlet))
+    t = probes[:n, 0]
+    dp = inlet[:n, 1] - probes[:n, 1] - RHO_G * G * (Y_PROBES[1] - Y_PROBES[0])
     U = U_MAX * np.minimum(t, T_RAMP) / T_RAMP
+
+    # The feed of every step: U_g of the ramp at the step's end time
+    dt = float(re.search(r"^deltaT\s+([^;]+);", open(os.path.join(case, "system", "controlDict")).read(),
+                         re.M).group(1))
+    check_feed(log, "fluidized, serial", lambda i: U_MAX * min((i + 1) * dt, T_RAMP) / T_RAMP, AREA,
+               FEED_GAS.M)
 
     # eps_mf: the bed's gas fraction at the last write below U_mf (rows inside the bed)
     u_wy = None
@@ -74,7 +85,7 @@ def main():
     times = sorted((d for d in os.listdir(case) if re.match(r"^[0-9.]+$", d) and d != "0"), key=float)
     below = [d for d in times if U_MAX * float(d) / T_RAMP < 0.8 * u_wy]
     eps = read_scalar_field(os.path.join(case, below[-1], "voidfraction")).reshape(NZ, NY, NX).mean(axis=(0, 2))
-    eps_mf = eps[3:6].mean()    # rows 1.5 .. 3 mm: inside the bed (1 mm .. ~3 mm)
+    eps_mf = eps[1:4].mean()    # rows 0.5 .. 2 mm: inside the bed (0 .. ~3.2 mm)
 
     # Fixed-bed line through the origin, from U < 0.5 U_mf(Wen-Yu), and the plateau
     fixed = (U > 0.05 * u_wy) & (U < 0.5 * u_wy)

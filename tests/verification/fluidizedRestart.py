@@ -21,7 +21,7 @@ import tempfile
 import numpy as np
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "python"))
-from bfbtest import check, copy_tutorial, finish  # noqa: E402
+from bfbtest import check, check_feed, copy_tutorial, finish  # noqa: E402
 
 
 
@@ -84,6 +84,11 @@ def main():
     logtext = open(os.path.join(restart, "log.restart")).read()
     check(p.returncode == 0 and "End" in logtext and ("restart." + tname) in logtext,
           "the restarted run started from DEM/restart.%s and ran to the end" % tname)
+    # The bed rests on the inlet: the feed must still be rho_b U_g A at every step
+    area = setting(full, "width") * setting(full, "depth")
+    for name, text in (("uninterrupted", open(os.path.join(full, "log.bfbReactingDEMFoam")).read()),
+                       ("restarted", logtext)):
+        check_feed(text, "fluidized on 2 ranks, %s" % name, setting(full, "Ug"), area)
 
     t1, dp1 = pressure_drop(full)
     t2, dp2 = pressure_drop(restart)

@@ -6,7 +6,10 @@ sideways) at several superficial velocities with bfbReactingDEMFoam, and compare
 pressure gradient inside the bed with Ergun's equation (Ergun 1952),
     dP/L = 150 mu U (1-eps)^2/(eps^3 d^2) + 1.75 rho U^2 (1-eps)/(eps^3 d),
 at the bed voidage measured in the run (the gas fraction of the cells between the two
-pressure rows).  usage: packedBed.py [--keep DIR]"""
+pressure rows).  The bed rests on the inlet face (the distributor), as in the
+tutorials; at every CFD step of every run the inlet mass flow must be rho_b U A (the
+feed enters from a particle-free plenum: gas fraction 1 on the inlet faces, whatever
+the first cell row holds).  usage: packedBed.py [--keep DIR]"""
 import argparse
 import math
 import os
@@ -19,11 +22,13 @@ import tempfile
 import numpy as np
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "python"))
-from bfbtest import CATALYST, FEED_GAS, check, ergun_gradient, finish, read_scalar_field  # noqa: E402
+from bfbtest import (CATALYST, FEED_GAS, check, check_feed, check_momentum, ergun_gradient, finish,  # noqa: E402
+                     read_scalar_field)
 
 CASE = os.path.join(os.environ["BFB_PROJECT_DIR"], "tutorials", "verification", "packedBed")
 NX, NY, NZ, DY = 2, 16, 2, 0.5e-3
-ROWS = (3, 5)   # pressure rows: centres at 1.75 and 2.75 mm, inside the bed (1 mm .. ~4 mm)
+ROWS = (1, 4)   # pressure rows: centres at 0.75 and 2.25 mm, inside the bed (0 .. ~3.2 mm)
+AREA = 1e-6     # m2, the inlet (1 x 1 mm)
 def rows(field):
     # blockMesh order: x fastest, then y, then z
     return field.reshape(NZ, NY, NX).mean(axis=(0, 2))
@@ -41,6 +46,8 @@ def main():
         p = subprocess.run(["./Allrun", "-U", str(U)], cwd=case)
         if p.returncode != 0:
             raise SystemExit("FAIL: the case did not run at U = %g m/s" % U)
+        check_feed(open(os.path.join(case, "log.bfbReactingDEMFoam.U%s" % U)).read(),
+                   "U=%g m/s, serial" % U, U, AREA, FEED_GAS.M)
         times = sorted((d for d in os.listdir(case) if re.match(r"^[0-9.]+$", d) and d != "0"), key=float)
         last, before = times[-1], times[-2]
         p_last = rows(read_scalar_field(os.path.join(case, last, "p"), NX * NY * NZ))
@@ -65,6 +72,9 @@ def main():
     open(cp, "w").write(props.replace("voidage         centre;", "voidage         divided;"))
     subprocess.run(["./Allrun", "-U", "0.002"], cwd=case, check=True)
     open(cp, "w").write(props)
+    # the divided model assembles the exchange and hands over the pressure force with the
+    # weights of its voidage: momentum is conserved to round-off
+    check_momentum(open(os.path.join(case, "log.bfbReactingDEMFoam.U0.002")).read(), "voidage divided")
     last = sorted((d for d in os.listdir(case) if re.match(r"^[0-9.]+$", d) and d != "0"), key=float)[-1]
     p_div = rows(read_scalar_field(os.path.join(case, last, "p"), NX * NY * NZ))
     eps_div = rows(read_scalar_field(os.path.join(case, last, "voidfraction")))
@@ -82,6 +92,8 @@ def main():
         f.write("FoamFile { version 2.0; format ascii; class dictionary; object decomposeParDict; }\n"
                 "numberOfSubdomains 2;\nmethod simple;\ncoeffs { n (1 2 1); }\n")
     subprocess.run(["./Allrun", "-U", "0.002", "-np", "2"], cwd=case, env=env, check=True)
+    check_feed(open(os.path.join(case, "log.bfbReactingDEMFoam.U0.002.np2")).read(),
+               "U=0.002 m/s, 2 ranks", 0.002, AREA, FEED_GAS.M)
     last = sorted((d for d in os.listdir(case) if re.match(r"^[0-9.]+$", d) and d != "0"), key=float)[-1]
     p_par = rows(read_scalar_field(os.path.join(case, last, "p"), NX * NY * NZ))
     eps_par = rows(read_scalar_field(os.path.join(case, last, "voidfraction")))

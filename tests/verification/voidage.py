@@ -9,7 +9,13 @@ here independently:
            degree-5 rule of foamCoupling/kernels/include/bfbVoidage.h), each point's share
            to the cell holding it; points outside the mesh give their share to the
            particle's in-mesh points in proportion.
-Both to 1e-12 (no point lies on a face).  usage: voidage.py [--keep DIR]"""
+Both to 1e-12 (no point lies on a face).  Then, over three steps (the gas settles into
+its hydrostatic pressure gradient), the particles' pressure forces add up to the solids'
+share of -grad(p) and the gas receives minus their drag impulse, to round-off, in both
+models (the divided model hands forces and exchange over with the weights of its
+voidage).  Last, with voidfractionBounds (0.99 1) every cell holding particles is packed
+beyond the bound: eps_g sits at the bound there, the particle volume beyond it is reported
+(the constructed value), and the same conservation holds.  usage: voidage.py [--keep DIR]"""
 import argparse
 import itertools
 import math
@@ -23,7 +29,7 @@ import tempfile
 import numpy as np
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "python"))
-from bfbtest import check, finish, read_scalar_field  # noqa: E402
+from bfbtest import check, check_momentum, finish, read_scalar_field  # noqa: E402
 
 CASE = os.path.join(os.environ["BFB_PROJECT_DIR"], "tutorials", "verification", "voidage")
 NX, NY, NZ, H = 3, 2, 2, 0.5e-3
@@ -80,6 +86,38 @@ def main():
         check(err < 1e-12, "%s: eps_g of every cell equals the constructed value (max error %.1e)" % (model, err))
     d = np.abs(solid["centre"] - solid["divided"]).max() / Vc
     check(d > 1e-3, "the arrangement tells the models apart (max difference %.3g in eps_g)" % d)
+
+    # Three steps: momentum conservation of the exchange and the pressure force
+    cd = os.path.join(case, "system", "controlDict")
+    control = open(cd).read()
+    open(cd, "w").write(control.replace("endTime         1e-5;", "endTime         3e-5;"))
+    for model in ("centre", "divided"):
+        if subprocess.run(["./Allrun", model], cwd=case).returncode == 0:
+            check_momentum(open(os.path.join(case, "log.bfbReactingDEMFoam." + model)).read(),
+                           "%s, 3 steps" % model)
+    # Every cell with particles packed beyond eps_min = 0.99
+    cp = os.path.join(case, "constant", "couplingProperties")
+    props = open(cp).read()
+    open(cp, "w").write(re.sub(r"voidfractionBounds\s*\([^)]*\);", "voidfractionBounds (0.99 1);", props))
+    p = subprocess.run(["./Allrun", "divided"], cwd=case)
+    open(cp, "w").write(props)
+    open(cd, "w").write(control)
+    if p.returncode == 0:
+        log = open(os.path.join(case, "log.bfbReactingDEMFoam.divided")).read()
+        eps = read_scalar_field(os.path.join(case, "1e-05", "voidfraction"), NX * NY * NZ)
+        raw = 1 - solid["divided"] / Vc
+        expected = np.where(raw < 0.99, 0.99, raw)
+        beyond = np.sum(np.where(raw < 0.99, solid["divided"] - 0.01 * Vc, 0.0))
+        reported = [float(v) for v in re.findall(r"cells clipped \((\S+) m3 of particles beyond eps_min\)", log)]
+        check(np.abs(eps - expected).max() < 1e-12 and int(np.sum(raw < 0.99)) > 3,
+              "clipped: eps_g = 0.99 in the %d cells packed beyond it, the others unchanged"
+              % int(np.sum(raw < 0.99)))
+        check(len(reported) > 0 and all(abs(v / beyond - 1) < 1e-10 for v in reported),
+              "clipped: the particle volume beyond the bound is reported, %.6g m3 (constructed %.6g m3)"
+              % (reported[-1] if reported else float("nan"), beyond))
+        check_momentum(log, "divided, packed beyond the bound")
+    else:
+        check(False, "the clipped case ran")
     finish()
 
 

@@ -16,7 +16,8 @@ static const double nu[BFBCHEM_NSP][BFBCHEM_NRX] = {
 };
 
 int bfb_cellchem_init(bfb_cellchem_t *cc, bfbchem_t *chem, const double W_kg_mol[BFBCHEM_NSP],
-                      double rho_p_kg_m3, double min_solid_fraction, int adiabatic) {
+                      double rho_p_kg_m3, double min_solid_fraction,
+                      bfb_cellchem_temperature_t temperature, double cp_p_J_kgK) {
   if (!cc) return BFBCHEM_EARG;
   memset(cc, 0, sizeof *cc);
   if (!chem || !W_kg_mol) {
@@ -46,10 +47,22 @@ int bfb_cellchem_init(bfb_cellchem_t *cc, bfbchem_t *chem, const double W_kg_mol
              min_solid_fraction);
     return BFBCHEM_EARG;
   }
+  if (temperature != BFB_CELLCHEM_FROZEN && temperature != BFB_CELLCHEM_ADIABATIC &&
+      temperature != BFB_CELLCHEM_COUPLED) {
+    snprintf(cc->msg, sizeof cc->msg, "cellchem_init: temperature mode %d is not frozen, adiabatic or coupled",
+             (int)temperature);
+    return BFBCHEM_EARG;
+  }
+  if (temperature == BFB_CELLCHEM_COUPLED && (!(cp_p_J_kgK > 0.0) || !isfinite(cp_p_J_kgK))) {
+    snprintf(cc->msg, sizeof cc->msg, "cellchem_init: catalyst heat capacity %g J/(kg K) must be positive",
+             cp_p_J_kgK);
+    return BFBCHEM_EARG;
+  }
   cc->chem = chem;
   cc->rho_p_kg_m3 = rho_p_kg_m3;
   cc->min_solid_fraction = min_solid_fraction;
-  cc->adiabatic = adiabatic != 0;
+  cc->temperature = temperature;
+  cc->cp_p_J_kgK = temperature == BFB_CELLCHEM_COUPLED ? cp_p_J_kgK : 0.0;
   return BFBCHEM_SUCCESS;
 }
 
@@ -68,8 +81,9 @@ int bfb_cellchem_normalise(const double Y[BFBCHEM_NSP], double y[BFBCHEM_NSP]) {
 }
 
 int bfb_cellchem_cell(bfb_cellchem_t *cc, double T_K, double p_Pa, const double Y[BFBCHEM_NSP],
-                      double eps, double rho_kg_m3, double dt_s, double S_kg_m3s[BFBCHEM_NSP],
-                      double R_kmol_m3s[BFBCHEM_NRX], bfbchem_stats_t *st, int *clipped) {
+                      double eps, double rho_kg_m3, double T_cat_K, double hA_W_m3K, double dt_s,
+                      double S_kg_m3s[BFBCHEM_NSP], double R_kmol_m3s[BFBCHEM_NRX],
+                      bfbchem_stats_t *st, int *clipped) {
   bfbchem_stats_t local;
   if (!st) st = &local;
   memset(st, 0, sizeof *st);
@@ -108,7 +122,15 @@ int bfb_cellchem_cell(bfb_cellchem_t *cc, double T_K, double p_Pa, const double 
 
   double T = T_K;
   const double cat = cc->rho_p_kg_m3 * (1.0 - eps) / eps; /* kg_cat per m3 of gas */
-  const int rc = bfbchem_cell_advance(cc->chem, &T, p_Pa, yb1, cat, dt_s, cc->adiabatic, st);
+  int rc;
+  if (cc->temperature == BFB_CELLCHEM_COUPLED) {
+    /* per m3 of gas, as cat: the catalyst's heat capacity and the particles' h A */
+    double Tcat = T_cat_K;
+    rc = bfbchem_cell_advance_coupled(cc->chem, &T, &Tcat, p_Pa, yb1, cat, cc->cp_p_J_kgK * cat,
+                                      hA_W_m3K / eps, dt_s, st);
+  } else {
+    rc = bfbchem_cell_advance(cc->chem, &T, p_Pa, yb1, cat, dt_s, cc->temperature == BFB_CELLCHEM_ADIABATIC, st);
+  }
   if (rc) {
     snprintf(cc->msg, sizeof cc->msg, "%s", bfbchem_last_error(cc->chem));
     return rc;
@@ -127,9 +149,16 @@ int bfb_cellchem_cell(bfb_cellchem_t *cc, double T_K, double p_Pa, const double 
 }
 
 int bfb_cellchem_cells(bfb_cellchem_t *cc, long n, const double *T_K, const double *p_Pa,
-                       const double *Y, const double *eps, const double *rho_kg_m3, double dt_s,
+                       const double *Y, const double *eps, const double *rho_kg_m3,
+                       const double *T_cat_K, const double *hA_W_m3K, double dt_s,
                        double *S_kg_m3s, double *R_kmol_m3s, bfb_cellchem_totals_t *tot,
                        long *failed) {
+  if (cc->temperature == BFB_CELLCHEM_COUPLED && (!T_cat_K || !hA_W_m3K)) {
+    snprintf(cc->msg, sizeof cc->msg, "cellchem_cells: coupled temperature without catalyst temperatures "
+             "and heat transfer coefficients");
+    if (failed) *failed = n > 0 ? 0 : -1;
+    return BFBCHEM_EARG;
+  }
   bfb_cellchem_totals_t local;
   if (!tot) tot = &local;
   memset(tot, 0, sizeof *tot);
@@ -138,8 +167,8 @@ int bfb_cellchem_cells(bfb_cellchem_t *cc, long n, const double *T_K, const doub
     bfbchem_stats_t st;
     int cl = 0;
     const int rc = bfb_cellchem_cell(cc, T_K[k], p_Pa[k], Y + BFBCHEM_NSP * k, eps[k], rho_kg_m3[k],
-                                     dt_s, S_kg_m3s + BFBCHEM_NSP * k, R_kmol_m3s + BFBCHEM_NRX * k,
-                                     &st, &cl);
+                                     T_cat_K ? T_cat_K[k] : T_K[k], hA_W_m3K ? hA_W_m3K[k] : 0.0, dt_s,
+                                     S_kg_m3s + BFBCHEM_NSP * k, R_kmol_m3s + BFBCHEM_NRX * k, &st, &cl);
     if (rc) {
       if (failed) *failed = k;
       return rc;

@@ -133,8 +133,25 @@ void Foam::fv::catalyticMethanation::readCoeffs()
     method_ =
         readChoice("method", {"RODAS4", "RODAS3"}, "RODAS4") == 0
       ? BFBCHEM_RODAS4 : BFBCHEM_RODAS3;
-    adiabatic_ =
-        readChoice("temperature", {"adiabatic", "frozen"}, "adiabatic") == 0;
+    // The gas temperature inside the cell integration; coupled (gas + catalyst) is the
+    // form that matches a dense cell's own gas-catalyst heat exchange over a CFD step
+    // (bfbCellChemistry.h)
+    static const bfb_cellchem_temperature_t modes[3] =
+        {BFB_CELLCHEM_COUPLED, BFB_CELLCHEM_ADIABATIC, BFB_CELLCHEM_FROZEN};
+    temperature_ =
+        modes[readChoice("temperature", {"coupled", "adiabatic", "frozen"}, "coupled")];
+    cpP_ = 0;
+    if (temperature_ == BFB_CELLCHEM_COUPLED)
+    {
+        cpP_ = coeffs_.get<scalar>("particleHeatCapacity");
+        if (!(cpP_ > 0))
+        {
+            FatalIOErrorInFunction(coeffs_)
+                << "catalyticMethanation " << name_ << ": particleHeatCapacity ("
+                << cpP_ << " J/(kg K)) must be positive (temperature coupled)"
+                << exit(FatalIOError);
+        }
+    }
     heatRelease_ =
         readChoice("heatRelease", {"gas", "none"}, "gas") == 0
       ? heatReleaseMode::gas : heatReleaseMode::none;
@@ -194,7 +211,7 @@ void Foam::fv::catalyticMethanation::readCoeffs()
     (
         bfb_cellchem_init
         (
-            &cellChem_, chem_, W, rhoP_, minSolidFraction_, adiabatic_ ? 1 : 0
+            &cellChem_, chem_, W, rhoP_, minSolidFraction_, temperature_, cpP_
         )
     )
     {
@@ -235,8 +252,45 @@ void Foam::fv::catalyticMethanation::readCoeffs()
         << "; " << (backend_ == BFBCHEM_CVODE ? "cvode" : "rosenbrock")
         << (method_ == BFBCHEM_RODAS4 ? " RODAS4" : " RODAS3")
         << ", rtol " << rtol_ << ", atol " << atol_ << ", temperature "
-        << (adiabatic_ ? "adiabatic" : "frozen") << ", heatRelease "
+        << temperatureName() << ", heatRelease "
         << (heatRelease_ == heatReleaseMode::gas ? "gas" : "none") << endl;
+}
+
+
+const Foam::word Foam::fv::catalyticMethanation::particleTemperatureName
+(
+    BFB_FIELD_PARTICLE_TEMPERATURE
+);
+const Foam::word Foam::fv::catalyticMethanation::particleHeatTransferName
+(
+    BFB_FIELD_PARTICLE_HEAT_TRANSFER
+);
+
+
+const Foam::volScalarField&
+Foam::fv::catalyticMethanation::particleField(const word& fieldName) const
+{
+    if (!mesh_.foundObject<volScalarField>(fieldName))
+    {
+        FatalIOErrorInFunction(coeffs_)
+            << "catalyticMethanation " << name_ << ": 'temperature coupled' needs the "
+            << "particles' field '" << fieldName << "', which bfbReactingDEMFoam's coupling "
+            << "registers when the DEM script's fix bfb/exchange has 'heat yes'; without a "
+            << "gas-particle heat exchange set 'temperature adiabatic' or 'temperature frozen'"
+            << exit(FatalIOError);
+    }
+    return mesh_.lookupObject<volScalarField>(fieldName);
+}
+
+
+Foam::word Foam::fv::catalyticMethanation::temperatureName() const
+{
+    switch (temperature_)
+    {
+        case BFB_CELLCHEM_COUPLED: return "coupled (particleHeatCapacity " + Foam::name(cpP_) + " J/(kg K))";
+        case BFB_CELLCHEM_ADIABATIC: return "adiabatic";
+        default: return "frozen";
+    }
 }
 
 
@@ -277,7 +331,13 @@ void Foam::fv::catalyticMethanation::integrate(const volScalarField& rho)
     catCells_.transfer(cat);
     const label n = catCells_.size();
 
+    // coupled: the cell's catalyst temperature and the particles' h A per volume, as
+    // the CFD-DEM coupling hands them over for this step
+    const bool coupled = temperature_ == BFB_CELLCHEM_COUPLED;
+    const volScalarField* Tp = coupled ? &particleField(particleTemperatureName) : nullptr;
+    const volScalarField* hAp = coupled ? &particleField(particleHeatTransferName) : nullptr;
     List<scalar> Tc(n), pc(n), Yc(BFBCHEM_NSP*n), epsc(n), rhoc(n), R(BFBCHEM_NRX*n);
+    List<scalar> Tpc(coupled ? n : 0), hApc(coupled ? n : 0);
     forAll(catCells_, j)
     {
         const label c = catCells_[j];
@@ -285,6 +345,11 @@ void Foam::fv::catalyticMethanation::integrate(const volScalarField& rho)
         pc[j] = p[c];
         epsc[j] = eps[c];
         rhoc[j] = rho[c];
+        if (coupled)
+        {
+            Tpc[j] = (*hAp)[c] > 0 ? (*Tp)[c] : T[c];
+            hApc[j] = (*hAp)[c];
+        }
         for (label k = 0; k < BFBCHEM_NSP; ++k)
         {
             Yc[BFBCHEM_NSP*j + k] = composition_.Y(speciei_[k])[c];
@@ -298,7 +363,8 @@ void Foam::fv::catalyticMethanation::integrate(const volScalarField& rho)
     const int rc = bfb_cellchem_cells
     (
         &cellChem_, n, Tc.cdata(), pc.cdata(), Yc.cdata(), epsc.cdata(),
-        rhoc.cdata(), dt, S_.data(), R.data(), &tot, &failed
+        rhoc.cdata(), coupled ? Tpc.cdata() : nullptr, coupled ? hApc.cdata() : nullptr,
+        dt, S_.data(), R.data(), &tot, &failed
     );
     lastWallTime_ =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -313,7 +379,10 @@ void Foam::fv::catalyticMethanation::integrate(const volScalarField& rho)
             << "catalyticMethanation " << name_ << ": the chemistry failed in cell "
             << c << " (processor " << Pstream::myProcNo() << ", centre "
             << mesh_.C()[c] << ") over dt = " << dt << " s at T = " << T[c]
-            << " K, p = " << p[c] << " Pa, eps_g = " << eps[c] << ", rho = "
+            << " K, p = " << p[c] << " Pa, eps_g = " << eps[c]
+            << (coupled ? ", catalyst T = " + Foam::name(Tpc[j]) + " K, h A = "
+                + Foam::name(hApc[j]) + " W/(m3 K)" : std::string())
+            << ", rho = "
             << rho[c] << " kg/m3, Y (CO H2 CH4 H2O CO2 Ar) = ("
             << Yc[BFBCHEM_NSP*j] << ' ' << Yc[BFBCHEM_NSP*j + 1] << ' '
             << Yc[BFBCHEM_NSP*j + 2] << ' ' << Yc[BFBCHEM_NSP*j + 3] << ' '
@@ -415,7 +484,8 @@ Foam::fv::catalyticMethanation::catalyticMethanation
     method_(BFBCHEM_RODAS4),
     rtol_(1e-6),
     atol_(1e-12),
-    adiabatic_(true),
+    temperature_(BFB_CELLCHEM_COUPLED),
+    cpP_(0),
     heatRelease_(heatReleaseMode::gas),
     thermo_(lookupThermo(mesh, coeffs_)),
     composition_(compositionOf(thermo_, coeffs_)),

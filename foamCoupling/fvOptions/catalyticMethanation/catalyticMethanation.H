@@ -22,6 +22,19 @@ Description
     operator-split from the flow, and the step's result is that of the state at the
     start of the step.
 
+    Temperature inside the cell integration (keyword temperature):
+      coupled    the gas takes the heat of reaction and exchanges it with the cell's
+                 catalyst over the step: heat capacity particleHeatCapacity x
+                 rho_p (1 - eps_g) per volume, conductance and temperature from the
+                 coupling's particleHeatTransfer and particleTemperature fields.  In a
+                 dense cell the catalyst holds ~4000x the gas's heat capacity and relaxes
+                 it within microseconds, close to a CFD step: this is the form that
+                 matches the cell's own physics (chemistry/tests/test_cell_thermal.c:
+                 within 1e-6 of a reference where the adiabatic gas alone is +1.6% (1e-5
+                 s step) to +4.1% (2e-5 s) on R1 and the frozen T -1.1 to -1.3%).
+      adiabatic  the gas alone takes the heat (no particles: a closed box);
+      frozen     T held (isothermal verification).
+
     Energy (keyword heatRelease):
       gas   Sh = -sum_i Hc_i S_i with Hc_i the species' heat of formation from the
             gas thermo itself (basicSpecieMixture::Hc), so that sensible energy plus
@@ -56,7 +69,9 @@ Usage
         method          RODAS4;         // RODAS4 | RODAS3 (rosenbrock)
         rtol            1e-6;
         atol            1e-12;
-        temperature     adiabatic;      // adiabatic | frozen: T inside the cell integration
+        temperature     coupled;        // coupled | adiabatic | frozen: T inside the cell
+                                        // integration (below)
+        particleHeatCapacity 1000;      // J/(kg K), the catalyst's c_p (coupled only)
         heatRelease     gas;            // gas | none
         minSolidFraction 1e-10;         // cells with 1 - eps_g below it: no catalyst
         // thermFile, tranFile, mechanismFile: libbfbchem data (default: shipped)
@@ -80,6 +95,7 @@ SourceFiles
 #include "FixedList.H"
 
 #include "bfbCellChemistry.h"
+#include "bfbFieldNames.h"
 
 namespace Foam
 {
@@ -96,6 +112,12 @@ class catalyticMethanation
 {
 public:
 
+    //- Registered by the CFD-DEM coupling (demCoupling) with the gas-particle heat
+    //  exchange: the cell's mean particle temperature weighted by h A (K), and the
+    //  particles' sum h_i A_i per cell volume (W/(m3 K)), both of the step's start
+    static const word particleTemperatureName;
+    static const word particleHeatTransferName;
+
     enum class heatReleaseMode { gas, none };
 
 private:
@@ -108,7 +130,8 @@ private:
         bfbchem_backend_t backend_;
         bfbchem_rosenbrock_t method_;
         scalar rtol_, atol_;
-        bool adiabatic_;
+        bfb_cellchem_temperature_t temperature_;
+        scalar cpP_;                   // J/(kg K), catalyst c_p (coupled)
         heatReleaseMode heatRelease_;
         fileName thermFile_, tranFile_, mechanismFile_;
 
@@ -160,6 +183,13 @@ private:
 
         //- The gas-fraction field
         const volScalarField& voidfraction() const;
+
+        //- The coupling's per-cell particle field (temperature coupled); FatalIOError
+        //  naming it and the alternatives when it is not registered
+        const volScalarField& particleField(const word& fieldName) const;
+
+        //- The temperature mode for the log
+        word temperatureName() const;
 
         //- Integrate the catalyst cells over the step (first call of a step)
         void integrate(const volScalarField& rho);

@@ -32,18 +32,25 @@
 extern "C" {
 #endif
 
-/* Per-cell A_c (W m^-3 K^-1) and B_c (W m^-3) from the particles' cell (-1: not this
- * rank's, skipped), hA (W/K) and received heat Q (J) over dt (s); T_ref: the gas
- * temperature per cell the particles were given (K).  Zeroes A and B first.
- * Q_total (may be NULL): sum of Q over the particles counted, J. */
-int bfb_heat_exchange_assemble(size_t n_p, const bfb_label *cell, const double *hA,
-                               const double *Q, double dt, size_t n_cells, const double *V_c,
-                               const double *T_ref, double *A, double *B, double *Q_total);
+/* Per-cell A_c (W m^-3 K^-1) and B_c (W m^-3) from each particle's cell weights (CSR,
+ * bfbVoidage.h: particle i's entries offsets[i] .. offsets[i+1]-1 of cells[]/weights[],
+ * summing to 1; none: not this rank's, skipped), hA (W/K) and received heat Q (J) over
+ * dt (s); T_ref: the gas temperature per cell the particles were given (K):
+ *   A_c = sum_i w_ic hA_i/V_c,  B_c = sum_i w_ic (hA_i T_ref,c - Q_i/dt)/V_c.
+ * Zeroes A and B first.  Q_total (may be NULL): sum of Q over the particles counted, J. */
+int bfb_heat_exchange_assemble_weighted(size_t n_p, const size_t *offsets,
+                                        const bfb_label *cells, const double *weights,
+                                        const double *hA, const double *Q, double dt,
+                                        size_t n_cells, const double *V_c,
+                                        const double *T_ref, double *A, double *B,
+                                        double *Q_total);
 
-/* Distributes a per-cell heat D_c (J) to the particles of each cell in proportion to their
- * hA: D_i = D_c hA_i / sum_cell hA.  Particles with cell -1 get 0.  work: n_cells doubles. */
-int bfb_heat_distribute(size_t n_p, const bfb_label *cell, const double *hA, size_t n_cells,
-                        const double *D_c, double *work, double *D_p);
+/* Distributes a per-cell heat D_c (J) to the particles in proportion to their weighted
+ * hA there: D_i = sum_c D_c w_ic hA_i / sum_j w_jc hA_j.  Particles in no cell get 0.
+ * work: n_cells doubles. */
+int bfb_heat_distribute_weighted(size_t n_p, const size_t *offsets, const bfb_label *cells,
+                                 const double *weights, const double *hA, size_t n_cells,
+                                 const double *D_c, double *work, double *D_p);
 
 /* Radiation environment temperature per cell (K), Table 1, over O = the cell and its
  * neighbours (CSR: neighbours of cell c are nbr[nbr_offsets[c] .. nbr_offsets[c+1]-1]):

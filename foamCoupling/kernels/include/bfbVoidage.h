@@ -72,6 +72,8 @@ typedef struct {
     size_t n_clipped;        /* sum of the two */
     size_t n_particles_lost; /* particles in no cell: their volume is not deposited */
     double V_solid_m3;       /* total solid volume deposited */
+    double V_clipped_m3;     /* particle volume beyond eps_min in the cells clipped there:
+                                what the gas does not see, m^3 */
 } bfb_voidage_stats;
 
 /* Common arguments:
@@ -99,6 +101,38 @@ int bfb_voidage_divided_sampled(size_t n_p, const double *x, const double *d_p,
 int bfb_voidage_divided_box(const bfb_box_mesh *mesh, size_t n_p, const double *x,
                             const double *d_p, double eps_min, double eps_max,
                             double *eps_g, double *V_solid, bfb_voidage_stats *stats);
+
+/* ---- per-particle cell weights and the voidage from them ----
+ * Particle i's share of its volume in cell cells[q] is weights[q], q = offsets[i] ..
+ * offsets[i+1]-1 (the weights of one particle sum to 1; no entries: the particle is in no
+ * cell).  One set of weights serves the voidage and every exchange assembled on cells
+ * (momentum, heat, the pressure force's hand-over), so that what a particle deposits and
+ * what it exchanges go to the same cells. */
+
+/* Centre model: one entry (cell[i], 1) per located particle.  offsets [n_p + 1]; cells and
+ * weights need room for n_p entries.  BFB_EINVAL on NULL arrays. */
+int bfb_particle_weights_centre(size_t n_p, const bfb_label *cell, size_t n_cells,
+                                size_t *offsets, bfb_label *cells, double *weights);
+
+/* Divided model over the 32 sample points (bfb_sphere_sample_fractions); cell[i] is the
+ * centre cell (-1: lost).  cells and weights need room for BFB_SPHERE_QUAD_NPOINTS n_p
+ * entries.  *n_lost (may be NULL): particles in no cell. */
+int bfb_particle_weights_sampled(size_t n_p, const double *x, const double *d_p,
+                                 const bfb_label *cell, bfb_locate_fn locate, void *user,
+                                 size_t n_cells, size_t *offsets, bfb_label *cells,
+                                 double *weights, size_t *n_lost);
+
+/* eps_g from the weights: V_raw,c = sum_i w_ic V_p,i, eps_g = 1 - V_raw/V_c clipped to
+ * [eps_min, eps_max].  V_particles (may be NULL): V_raw per cell, m^3, the particles' own
+ * volume (the denominator that hands a cell's force or heat to its particles in
+ * proportion to their volume there).  solid_scale (may be NULL): (1 - eps_g) V_c/V_raw
+ * per cell, 1 where V_raw = 0: the fraction of its particles' volume that the (clipped)
+ * gas fraction represents; a particle's drag and heat transfer scaled by it make the
+ * cell's exchange that of the clipped solid fraction.  stats (may be NULL). */
+int bfb_voidage_weighted(size_t n_p, const size_t *offsets, const bfb_label *cells,
+                         const double *weights, const double *d_p, size_t n_cells,
+                         const double *V_c, double eps_min, double eps_max, double *eps_g,
+                         double *V_particles, double *solid_scale, bfb_voidage_stats *stats);
 
 #ifdef __cplusplus
 }

@@ -3,20 +3,27 @@
 #include <math.h>
 #include <string.h>
 
-int bfb_heat_exchange_assemble(size_t n_p, const bfb_label *cell, const double *hA,
-                               const double *Q, double dt, size_t n_cells, const double *V_c,
-                               const double *T_ref, double *A, double *B, double *Q_total)
+int bfb_heat_exchange_assemble_weighted(size_t n_p, const size_t *offsets,
+                                        const bfb_label *cells, const double *weights,
+                                        const double *hA, const double *Q, double dt,
+                                        size_t n_cells, const double *V_c,
+                                        const double *T_ref, double *A, double *B,
+                                        double *Q_total)
 {
-    if ((n_p && (!cell || !hA || !Q)) || !V_c || !T_ref || !A || !B || !(dt > 0))
+    if ((n_p && (!offsets || !hA || !Q || (offsets[n_p] && (!cells || !weights)))) || !V_c ||
+        !T_ref || !A || !B || !(dt > 0))
         return BFB_EINVAL;
     memset(A, 0, n_cells * sizeof *A);
     memset(B, 0, n_cells * sizeof *B);
     double total = 0;
     for (size_t i = 0; i < n_p; ++i) {
-        const bfb_label c = cell[i];
-        if (c < 0 || (size_t)c >= n_cells) continue;
-        A[c] += hA[i];
-        B[c] += hA[i] * T_ref[c] - Q[i] / dt;
+        if (offsets[i + 1] == offsets[i]) continue;
+        for (size_t q = offsets[i]; q < offsets[i + 1]; ++q) {
+            const bfb_label c = cells[q];
+            if (c < 0 || (size_t)c >= n_cells) return BFB_EINVAL;
+            A[c] += weights[q] * hA[i];
+            B[c] += weights[q] * (hA[i] * T_ref[c] - Q[i] / dt);
+        }
         total += Q[i];
     }
     for (size_t c = 0; c < n_cells; ++c) {
@@ -27,18 +34,27 @@ int bfb_heat_exchange_assemble(size_t n_p, const bfb_label *cell, const double *
     return BFB_OK;
 }
 
-int bfb_heat_distribute(size_t n_p, const bfb_label *cell, const double *hA, size_t n_cells,
-                        const double *D_c, double *work, double *D_p)
+int bfb_heat_distribute_weighted(size_t n_p, const size_t *offsets, const bfb_label *cells,
+                                 const double *weights, const double *hA, size_t n_cells,
+                                 const double *D_c, double *work, double *D_p)
 {
-    if ((n_p && (!cell || !hA || !D_p)) || !D_c || !work) return BFB_EINVAL;
+    if ((n_p && (!offsets || !hA || !D_p || (offsets[n_p] && (!cells || !weights)))) || !D_c ||
+        !work)
+        return BFB_EINVAL;
     memset(work, 0, n_cells * sizeof *work);
+    for (size_t i = 0; i < n_p; ++i)
+        for (size_t q = offsets[i]; q < offsets[i + 1]; ++q) {
+            const bfb_label c = cells[q];
+            if (c < 0 || (size_t)c >= n_cells) return BFB_EINVAL;
+            work[c] += weights[q] * hA[i];
+        }
     for (size_t i = 0; i < n_p; ++i) {
-        const bfb_label c = cell[i];
-        if (c >= 0 && (size_t)c < n_cells) work[c] += hA[i];
-    }
-    for (size_t i = 0; i < n_p; ++i) {
-        const bfb_label c = cell[i];
-        D_p[i] = (c >= 0 && (size_t)c < n_cells && work[c] > 0) ? D_c[c] * hA[i] / work[c] : 0.0;
+        double d = 0.0;
+        for (size_t q = offsets[i]; q < offsets[i + 1]; ++q) {
+            const bfb_label c = cells[q];
+            if (work[c] > 0) d += D_c[c] * weights[q] * hA[i] / work[c];
+        }
+        D_p[i] = d;
     }
     return BFB_OK;
 }

@@ -285,6 +285,7 @@ static void finish(size_t n_cells, const double *V_c, double eps_min, double eps
         if (V_solid) V_solid[c] = vs;
         double e = 1.0 - vs / V_c[c];
         if (e < eps_min) {
+            st->V_clipped_m3 += vs - (1.0 - eps_min) * V_c[c];
             e = eps_min;
             st->n_clipped_min++;
         } else if (e > eps_max) {
@@ -428,6 +429,92 @@ int bfb_voidage_divided_box(const bfb_box_mesh *m, size_t n_p, const double *x,
         eps_g[c] = e;
     }
     st.n_clipped = st.n_clipped_min + st.n_clipped_max;
+    if (stats) *stats = st;
+    return BFB_OK;
+}
+
+/* ---- per-particle cell weights ---- */
+
+int bfb_particle_weights_centre(size_t n_p, const bfb_label *cell, size_t n_cells,
+                                size_t *offsets, bfb_label *cells, double *weights)
+{
+    if (!offsets || (n_p > 0 && (!cell || !cells || !weights))) return BFB_EINVAL;
+    size_t q = 0;
+    offsets[0] = 0;
+    for (size_t i = 0; i < n_p; ++i) {
+        if (cell[i] >= 0 && (size_t)cell[i] < n_cells) {
+            cells[q] = cell[i];
+            weights[q] = 1.0;
+            ++q;
+        }
+        offsets[i + 1] = q;
+    }
+    return BFB_OK;
+}
+
+int bfb_particle_weights_sampled(size_t n_p, const double *x, const double *d_p,
+                                 const bfb_label *cell, bfb_locate_fn locate, void *user,
+                                 size_t n_cells, size_t *offsets, bfb_label *cells,
+                                 double *weights, size_t *n_lost)
+{
+    if (!offsets || !locate || (n_p > 0 && (!x || !d_p || !cell || !cells || !weights)))
+        return BFB_EINVAL;
+    size_t q = 0, lost = 0;
+    offsets[0] = 0;
+    for (size_t i = 0; i < n_p; ++i) {
+        size_t n = 0;
+        if (!(d_p[i] > 0.0) || !isfinite(d_p[i])) return BFB_EINVAL;
+        if (cell[i] < 0 || (size_t)cell[i] >= n_cells ||
+            bfb_sphere_sample_fractions(x + 3 * i, d_p[i], cell[i], locate, user,
+                                        BFB_SPHERE_QUAD_NPOINTS, cells + q, weights + q,
+                                        &n) != BFB_OK) {
+            n = 0;
+        }
+        for (size_t m = 0; m < n; ++m)
+            if (cells[q + m] < 0 || (size_t)cells[q + m] >= n_cells) n = 0; /* off the local cells */
+        if (n == 0) ++lost;
+        q += n;
+        offsets[i + 1] = q;
+    }
+    if (n_lost) *n_lost = lost;
+    return BFB_OK;
+}
+
+int bfb_voidage_weighted(size_t n_p, const size_t *offsets, const bfb_label *cells,
+                         const double *weights, const double *d_p, size_t n_cells,
+                         const double *V_c, double eps_min, double eps_max, double *eps_g,
+                         double *V_particles, double *solid_scale, bfb_voidage_stats *stats)
+{
+    if ((n_p > 0 && (!offsets || !d_p || (offsets[n_p] > 0 && (!cells || !weights)))) ||
+        (n_cells > 0 && (!V_c || !eps_g)) || !check_bounds(eps_min, eps_max) ||
+        !check_cells(n_cells, V_c))
+        return BFB_EINVAL;
+    for (size_t i = 0; i < n_p; ++i) {
+        if (!(d_p[i] > 0.0) || !isfinite(d_p[i]) || offsets[i + 1] < offsets[i]) return BFB_EINVAL;
+        for (size_t q = offsets[i]; q < offsets[i + 1]; ++q)
+            if (cells[q] < 0 || (size_t)cells[q] >= n_cells || !(weights[q] >= 0.0)) return BFB_EINVAL;
+    }
+    bfb_voidage_stats st;
+    memset(&st, 0, sizeof st);
+    for (size_t c = 0; c < n_cells; ++c) eps_g[c] = 0.0;
+    for (size_t i = 0; i < n_p; ++i) {
+        if (offsets[i + 1] == offsets[i]) {
+            st.n_particles_lost++;
+            continue;
+        }
+        const double vp = BFB_PI / 6.0 * d_p[i] * d_p[i] * d_p[i];
+        for (size_t q = offsets[i]; q < offsets[i + 1]; ++q) eps_g[cells[q]] += weights[q] * vp;
+        st.V_solid_m3 += vp;
+    }
+    if (solid_scale)
+        for (size_t c = 0; c < n_cells; ++c) solid_scale[c] = eps_g[c]; /* V_raw, for now */
+    finish(n_cells, V_c, eps_min, eps_max, eps_g, V_particles, &st);
+    if (solid_scale)
+        for (size_t c = 0; c < n_cells; ++c) {
+            /* exactly 1 where nothing was clipped */
+            const double raw = solid_scale[c], e = 1.0 - raw / V_c[c];
+            solid_scale[c] = (raw > 0.0 && (e < eps_min || e > eps_max)) ? (1.0 - eps_g[c]) * V_c[c] / raw : 1.0;
+        }
     if (stats) *stats = st;
     return BFB_OK;
 }

@@ -418,8 +418,67 @@ static void test_voidage_divided(void)
     CHECK(st.n_clipped_max == 7 && st.n_clipped_min == 0);
 }
 
+/* The weights path: the same voidage as the centre and the sampled models bit for bit,
+ * and a cell packed beyond eps_min: eps at the bound, the solid volume beyond it reported,
+ * and the scale that makes the particles' exchange that of the clipped solid fraction. */
+static void test_voidage_weighted(void)
+{
+    bfb_box_mesh m = mesh_1mm(2, 2, 2);
+    double Vc[8];
+    for (int c = 0; c < 8; ++c) Vc[c] = 1e-9;
+    enum { NPW = 3 };
+    double x[3 * NPW] = {1e-3, 1e-3, 1e-3, 0.3e-3, 0.4e-3, 0.6e-3, 1.7e-3, 0.2e-3, 1.5e-3};
+    double d[NPW] = {0.8e-3, 0.5e-3, 0.6e-3};
+    bfb_label cell[NPW];
+    for (int i = 0; i < NPW; ++i) cell[i] = bfb_box_mesh_locate(&m, x + 3 * i);
+    size_t offs[NPW + 1];
+    bfb_label cells[BFB_SPHERE_QUAD_NPOINTS * NPW];
+    double w[BFB_SPHERE_QUAD_NPOINTS * NPW], eps[8], eps_ref[8], Vs[8], Vs_ref[8], scale[8];
+    bfb_voidage_stats st, st_ref;
+    size_t lost = 9;
+    CHECK(bfb_particle_weights_sampled(NPW, x, d, cell, bfb_locate_fn_box, &m, 8, offs, cells, w,
+                                       &lost) == BFB_OK);
+    CHECK(lost == 0 && offs[1] == 8); /* the first sits on the central node: 8 cells */
+    for (int i = 0; i < NPW; ++i) {
+        double sum = 0;
+        for (size_t q = offs[i]; q < offs[i + 1]; ++q) sum += w[q];
+        CHECK_REL(sum, 1.0, 1e-15);
+    }
+    CHECK(bfb_voidage_weighted(NPW, offs, cells, w, d, 8, Vc, 0.1, 1.0, eps, Vs, scale, &st) == BFB_OK);
+    CHECK(bfb_voidage_divided_sampled(NPW, x, d, cell, bfb_locate_fn_box, &m, 8, Vc, 0.1, 1.0, eps_ref,
+                                      Vs_ref, &st_ref) == BFB_OK);
+    for (int c = 0; c < 8; ++c) CHECK(eps[c] == eps_ref[c] && Vs[c] == Vs_ref[c] && scale[c] == 1.0);
+    CHECK(st.V_solid_m3 == st_ref.V_solid_m3 && st.n_clipped == 0 && st.V_clipped_m3 == 0.0);
+    CHECK(bfb_particle_weights_centre(NPW, cell, 8, offs, cells, w) == BFB_OK);
+    CHECK(bfb_voidage_weighted(NPW, offs, cells, w, d, 8, Vc, 0.1, 1.0, eps, Vs, NULL, &st) == BFB_OK);
+    CHECK(bfb_voidage_centre(NPW, cell, d, 8, Vc, 0.1, 1.0, eps_ref, Vs_ref, &st_ref) == BFB_OK);
+    for (int c = 0; c < 8; ++c) CHECK(eps[c] == eps_ref[c] && Vs[c] == Vs_ref[c]);
+
+    /* Cell 0 packed beyond the bound: 12 spheres of 0.5 mm (solid fraction 0.785) */
+    enum { NPK = 12 };
+    bfb_label pc[NPK];
+    double pd[NPK];
+    for (int i = 0; i < NPK; ++i) {
+        pc[i] = 0;
+        pd[i] = 0.5e-3;
+    }
+    const double Vraw = NPK * PI / 6 * 1.25e-10;
+    size_t po[NPK + 1];
+    bfb_label pcells[NPK];
+    double pw[NPK];
+    CHECK(bfb_particle_weights_centre(NPK, pc, 8, po, pcells, pw) == BFB_OK);
+    CHECK(bfb_voidage_weighted(NPK, po, pcells, pw, pd, 8, Vc, 0.3, 1.0, eps, Vs, scale, &st) == BFB_OK);
+    CHECK(eps[0] == 0.3 && st.n_clipped_min == 1);
+    CHECK_REL(Vs[0], Vraw, 1e-15);                         /* the particles' own volume */
+    CHECK_REL(st.V_clipped_m3, Vraw - 0.7e-9, 1e-14);      /* what the gas does not see */
+    CHECK_REL(scale[0] * Vs[0], (1 - eps[0]) * Vc[0], 1e-15); /* exchange as the clipped cell */
+    CHECK(scale[1] == 1.0);
+    CHECK(bfb_voidage_weighted(NPK, po, pcells, pw, pd, 8, Vc, 0.5, 0.4, eps, Vs, scale, &st) == BFB_EINVAL);
+}
+
 int main(void)
 {
+    test_voidage_weighted();
     test_quadrature();
     test_sphere_box();
     test_box_fractions();

@@ -38,6 +38,8 @@ Description
 #include "fixedFluxPressureFvPatchScalarField.H"
 #include "harmonic.H"
 #include "demCoupling.H"
+#include "feedFlux.H"
+#include "IOmanip.H"
 
 int main(int argc, char *argv[])
 {
@@ -140,10 +142,12 @@ int main(int argc, char *argv[])
             Info<< "gas mass balance: accumulation " << gasMass - gasMassOld
                 << " kg, net outflow " << outflow*dt << " kg, imbalance/mass "
                 << (gasMass - gasMassOld + outflow*dt)/gasMass << nl
+                << setprecision(17)  // the tests check the exchange to round-off
                 << "momentum exchange: particles received " << coupling.impulseTotal()
                 << " N s, gas received " << coupling.gasMomentumAtReference()
                 << " N s at the velocity the particles saw ("
-                << coupling.gasMomentumTotal() << " N s at its new velocity)" << endl;
+                << coupling.gasMomentumTotal() << " N s at its new velocity)"
+                << setprecision(IOstream::defaultPrecision()) << endl;
         }
 
         runTime.write();

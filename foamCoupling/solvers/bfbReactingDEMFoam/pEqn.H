@@ -77,6 +77,11 @@
         }
     }
 
+    // The feed carries rho_b U_b . S with rho_b = psi_b p_b of the pressure the fluxes were
+    // built with (eps_g = 1 on its faces, demCoupling::feedPatches): recorded for the log
+    // before p moves, so that a test can check the face fluxes against psi_b p_b U_b . S.
+    const feedState feedBefore(feedStateOf(coupling.feedPatches(), mesh, p, psi, T, U));
+
     fvScalarMatrix pDDtEqn
     (
         fvc::ddt(alpha, rho) + alpha*psi*correction(fvm::ddt(p))
@@ -97,6 +102,11 @@
             U = fvc::reconstruct(phi/alphaRhof);
             U.correctBoundaryConditions();
         }
+    }
+    // the last pressure corrector of the last outer iteration: the step's flux
+    if (pimple.finalIter() && pimple.corrPISO() == pimple.nCorrPISO())
+    {
+        reportFeed(feedBefore, coupling.feedPatches(), mesh, phi);
     }
 
     if (solveEnergy || solveSpecies)

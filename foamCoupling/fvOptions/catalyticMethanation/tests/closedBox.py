@@ -138,7 +138,7 @@ def main():
 
     # ---- A: heat release into the gas -------------------------------------------------
     case = os.path.join(work, "boxGas")
-    thermo, Y0, times, F, out = run_case(case, "")
+    thermo, Y0, times, F, out = run_case(case, "    temperature adiabatic;")
     check("catalyticMethanation catalyst: 8 cells integrated" in out,
           "reactingFoam loaded libbfbCatalyticMethanation.so; log line per step")
     check("voidfraction' (read)" in out, "gas fraction read from 0/voidfraction")
