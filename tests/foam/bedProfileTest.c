@@ -63,6 +63,15 @@ int main(void)
     BFB_CHECK(bfb_bed_expansion_height(4, 0.0, 4.0, b2v, b2g, 0.8, NULL, &height) == BFB_BED_OK);
     BFB_CHECK_CLOSE(height, 0.5 + 3.0 * 0.4 / 0.6, 1e-12);
 
+    /* one section per cell row: 60 rows of 0.5 mm in 30 mm, 30 rows of 2/3 mm in 20 mm;
+     * rounding to the nearest row count; degenerate input gives one section */
+    BFB_CHECK(bfb_bed_profile_rows(0.0, 0.03, 0.0005) == 60);
+    BFB_CHECK(bfb_bed_profile_rows(0.0, 0.02, 0.02 / 30) == 30);
+    BFB_CHECK(bfb_bed_profile_rows(1.0, 1.0106, 0.001) == 11);
+    BFB_CHECK(bfb_bed_profile_rows(0.0, 1.0, 1e-9) == 100000);
+    BFB_CHECK(bfb_bed_profile_rows(0.0, 0.01, 0.0) == 1 && bfb_bed_profile_rows(0.01, 0.0, 0.001) == 1);
+    BFB_CHECK(bfb_bed_profile_rows(0.0, 0.01, NAN) == 1);
+
     /* bad input */
     double bad = NAN;
     BFB_CHECK(bfb_bed_profile_accumulate(1, h, v, &bad, 0.0, 0.01, 10, bin_v, bin_g) == BFB_BED_BAD_INPUT);

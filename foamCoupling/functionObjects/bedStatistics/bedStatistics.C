@@ -23,13 +23,138 @@ void Foam::functionObjects::bedStatistics::writeFileHeader(Ostream& os)
     writeHeader(os, "Bed statistics of " + fieldName_);
     writeHeaderValue(os, "threshold", threshold_);
     writeHeaderValue(os, "surface", word(surfaceFromTop_ ? "top" : "first"));
+    writeHeaderValue(os, "nBins", nBins_);
     writeHeaderValue(os, "direction", direction_);
+    writeHeaderValue
+    (
+        os, "columns",
+        string("bedHeight, H0, deltaH by the surface rule; bedHeightFirst, bedHeightTop by each rule")
+    );
     writeCommented(os, "Time");
     writeTabbed(os, "min(" + fieldName_ + ")");
     writeTabbed(os, "max(" + fieldName_ + ")");
     writeTabbed(os, "volMean(" + fieldName_ + ")");
     writeTabbed(os, "bedHeight");
+    writeTabbed(os, "bedHeightFirst");
+    writeTabbed(os, "bedHeightTop");
+    writeTabbed(os, "H0");
+    writeTabbed(os, "deltaH");
     os  << endl;
+}
+
+
+Foam::label Foam::functionObjects::bedStatistics::cellRows() const
+{
+    const pointField& points = mesh_.points();
+    const labelListList& cellPoints = mesh_.cellPoints();
+    scalar extentSum = 0;
+    forAll(cellPoints, celli)
+    {
+        scalar lo = GREAT, hi = -GREAT;
+        for (const label pointi : cellPoints[celli])
+        {
+            const scalar h = points[pointi] & direction_;
+            lo = min(lo, h);
+            hi = max(hi, h);
+        }
+        extentSum += hi - lo;
+    }
+    const scalar nCells = returnReduce(scalar(mesh_.nCells()), sumOp<scalar>());
+    const scalar meanExtent = returnReduce(extentSum, sumOp<scalar>())/max(nCells, scalar(1));
+    const scalarField pointHeight(points & direction_);
+    const scalar hMin = rangeGiven_ ? rangeMin_ : returnReduce(gMin(pointHeight), minOp<scalar>());
+    const scalar hMax = rangeGiven_ ? rangeMax_ : returnReduce(gMax(pointHeight), maxOp<scalar>());
+    return bfb_bed_profile_rows(hMin, hMax, meanExtent);
+}
+
+
+const Foam::volScalarField* Foam::functionObjects::bedStatistics::findField
+(
+    autoPtr<volScalarField>& fromDisk
+) const
+{
+    const volScalarField* fieldPtr = mesh_.findObject<volScalarField>(fieldName_);
+    if (!fieldPtr)
+    {
+        IOobject io
+        (
+            fieldName_, mesh_.time().timeName(), mesh_,
+            IOobject::MUST_READ, IOobject::NO_WRITE, false
+        );
+        if (io.typeHeaderOk<volScalarField>(true))
+        {
+            fromDisk.reset(new volScalarField(io, mesh_));
+            fieldPtr = fromDisk.get();
+        }
+    }
+    return fieldPtr;
+}
+
+
+void Foam::functionObjects::bedStatistics::bedHeights
+(
+    const volScalarField& field,
+    scalar& first,
+    scalar& top
+) const
+{
+    const scalarField& eps = field.primitiveField();
+    const scalarField& V = mesh_.V();
+    const scalarField height(mesh_.C().primitiveField() & direction_);
+
+    // Global height range from the mesh points, so that bins agree across ranks.
+    const scalarField pointHeight(mesh_.points() & direction_);
+    const scalar hMin = rangeGiven_ ? rangeMin_ : returnReduce(gMin(pointHeight), minOp<scalar>());
+    const scalar hMax = rangeGiven_ ? rangeMax_ : returnReduce(gMax(pointHeight), maxOp<scalar>());
+
+    scalarList binVolume(nBins_, Zero);
+    scalarList binGasVolume(nBins_, Zero);
+    if
+    (
+        bfb_bed_profile_accumulate
+        (
+            eps.size(), height.cdata(), V.cdata(), eps.cdata(),
+            hMin, hMax, nBins_, binVolume.data(), binGasVolume.data()
+        ) != BFB_BED_OK
+    )
+    {
+        FatalErrorInFunction
+            << "Field " << fieldName_ << " holds non-finite values"
+            << exit(FatalError);
+    }
+    Pstream::listCombineGather(binVolume, plusEqOp<scalar>());
+    Pstream::listCombineScatter(binVolume);
+    Pstream::listCombineGather(binGasVolume, plusEqOp<scalar>());
+    Pstream::listCombineScatter(binGasVolume);
+
+    bfb_bed_expansion_height
+    (
+        nBins_, hMin, hMax, binVolume.cdata(), binGasVolume.cdata(),
+        threshold_, nullptr, &first
+    );
+    bfb_bed_surface_from_top
+    (
+        nBins_, hMin, hMax, binVolume.cdata(), binGasVolume.cdata(),
+        threshold_, &top
+    );
+}
+
+
+void Foam::functionObjects::bedStatistics::setSettledHeight
+(
+    const scalar first,
+    const scalar top,
+    const word& when
+)
+{
+    H0First_ = first;
+    H0Top_ = top;
+    H0Set_ = true;
+    setProperty("H0First", H0First_);
+    setProperty("H0Top", H0Top_);
+    Log << type() << " " << name() << ": H0 " << H0() << " m (surface "
+        << word(surfaceFromTop_ ? "top" : "first") << "; first " << H0First_
+        << " m, top " << H0Top_ << " m) from " << fieldName_ << " " << when << endl;
 }
 
 
@@ -46,7 +171,7 @@ Foam::functionObjects::bedStatistics::bedStatistics
     direction_(0, 1, 0),
     threshold_(0.8),
     surfaceFromTop_(false),
-    nBins_(100),
+    nBins_(1),
     rangeGiven_(false),
     rangeMin_(0),
     rangeMax_(0),
@@ -54,10 +179,29 @@ Foam::functionObjects::bedStatistics::bedStatistics
     maxValue_(0),
     meanValue_(0),
     bedHeight_(0),
-    computed_(false)
+    bedHeightFirst_(0),
+    bedHeightTop_(0),
+    computed_(false),
+    H0First_(0),
+    H0Top_(0),
+    H0Set_(false)
 {
     read(dict);
     writeFileHeader(file());
+
+    // H0: kept from an earlier start of this run, else the field as the run starts
+    // (a solver registers it: the initial bed).
+    if (getProperty("H0First", H0First_) && getProperty("H0Top", H0Top_))
+    {
+        H0Set_ = true;
+        Log << type() << " " << name << ": H0 " << H0() << " m from the state of the run" << endl;
+    }
+    else if (const volScalarField* fieldPtr = mesh_.findObject<volScalarField>(fieldName_))
+    {
+        scalar first, top;
+        bedHeights(*fieldPtr, first, top);
+        setSettledHeight(first, top, "at the start, time " + mesh_.time().timeName());
+    }
 }
 
 
@@ -102,14 +246,6 @@ bool Foam::functionObjects::bedStatistics::read(const dictionary& dict)
     }
     surfaceFromTop_ = (surface == "top");
 
-    nBins_ = dict.lookupOrDefault<label>("nBins", 100);
-    if (nBins_ < 1)
-    {
-        FatalIOErrorInFunction(dict)
-            << "nBins must be at least 1, got " << nBins_
-            << exit(FatalIOError);
-    }
-
     rangeGiven_ = dict.found("heightRange");
     if (rangeGiven_)
     {
@@ -124,6 +260,15 @@ bool Foam::functionObjects::bedStatistics::read(const dictionary& dict)
         }
     }
 
+    // Default: one section per cell row, as bfbBubbles' -bins
+    nBins_ = dict.found("nBins") ? dict.get<label>("nBins") : cellRows();
+    if (nBins_ < 1)
+    {
+        FatalIOErrorInFunction(dict)
+            << "nBins must be at least 1, got " << nBins_
+            << exit(FatalIOError);
+    }
+
     return true;
 }
 
@@ -134,20 +279,7 @@ bool Foam::functionObjects::bedStatistics::execute()
     // as written in the current time directory.
     computed_ = false;
     autoPtr<volScalarField> fromDisk;
-    const volScalarField* fieldPtr = mesh_.findObject<volScalarField>(fieldName_);
-    if (!fieldPtr)
-    {
-        IOobject io
-        (
-            fieldName_, mesh_.time().timeName(), mesh_,
-            IOobject::MUST_READ, IOobject::NO_WRITE, false
-        );
-        if (io.typeHeaderOk<volScalarField>(true))
-        {
-            fromDisk.reset(new volScalarField(io, mesh_));
-            fieldPtr = fromDisk.get();
-        }
-    }
+    const volScalarField* fieldPtr = findField(fromDisk);
     if (!fieldPtr)
     {
         WarningInFunction
@@ -155,58 +287,27 @@ bool Foam::functionObjects::bedStatistics::execute()
             << mesh_.time().timeName() << "; nothing computed for " << name() << endl;
         return false;
     }
-    const scalarField& eps = fieldPtr->primitiveField();
-    const scalarField& V = mesh_.V();
-    const scalarField height(mesh_.C().primitiveField() & direction_);
-
-    // Global height range from the mesh points, so that bins agree across ranks.
-    const scalarField pointHeight(mesh_.points() & direction_);
-    const scalar hMin = rangeGiven_ ? rangeMin_ : returnReduce(gMin(pointHeight), minOp<scalar>());
-    const scalar hMax = rangeGiven_ ? rangeMax_ : returnReduce(gMax(pointHeight), maxOp<scalar>());
-
-    scalarList binVolume(nBins_, Zero);
-    scalarList binGasVolume(nBins_, Zero);
-    if
-    (
-        bfb_bed_profile_accumulate
-        (
-            eps.size(), height.cdata(), V.cdata(), eps.cdata(),
-            hMin, hMax, nBins_, binVolume.data(), binGasVolume.data()
-        ) != BFB_BED_OK
-    )
+    const volScalarField& field = *fieldPtr;
+    bedHeights(field, bedHeightFirst_, bedHeightTop_);
+    bedHeight_ = surfaceFromTop_ ? bedHeightTop_ : bedHeightFirst_;
+    if (!H0Set_)
     {
-        FatalErrorInFunction
-            << "Field " << fieldName_ << " holds non-finite values"
-            << exit(FatalError);
-    }
-    Pstream::listCombineGather(binVolume, plusEqOp<scalar>());
-    Pstream::listCombineScatter(binVolume);
-    Pstream::listCombineGather(binGasVolume, plusEqOp<scalar>());
-    Pstream::listCombineScatter(binGasVolume);
-
-    if (surfaceFromTop_)
-    {
-        bfb_bed_surface_from_top
+        setSettledHeight
         (
-            nBins_, hMin, hMax, binVolume.cdata(), binGasVolume.cdata(),
-            threshold_, &bedHeight_
+            bedHeightFirst_, bedHeightTop_,
+            "at time " + mesh_.time().timeName() + ", the first evaluated"
         );
     }
-    else
-    {
-        bfb_bed_expansion_height
-        (
-            nBins_, hMin, hMax, binVolume.cdata(), binGasVolume.cdata(),
-            threshold_, nullptr, &bedHeight_
-        );
-    }
+
+    const scalarField& eps = field.primitiveField();
     minValue_ = gMin(eps);
     maxValue_ = gMax(eps);
-    meanValue_ = gSum(eps*V)/gSum(V);
+    meanValue_ = gSum(eps*mesh_.V())/gSum(mesh_.V());
     computed_ = true;
 
     Log << type() << " " << name() << ": bed height " << bedHeight_
-        << " m, " << fieldName_ << " min/mean/max "
+        << " m (first " << bedHeightFirst_ << ", top " << bedHeightTop_
+        << "), deltaH " << bedHeight_ - H0() << " m, " << fieldName_ << " min/mean/max "
         << minValue_ << "/" << meanValue_ << "/" << maxValue_ << endl;
 
     return true;
@@ -220,7 +321,9 @@ bool Foam::functionObjects::bedStatistics::write()
         writeCurrentTime(file());
         file()
             << tab << minValue_ << tab << maxValue_
-            << tab << meanValue_ << tab << bedHeight_ << endl;
+            << tab << meanValue_ << tab << bedHeight_
+            << tab << bedHeightFirst_ << tab << bedHeightTop_
+            << tab << H0() << tab << bedHeight_ - H0() << endl;
     }
     return true;
 }

@@ -2,6 +2,13 @@
 
 #include <math.h>
 
+int bfb_bed_profile_rows(double height_min, double height_max, double mean_cell_height)
+{
+    if (!(mean_cell_height > 0.0) || !(height_max > height_min)) return 1;
+    const double rows = floor((height_max - height_min) / mean_cell_height + 0.5);
+    return rows < 1.0 ? 1 : (rows > 100000.0 ? 100000 : (int)rows);
+}
+
 int bfb_bed_profile_accumulate(size_t n_cells, const double *height, const double *volume,
                                const double *gas_fraction, double height_min,
                                double height_max, int n_bins, double *bin_volume,

@@ -23,6 +23,11 @@ enum bfb_bed_status {
     BFB_BED_BAD_INPUT = 2    /* n_bins < 1, height_max <= height_min, or NaN data */
 };
 
+/* One height section per cell row: round((height_max - height_min) / mean_cell_height),
+ * clamped to [1, 100000]; mean_cell_height (m) is the mean over the cells of each cell's
+ * extent along the upward direction (1 without a positive one). */
+int bfb_bed_profile_rows(double height_min, double height_max, double mean_cell_height);
+
 /* Adds each cell's volume (m^3) and gas volume (m^3) to the height bin holding its
  * centre. height (m) is the cell centre along the upward direction; bins split
  * [height_min, height_max] evenly; cells outside it are left out (a gas layer
