@@ -15,8 +15,17 @@ target_link_libraries(bfbbubbles_core PUBLIC PkgConfig::BFB_HDF5 ZLIB::ZLIB m)
 # Error messages and names are cut to fixed buffers on purpose (bounded output).
 target_compile_options(bfbbubbles_core PUBLIC -Wno-format-truncation)
 
+# The program's parts (options, analysis, tracking, output), unit-tested apart from main.c;
+# the gas of the correlations comes from libbfbchem.
+if(NOT TARGET bfbchem)
+  message(FATAL_ERROR "bubbles/: bfbBubbles needs libbfbchem (BFB_BUILD_CHEMISTRY=ON) for its gas properties")
+endif()
+add_library(bfbbubbles_app STATIC src/util.c src/times.c src/options.c src/gas.c src/species.c
+  src/analysis.c src/tracking.c src/writer.c)
+target_link_libraries(bfbbubbles_app PUBLIC bfbbubbles_core bfbchem)
+
 add_executable(bfbBubbles src/main.c)
-target_link_libraries(bfbBubbles PRIVATE bfbbubbles_core)
+target_link_libraries(bfbBubbles PRIVATE bfbbubbles_app)
 target_compile_definitions(bfbBubbles PRIVATE
   BFB_PYTHON_EXE="${BFB_PYTHON}"
   BFB_PLOT_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/scripts/plot_bubbles.py")
@@ -27,6 +36,8 @@ target_include_directories(bfbbubbles_label PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/
 
 add_executable(test_bubbles_core tests/test_core.c)
 target_link_libraries(test_bubbles_core PRIVATE bfbbubbles_core)
+add_executable(test_bubbles_app tests/test_app.c)
+target_link_libraries(test_bubbles_app PRIVATE bfbbubbles_app)
 
 set(BT ${CMAKE_CURRENT_SOURCE_DIR}/tests)
 set(BWORK ${CMAKE_CURRENT_BINARY_DIR}/testcases)
@@ -40,6 +51,9 @@ bfb_add_test(NAME bubbles_badinput LABEL unit COMMAND ${BFB_PYTHON} ${BT}/test_b
 bfb_add_test(NAME bubbles_times LABEL unit COMMAND ${BFB_PYTHON} ${BT}/test_times_tracking.py ENVIRONMENT ${BENV})
 bfb_add_test(NAME bubbles_particles LABEL unit COMMAND ${BFB_PYTHON} ${BT}/test_particles.py ENVIRONMENT ${BENV})
 bfb_add_test(NAME bubbles_plot LABEL unit COMMAND ${BFB_PYTHON} ${BT}/test_plot.py ENVIRONMENT ${BENV})
+bfb_add_test(NAME bubbles_app LABEL unit COMMAND test_bubbles_app ${BWORK}/app)
+bfb_add_test(NAME bubbles_bed_height LABEL unit COMMAND ${BFB_PYTHON} ${BT}/test_bed_height.py ENVIRONMENT ${BENV})
+bfb_add_test(NAME bubbles_species_gas LABEL unit COMMAND ${BFB_PYTHON} ${BT}/test_species_gas.py ENVIRONMENT ${BENV})
 
 # Real solver output: Debian's twoPhaseEulerFoam fluidisedBed tutorial (openfoam-examples).
 set(BFB_FOAM_TUTORIAL /usr/share/doc/openfoam-examples/examples/multiphase/twoPhaseEulerFoam/laminar/fluidisedBed)

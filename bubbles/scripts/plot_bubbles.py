@@ -68,7 +68,7 @@ def main():
         ax.plot(R["d_b_HorioNonaka"] * 1e3, h, "-", label="Horio-Nonaka")
         ax.plot(R["d_b_Darton"] * 1e3, h, "--", label="Darton")
     else:
-        ax.text(0.05, 0.95, "correlations need -U and -Umf (or -dp -rhop -rhog -mug)",
+        ax.text(0.05, 0.95, "correlations need -U and -Umf (or -dp -rhop with -T0 -feed, or -rhog -mug)",
                 transform=ax.transAxes, va="top", fontsize=8)
     ax.set_xlabel("bubble diameter $d_b$ (mm)")
     ax.set_ylabel("height h (mm)")

@@ -16,7 +16,9 @@ typedef struct {
     int solid;                      /* field is a solid fraction: eps_g = 1 - value */
     char Tname[128];
     int nspecies;
-    char species[BFB_MAX_SPECIES][32];
+    char species[BFB_MAX_SPECIES][32];          /* names as requested (output Y_<name>) */
+    char species_field[BFB_MAX_SPECIES][32];    /* the case's field of each (setup) */
+    int species_given;                          /* -species: an unknown name is an error */
     /* identification */
     double threshold;               /* eps_g > threshold: bubble gas (section 2.3) */
     int vertex;                     /* -vertexConnectivity */
@@ -26,6 +28,8 @@ typedef struct {
     double bed_voidage;             /* section-mean voidage defining the bed surface */
     int nbins;                      /* height bins for Eq. (31); 0: automatic */
     int bed_from_top;               /* -bedSurface top: scan down from the top instead of up */
+    double settled_time;            /* -settledTime: time of the settled bed (NaN: earliest) */
+    double H0_given;                /* -H0: settled bed height (m), NaN: from the settled field */
     double es_bp, es_ep;            /* solid-holdup phase limits (0.2, 0.4) */
     /* vertical direction */
     int up_axis; double up_sign;    /* height = up_sign * x[up_axis] - h0 */
@@ -33,6 +37,11 @@ typedef struct {
     double g;                       /* |g| */
     /* correlations */
     double U, Umf, dp, rho_p, rho_g, mu_g, area, A0;
+    double T0, p_gas;               /* K, Pa: the feed gas of -T0/-feed (libbfbchem) */
+    int p_given;
+    int have_feed;
+    double feed_X[6];               /* mole fractions, libbfbchem's species order */
+    char rho_g_source[256], mu_g_source[256];
     int profile_bins;
     /* time averaging window */
     double avg_t0, avg_t1;
@@ -66,7 +75,9 @@ typedef struct {
     long nb;
     double vb_mean;                 /* Eq. (32) */
     double db_mean;
-    double hbed;                    /* Eq. (31) criterion */
+    double hbed;                    /* Eq. (31) by the -bedSurface rule */
+    double hbed_first, hbed_top;    /* Eq. (31) by each rule */
+    double dh;                      /* hbed - H_0: expansion over the settled bed */
     double v_bp, v_ip, v_ep, be_ratio, t_diff;
     double t_bp, t_ep;
     long n_excluded;                /* gas components excluded as freeboard */
