@@ -9,6 +9,12 @@ target_include_directories(bedProfileTest PRIVATE include
 target_link_libraries(bedProfileTest PRIVATE m)
 bfb_add_test(NAME foam_bed_profile_kernel LABEL unit COMMAND bedProfileTest)
 
+# The tutorials' post-processing calls and plots, on constructed results (no coupled run).
+if(TARGET bfbBubbles)
+  bfb_add_test(NAME tutorial_postprocessing_defaults LABEL unit
+    COMMAND ${BFB_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/tutorials/postProcessingDefaults.py $<TARGET_FILE:bfbBubbles>)
+endif()
+
 if(BFB_BUILD_FOAM_TESTS)
   # Runs Debian's OpenFOAM applications in the project's environment (etc/bashrc).
   set(BFB_FOAM_ENV ". ${PROJECT_SOURCE_DIR}/etc/bashrc &&")

@@ -65,10 +65,19 @@ bfb_run_coupled()
 }
 
 # Bubbles and phases of the written times, with their plots (bfbBubbles -plot,
-# postProcessing/bubbles/)
+# postProcessing/bubbles/).  Cells sharing a point are neighbours (the paper's Fig. 1).
+# The correlations' gas is the feed at T0 (libbfbchem; feed: CO:H2:Ar = 0.2:0.6:0.2 by
+# mole in both tutorials).  H_bed by 'top' as bedStatistics' surface (README.md: slugs),
+# both rules written; H_0 is bedStatistics' H0, the settled bed as the run started.
 bfb_bubbles()
 {
-    bfbBubbles -case . -noZero -U "$Ug" -dp "$dp" -rhop 1680 -rhog 0.27 -mug 3.15e-5 \
-        -bedSurface top -plot > log.bfbBubbles 2>&1 \
+    local bed H0=""
+    for bed in postProcessing/bed/*/bedStatistics.dat; do
+        [ -f "$bed" ] && H0=$(awk '!/^#/ && NF >= 9 { print $8; exit }' "$bed")
+        break
+    done
+    bfbBubbles -case . -noZero -vertexConnectivity -U "$Ug" -dp "$dp" -rhop 1680 \
+        -T0 "$T0" -feed "${feed:-CO=0.2,H2=0.6,Ar=0.2}" -bedSurface top ${H0:+-H0 "$H0"} \
+        -plot > log.bfbBubbles 2>&1 \
         || echo "$name: bfbBubbles failed (log.bfbBubbles)" >&2
 }

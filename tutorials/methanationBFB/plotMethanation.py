@@ -1,8 +1,9 @@
 #!/usr/bin/python3
-"""Plots of the methanation tutorial: outlet composition (mole fractions, from the
-mass-flow-averaged mass fractions of the outletComposition function object), bed
-temperatures and total reaction rates against time, in postProcessing/methanation.png;
-and postProcessing/methanation_summary.txt with the averages over the last third.
+"""Plots of the methanation tutorial against time, in postProcessing/methanation.png:
+the outlet composition as mass fractions (the mass-flow-averaged ones of the
+outletComposition function object, as the paper's Fig. 5a) and as mole fractions beside
+them, the bed temperatures and the total reaction rates; and
+postProcessing/methanation_summary.txt with the averages over the last third.
 usage: plotMethanation.py CASE"""
 import glob
 import os
@@ -33,6 +34,57 @@ def read_table(pattern):
     return header, np.array(rows)
 
 
+def bed_height_lines(pp, t_from):
+    """bedStatistics' bed expansion height averaged from t_from on: the bedHeight column
+    (its 'surface' rule, named in the file's header), both rules, H0 and deltaH."""
+    files = sorted(glob.glob(os.path.join(pp, "bed", "*", "bedStatistics.dat")))
+    if not files:
+        return []
+    rule = "?"
+    for line in open(files[0]):
+        if line.startswith("# surface"):
+            rule = line.split(":", 1)[1].strip()
+    _, bed = read_table(os.path.join(pp, "bed", "*", "bedStatistics.dat"))
+    if bed is None or len(bed) == 0 or bed.shape[1] < 9:
+        return []
+    b = bed[bed[:, 0] >= t_from].mean(axis=0) * 1e3
+    return ["bed expansion height (bedStatistics, mm): %.3f by its surface rule '%s'; first crossing %.3f, "
+            "top %.3f; settled H0 %.3f, deltaH %.3f" % (b[4], rule, b[5], b[6], b[7], b[8])]
+
+
+def make_figure(t, Y, X, bedT, rates):
+    """The four panels: outlet mass fractions (Fig. 5a), outlet mole fractions, bed
+    temperatures, reaction rates. Y, X: (species, time) in SPECIES order."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, axes = plt.subplots(2, 2, figsize=(11, 8))
+    ax = axes.ravel()
+    for panel, F, what in ((0, Y, "mass"), (1, X, "mole")):
+        for k, s in enumerate(SPECIES):
+            ax[panel].plot(t, F[k], label=s if s != "AR" else "Ar")
+        ax[panel].set_xlabel("time (s)")
+        ax[panel].set_ylabel("outlet %s fraction (mass-flow averaged)" % what)
+        ax[panel].set_title("Outlet composition, %s fractions%s" % (what, " (cf. Fig. 5a)" if what == "mass" else ""))
+        ax[panel].legend()
+    if bedT is not None and len(bedT):
+        ax[2].plot(bedT[:, 0], bedT[:, 1], label="particles (mean)")
+        ax[2].plot(bedT[:, 0], bedT[:, 2], label="gas (bed average)")
+        ax[2].legend()
+    ax[2].set_xlabel("time (s)")
+    ax[2].set_ylabel("temperature (K)")
+    ax[2].set_title("Bed temperatures")
+    if rates is not None and len(rates):
+        ax[3].plot(rates[:, 0], rates[:, 1] * 1e3, label="R1 methanation")
+        ax[3].plot(rates[:, 0], rates[:, 2] * 1e3, label="R2 water-gas shift")
+        ax[3].legend()
+    ax[3].set_xlabel("time (s)")
+    ax[3].set_ylabel("total reaction rate (mol/s)")
+    ax[3].set_title("Reaction rates over the reactor")
+    fig.tight_layout()
+    return fig
+
+
 def main():
     case = sys.argv[1] if len(sys.argv) > 1 else "."
     pp = os.path.join(case, "postProcessing")
@@ -45,7 +97,7 @@ def main():
     n = Y / np.array([MOLAR_MASS[s] for s in SPECIES])[:, None]
     X = n / n.sum(axis=0)
     _, bedT = read_table(os.path.join(pp, "bedTemperature", "*", "bedTemperature.dat"))
-    rh, rates = read_table(os.path.join(pp, "reactionRates", "*", "volFieldValue.dat"))
+    _, rates = read_table(os.path.join(pp, "reactionRates", "*", "volFieldValue.dat"))
 
     last = t >= t[-1] * 2 / 3
     lines = ["# methanationBFB: averages over t = %.4g .. %.4g s" % (t[last][0], t[-1]),
@@ -57,34 +109,13 @@ def main():
     if rates is not None and len(rates):
         lr = rates[:, 0] >= t[-1] * 2 / 3
         lines.append("total reaction rates: R1 %.4e kmol/s, R2 %.4e kmol/s" % (rates[lr, 1].mean(), rates[lr, 2].mean()))
-    open(os.path.join(pp, "methanation_summary.txt"), "w").write("\n".join(lines) + "\n")
+    lines += bed_height_lines(pp, t[-1] * 2 / 3)
+    summary = os.path.join(pp, "methanation_summary.txt")
+    open(summary + ".tmp", "w").write("\n".join(lines) + "\n")
+    os.replace(summary + ".tmp", summary)
     print("\n".join(lines))
 
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-    fig, ax = plt.subplots(1, 3, figsize=(15, 4.5))
-    for k, s in enumerate(SPECIES):
-        ax[0].plot(t, X[k], label=s if s != "AR" else "Ar")
-    ax[0].set_xlabel("time (s)")
-    ax[0].set_ylabel("outlet mole fraction (mass-flow averaged)")
-    ax[0].set_title("Outlet composition")
-    ax[0].legend()
-    if bedT is not None and len(bedT):
-        ax[1].plot(bedT[:, 0], bedT[:, 1], label="particles (mean)")
-        ax[1].plot(bedT[:, 0], bedT[:, 2], label="gas (bed average)")
-        ax[1].legend()
-    ax[1].set_xlabel("time (s)")
-    ax[1].set_ylabel("temperature (K)")
-    ax[1].set_title("Bed temperatures")
-    if rates is not None and len(rates):
-        ax[2].plot(rates[:, 0], rates[:, 1] * 1e3, label="R1 methanation")
-        ax[2].plot(rates[:, 0], rates[:, 2] * 1e3, label="R2 water-gas shift")
-        ax[2].legend()
-    ax[2].set_xlabel("time (s)")
-    ax[2].set_ylabel("total reaction rate (mol/s)")
-    ax[2].set_title("Reaction rates over the reactor")
-    fig.tight_layout()
+    fig = make_figure(t, Y, X, bedT, rates)
     png = os.path.join(pp, "methanation.png")
     fig.savefig(png + ".tmp.png", dpi=110)
     os.replace(png + ".tmp.png", png)
