@@ -139,11 +139,11 @@ int main(int argc, char **argv)
     C.o = &o;
     struct timespec s0;
     clock_gettime(CLOCK_MONOTONIC, &s0);
-    if (bfb_setup(&C) < 0) return 1;
+    if (bfb_setup(&C) < 0) { bfb_ctx_free(&C); return 1; }
     C.setup_s = seconds_since(&s0);
     bfb_time_dir *times;
     int nt;
-    if (select_times(&o, &ts, &times, &nt) < 0) return 1;
+    if (select_times(&o, &ts, &times, &nt) < 0) { bfb_ctx_free(&C); return 1; }
     char first_dir[1200];
     snprintf(first_dir, sizeof first_dir, "%s/%s", o.case_dir, times[0].name);
     int r = bfb_resolve_species(&C, first_dir) < 0 || bfb_settled_bed(&C) < 0 ? -1 : 0;
