@@ -382,6 +382,13 @@ Foam::bfb::demCoupling::demCoupling(const fvMesh& mesh)
     polyMesh_.cell_face_offsets = cellFaceOffsets_.data();
     polyMesh_.cell_faces = cellFaces_.data();
 
+    // polyMesh::findCell builds the mesh's tet decomposition on its first call, with a
+    // parallel synchronisation: a rank whose subdomain holds no particle at the start
+    // would never take part in it while another rank does, and both would hang (a bed
+    // resting on the distributor leaves the upper subdomains empty).  Every rank builds
+    // it here, together.
+    (void)mesh_.tetBasePtIs();
+
     // eps_g of the initial bed; ddt(eps rho) needs its old value from the start
     // LIGGGHTS's setup, once: it re-initialises per-atom properties, so it must come
     // before the coupling first sets them (runs after it skip the setup).

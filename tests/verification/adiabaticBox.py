@@ -33,8 +33,15 @@ Checks, at two CFD steps (1e-4 s and 2e-5 s):
     1e-3 (and T within 1 K);
   - the mean particle temperature stays within [T0, T_end] (+-1 K);
   - no NaN, the log has 'End' and no 'FOAM FATAL'.
+Then one step of 1e-5 s with the catalyst's real heat capacity (1000 J/(kg K)) and the
+fvOption's default 'temperature coupled': the written R1 equals libbfbchem's coupled cell
+step (bfbchem_cell_advance_coupled, called here through ctypes) for this cell's catalyst,
+its heat capacity and n_p h A with Nu = 2 (Ranz-Marshall at zero slip) and the gas's
+libbfbchem conductivity, within 1e-4 (the two gases' molar masses differ by ~2e-5); the
+adiabatic-gas step differs from it by more than 0.5%.
 usage: adiabaticBox.py [--keep DIR]"""
 import argparse
+import ctypes
 import json
 import math
 import os
@@ -190,6 +197,70 @@ def run(case, dt, end, every, thermo_holder):
              100 * (1 - (eps * L["rho"] * L["CO"]).sum() / (eps * rho0 * Y0["CO"]).sum())))
 
 
+def coupled_step_reference(eps, dt, cp_p, adiabatic=False):
+    """R1 (kmol/(m3 s), per total volume) of one cell over dt from libbfbchem: the feed at
+    T0, P0 with this cell's catalyst, its heat capacity cp_p and the n_p h A of fixed
+    particles (Nu = 2), gas and catalyst starting at T0."""
+    lib = ctypes.CDLL(os.path.join(os.environ["BFB_BUILD_DIR"], "lib", "libbfbchem.so"))
+    D6 = ctypes.c_double * 6
+    chem = ctypes.c_void_p()
+    assert lib.bfbchem_create(ctypes.byref(chem), None, None, None) == 0
+    assert lib.bfbchem_set_tolerances(chem, ctypes.c_double(1e-8), ctypes.c_double(1e-14)) == 0
+    X = D6(0.2, 0.6, 0, 0, 0, 0.2)
+    Y = D6()
+    assert lib.bfbchem_X_to_Y(chem, X, Y) == 0
+
+    class Props(ctypes.Structure):
+        _fields_ = [(n, ctypes.c_double) for n in ("M", "rho", "cp", "h", "hs", "s", "g", "mu", "mu_wilke",
+                                                      "lam")] + [("D", ctypes.c_double * 6)]
+    props = Props()
+    assert lib.bfbchem_mixture_props(chem, ctypes.c_double(T0), ctypes.c_double(P0), X, ctypes.byref(props)) == 0
+    cat = RHO_P * (1 - eps) / eps                               # kg/m3 of gas
+    hA = (N_P / N_CELLS) * 2.0 * props.lam * math.pi * D_P / V_CELL / eps   # W/(m3 K) of gas
+    T, Tc = ctypes.c_double(T0), ctypes.c_double(T0)
+    lib.bfbchem_molar_mass.restype = ctypes.c_double
+    if adiabatic:
+        rc = lib.bfbchem_cell_advance(chem, ctypes.byref(T), ctypes.c_double(P0), Y, ctypes.c_double(cat),
+                                      ctypes.c_double(dt), 1, None)
+    else:
+        rc = lib.bfbchem_cell_advance_coupled(chem, ctypes.byref(T), ctypes.byref(Tc), ctypes.c_double(P0), Y,
+                                              ctypes.c_double(cat), ctypes.c_double(cp_p * cat),
+                                              ctypes.c_double(hA), ctypes.c_double(dt), None)
+    assert rc == 0
+    xi1 = Y[2] / lib.bfbchem_molar_mass(chem, 2)                # mol CH4 per kg gas
+    lib.bfbchem_free(chem)
+    return 1e-3 * eps * props.rho * xi1 / dt, hA
+
+
+def coupled_first_step(work):
+    """The fvOption's coupled cell integration in the solver, against libbfbchem."""
+    case = os.path.join(work, "adiabaticBoxCoupled")
+    shutil.copytree(CASE, case, dirs_exist_ok=True)
+    for name, old, new in (("DEM/in.liggghts", "thermalCapacity peratomtype 1e-3", "thermalCapacity peratomtype 1000"),
+                           ("constant/fvOptions", "    temperature     adiabatic;\n", "    particleHeatCapacity 1000;\n")):
+        path = os.path.join(case, name)
+        text = open(path).read()
+        assert old in text, "%s: '%s' not found" % (name, old.strip())
+        with open(path, "w") as f:
+            f.write(text.replace(old, new))
+    dt = 1e-5
+    p = subprocess.run(["./Allrun", "-dt", repr(dt), "-endTime", repr(dt), "-writeEvery", "1"], cwd=case)
+    if not check(p.returncode == 0, "coupled: one step ran"):
+        return
+    log = open(os.path.join(case, "log.bfbReactingDEMFoam")).read()
+    check("temperature coupled" in log, "coupled: the fvOption's default is 'temperature coupled'")
+    t = time_dirs(case)[0]
+    R1 = read_scalar_field(os.path.join(case, t, "R1"), N_CELLS)
+    eps = 1 - math.pi / 6
+    ref, hA = coupled_step_reference(eps, dt, 1000.0)
+    adiabatic, _ = coupled_step_reference(eps, dt, 1000.0, adiabatic=True)
+    err = np.abs(R1 / ref - 1).max()
+    check(err < 1e-4, "coupled: R1 = %.8g kmol/(m3 s) in every cell, libbfbchem's coupled cell step %.8g "
+          "(h A %.4g W/(m3 K) of gas), max relative difference %.1e (< 1e-4)" % (R1.mean(), ref, hA, err))
+    check(abs(adiabatic / ref - 1) > 5e-3, "coupled: the adiabatic gas alone would give %.8g (%+.2f%%)"
+          % (adiabatic, 100 * (adiabatic / ref - 1)))
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--keep", default=None)
@@ -200,6 +271,7 @@ def main():
     holder = {}
     for dt, end, every in RUNS:
         run(case, dt, end, every, holder)
+    coupled_first_step(work)
     if not a.keep:
         shutil.rmtree(work, ignore_errors=True)
     finish()
