@@ -35,6 +35,8 @@ include(cmake/BFBTesting.cmake)
 # never whatever python3 comes first on PATH.
 set(BFB_PYTHON /usr/bin/python3 CACHE FILEPATH "Python with Debian's numpy/scipy/h5py/matplotlib")
 
+# The shared formulas every component links (always built: libm only).
+add_subdirectory(physics)
 if(BFB_BUILD_CHEMISTRY AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/chemistry/CMakeLists.txt)
   add_subdirectory(chemistry)
 endif()

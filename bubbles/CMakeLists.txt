@@ -4,14 +4,12 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(BFB_HDF5 REQUIRED IMPORTED_TARGET hdf5-serial)
 find_package(ZLIB REQUIRED)
 
-# The bed surface (Eq. 31) is the C core of foamCoupling's bedStatistics, so that the
-# function object and bfbBubbles give one H_bed for one field.
-set(BFB_BED_PROFILE_DIR ${PROJECT_SOURCE_DIR}/foamCoupling/functionObjects/bedStatistics)
 add_library(bfbbubbles_core STATIC
-  src/foamio.c src/mesh.c src/label.c src/correlations.c src/particles.c src/h5out.c
-  ${BFB_BED_PROFILE_DIR}/bfbBedProfile.c)
-target_include_directories(bfbbubbles_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src ${BFB_BED_PROFILE_DIR})
-target_link_libraries(bfbbubbles_core PUBLIC PkgConfig::BFB_HDF5 ZLIB::ZLIB m)
+  src/foamio.c src/mesh.c src/label.c src/correlations.c src/particles.c src/h5out.c)
+target_include_directories(bfbbubbles_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
+# libbfbphysics: the bed surface of Eq. (31), the one bedStatistics takes (one H_bed for
+# one field).
+target_link_libraries(bfbbubbles_core PUBLIC bfbphysics PkgConfig::BFB_HDF5 ZLIB::ZLIB m)
 # Error messages and names are cut to fixed buffers on purpose (bounded output).
 target_compile_options(bfbbubbles_core PUBLIC -Wno-format-truncation)
 

@@ -9,14 +9,14 @@ if(NOT LIGGGHTS_INCLUDE_DIR OR NOT LIGGGHTS_LIBRARY)
 endif()
 
 # C kernels: no LIGGGHTS dependency, unit-tested on their own.
+# The LSD contact's parameters come from libbfbphysics.
 add_library(bfbliggghtskernels STATIC
-  kernels/contact/bfbLsd.c
   kernels/exchange/bfbRelaxation.c
   kernels/heat/bfbHeat.c
   kernels/heat/bfbHeatPairs.c
   kernels/heat/bfbPairList.c)
-target_include_directories(bfbliggghtskernels PUBLIC kernels/contact kernels/exchange kernels/heat)
-target_link_libraries(bfbliggghtskernels PUBLIC m)
+target_include_directories(bfbliggghtskernels PUBLIC kernels/exchange kernels/heat)
+target_link_libraries(bfbliggghtskernels PUBLIC bfbphysics m)
 
 # The styles and their registration: one shared library, used by liggghtsBFB and by
 # the coupled solver (which calls bfbRegisterStyles on its in-process instance).

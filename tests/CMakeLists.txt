@@ -1,14 +1,6 @@
 # Tests that cross components or need the wmake-built OpenFOAM side. Unit tests of a
 # component live beside its code.
 
-# The C core of the bedStatistics function object (built by wmake for OpenFOAM).
-add_executable(bedProfileTest foam/bedProfileTest.c
-               ${PROJECT_SOURCE_DIR}/foamCoupling/functionObjects/bedStatistics/bfbBedProfile.c)
-target_include_directories(bedProfileTest PRIVATE include
-                           ${PROJECT_SOURCE_DIR}/foamCoupling/functionObjects/bedStatistics)
-target_link_libraries(bedProfileTest PRIVATE m)
-bfb_add_test(NAME foam_bed_profile_kernel LABEL unit COMMAND bedProfileTest)
-
 if(BFB_BUILD_FOAM_TESTS)
   # Runs Debian's OpenFOAM applications in the project's environment (etc/bashrc).
   set(BFB_FOAM_ENV ". ${PROJECT_SOURCE_DIR}/etc/bashrc &&")

@@ -260,13 +260,13 @@ void FixContactLsd::report() const
                              pairEtaN_[k], pairTcol_[k]);
             }
         std::fprintf(out, "  min t_col = %.5e s; the time step must not exceed t_col/%g = %.5e s\n",
-                     minCollisionTime_, dtFraction_, minCollisionTime_ / dtFraction_);
+                     minCollisionTime_, dtFraction_, bfb_lsd_step_limit(minCollisionTime_, dtFraction_));
     }
 }
 
 void FixContactLsd::init()
 {
-    const double limit = minCollisionTime_ / dtFraction_;
+    const double limit = bfb_lsd_step_limit(minCollisionTime_, dtFraction_);
     if (update->dt > limit * (1.0 + 1e-12)) {
         char msg[512];
         std::snprintf(msg, sizeof msg,

@@ -38,7 +38,8 @@ Usage
 
 SourceFiles
     bedStatistics.C
-    bfbBedProfile.c  (the computation, in C)
+    (the computation, in C: physics/src/bfbBedProfile.c of libbfbphysics, which
+    bfbBubbles links too)
 \*---------------------------------------------------------------------------*/
 
 #ifndef functionObjects_bedStatistics_H

@@ -1,4 +1,4 @@
-/* Unit tests of the LSD parameter kernel (bfbLsd.h).  The closed forms are checked
+/* Unit tests of the LSD contact parameters and DEM step (bfbLsd.h).  The closed forms are checked
  * against an independent numerical integration of m x'' + eta x' + k x = 0 from
  * first touch (x = 0, x' = v0) until the overlap x returns to zero. */
 #include "bfbLsd.h"
@@ -97,5 +97,18 @@ int main(void)
     p.friction_coefficient = 0.3;
     BFB_CHECK(bfb_lsd_pair_compute(&p, INFINITY, INFINITY, &pair) == BFB_LSD_BAD_MASS);
     BFB_CHECK(bfb_lsd_strerror(BFB_LSD_BAD_RESTITUTION)[0] != '\0');
-    return bfb_check_summary("testLsd");
+
+    /* The DEM step: t_col/dt_fraction, and the fewest sub-steps of a CFD step under it */
+    const double tc = pair.collision_time;
+    BFB_CHECK(bfb_lsd_step_limit(tc, 50.0) == tc / 50.0);
+    const int n = bfb_lsd_substeps(2e-5, tc, 50.0);
+    BFB_CHECK(n == (int)ceil(2e-5 / (tc / 50.0)));
+    BFB_CHECK(2e-5 / n <= tc / 50.0 && 2e-5 / (n - 1) > tc / 50.0);
+    BFB_CHECK(bfb_lsd_substeps(1.0, 12.5, 50.0) == 4); /* a whole number of limits: exact */
+    BFB_CHECK(bfb_lsd_substeps(1e-9, tc, 50.0) == 1);  /* a CFD step below the limit */
+    BFB_CHECK(bfb_lsd_substeps(1.0, INFINITY, 50.0) == 1); /* overdamped: no limit */
+    BFB_CHECK(isnan(bfb_lsd_step_limit(0.0, 50.0)) && isnan(bfb_lsd_step_limit(tc, 0.0)));
+    BFB_CHECK(bfb_lsd_substeps(0.0, tc, 50.0) == 0 && bfb_lsd_substeps(2e-5, NAN, 50.0) == 0);
+    BFB_CHECK(bfb_lsd_substeps(1e10, 1e-10, 50.0) == 0); /* more than an int holds */
+    return bfb_check_summary("physics_lsd");
 }

@@ -67,6 +67,15 @@ double bfb_lsd_restitution(double stiffness, double effective_mass, double dampi
 int bfb_lsd_pair_compute(const bfb_lsd_parameters *parameters, double mass_i,
                          double mass_j, bfb_lsd_pair *pair);
 
+/* The largest time step (s) the contact resolves: t_col/dt_fraction (fix contact/lsd's
+ * 'dt_fraction', 50 by default).  NaN unless t_col > 0 and dt_fraction > 0. */
+double bfb_lsd_step_limit(double collision_time, double dt_fraction);
+
+/* The fewest equal sub-steps of an outer step dt_outer (s; the CFD step) that are at
+ * most bfb_lsd_step_limit: ceil(dt_outer/limit), at least 1.  0 on invalid input
+ * (dt_outer not > 0, or the limit NaN) or if the count would not fit an int. */
+int bfb_lsd_substeps(double dt_outer, double collision_time, double dt_fraction);
+
 /* A short English explanation of a status code. */
 const char *bfb_lsd_strerror(int status);
 

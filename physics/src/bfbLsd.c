@@ -1,6 +1,7 @@
 /* Linear spring-dashpot contact parameters; see bfbLsd.h for the equations. */
 #include "bfbLsd.h"
 
+#include <limits.h>
 #include <math.h>
 
 #ifndef M_PI
@@ -73,6 +74,21 @@ int bfb_lsd_pair_compute(const bfb_lsd_parameters *p, double mass_i, double mass
     pair->friction_coefficient = p->friction_coefficient;
     pair->collision_time = bfb_lsd_collision_time(p->normal_stiffness, m_eff, eta_n);
     return BFB_LSD_OK;
+}
+
+double bfb_lsd_step_limit(double collision_time, double dt_fraction)
+{
+    if (!(collision_time > 0.0) || !valid_positive(dt_fraction)) return NAN;
+    return collision_time / dt_fraction;
+}
+
+int bfb_lsd_substeps(double dt_outer, double collision_time, double dt_fraction)
+{
+    const double limit = bfb_lsd_step_limit(collision_time, dt_fraction);
+    if (!valid_positive(dt_outer) || isnan(limit)) return 0;
+    const double n = ceil(dt_outer / limit);
+    if (!(n < (double)INT_MAX)) return 0;
+    return n < 1.0 ? 1 : (int)n;
 }
 
 const char *bfb_lsd_strerror(int status)

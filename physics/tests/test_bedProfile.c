@@ -1,4 +1,4 @@
-/* Unit test of the C core of bedStatistics (bfbBedProfile.h). */
+/* Unit test of the bed surface of Eq. (31) (bfbBedProfile.h; bedStatistics, bfbBubbles). */
 #include "bfbBedProfile.h"
 #include "bfbCheck.h"
 
@@ -67,5 +67,5 @@ int main(void)
     double bad = NAN;
     BFB_CHECK(bfb_bed_profile_accumulate(1, h, v, &bad, 0.0, 0.01, 10, bin_v, bin_g) == BFB_BED_BAD_INPUT);
     BFB_CHECK(bfb_bed_expansion_height(0, 0.0, 0.01, bin_v, bin_g, 0.8, NULL, &height) == BFB_BED_BAD_INPUT);
-    return bfb_check_summary("bedProfileTest");
+    return bfb_check_summary("physics_bedProfile");
 }
