@@ -9,7 +9,7 @@ if(NOT LIGGGHTS_INCLUDE_DIR OR NOT LIGGGHTS_LIBRARY)
 endif()
 
 # C kernels: no LIGGGHTS dependency, unit-tested on their own.
-# The LSD contact's parameters come from libbfbphysics.
+# The LSD contact's parameters and phi of the exact steps come from libbfbphysics.
 add_library(bfbliggghtskernels STATIC
   kernels/exchange/bfbRelaxation.c
   kernels/heat/bfbHeat.c

@@ -11,6 +11,7 @@ extern "C"
 #include "bfbExchange.h"
 #include "bfbGasParticleHeat.h"
 #include "bfbParticlesH5.h"
+#include "bfbPhi.h"
 }
 
 #include <chrono>
@@ -712,7 +713,7 @@ void Foam::bfb::demCoupling::evolve
         for (size_t i = 0; i < nAfter; ++i)
         {
             const scalar x = mc[i] > 0 ? hA_[i]*dtStep/mc[i] : GREAT;
-            hAstep_[i] = x < 1e-12 ? hA_[i] : mc[i]*(-std::expm1(-x))/dtStep;
+            hAstep_[i] = mc[i] > 0 ? hA_[i]*bfb_phi(x) : 0;
         }
         scalar Qsum = 0;
         bfb_heat_exchange_assemble

@@ -1,21 +1,15 @@
 /* Exact exponential integration of the gas-particle relaxations; see bfbRelaxation.h. */
 #include "bfbRelaxation.h"
 
+#include "bfbPhi.h"
+
 #include <math.h>
 
 void bfb_relaxation_factors(double z, double *decay, double *phi, double *psi)
 {
-    if (z < 1e-4) {
-        /* Taylor series: the closed forms cancel catastrophically here. */
-        *decay = exp(-z);
-        *phi = 1.0 - z / 2.0 + z * z / 6.0 - z * z * z / 24.0;
-        *psi = 0.5 - z / 6.0 + z * z / 24.0 - z * z * z / 120.0;
-        return;
-    }
-    const double one_minus_e = -expm1(-z); /* 1 - e^-z without cancellation */
-    *decay = 1.0 - one_minus_e;
-    *phi = one_minus_e / z;
-    *psi = (1.0 - *phi) / z;
+    *decay = exp(-z);
+    *phi = bfb_phi(z);
+    *psi = bfb_psi_from_phi(z, *phi);
 }
 
 void bfb_exchange_factors(double dt, double mass, double drag_coefficient,
@@ -70,9 +64,8 @@ double bfb_exchange_heat_flow(double dt, double heat_capacity, double hA,
                               double particle_temperature, double gas_temperature,
                               double other_heat_flow)
 {
-    double e, phi, psi;
-    bfb_relaxation_factors(hA * dt / heat_capacity, &e, &phi, &psi);
-    return bfb_exchange_heat_flow_prepared(phi, hA, particle_temperature, gas_temperature,
+    return bfb_exchange_heat_flow_prepared(bfb_phi(hA * dt / heat_capacity), hA,
+                                           particle_temperature, gas_temperature,
                                            other_heat_flow);
 }
 

@@ -9,8 +9,9 @@
  * With z = K dt/m and E = exp(-z), the exact solution for F constant over the step is
  *   v(dt) = E v0 + (1 - E) u + (dt/m) phi(z) F
  *   x(dt) = x0 + dt phi(z) v0 + dt (1 - phi(z)) u + (dt^2/m) psi(z) F
- * with phi(z) = (1 - e^-z)/z and psi(z) = (z - 1 + e^-z)/z^2, both evaluated without
- * cancellation; as K -> 0 they tend to 1 and 1/2 and the step becomes velocity Verlet.
+ * with phi(z) = (1 - e^-z)/z and psi(z) = (z - 1 + e^-z)/z^2 (bfbPhi.h, the one
+ * definition of both); as K -> 0 they tend to 1 and 1/2 and the step becomes velocity
+ * Verlet.
  * In the DEM step F is the mean of the forces at the two ends (second order, exact
  * for constant F, e.g. gravity and a constant pressure-gradient force).
  *

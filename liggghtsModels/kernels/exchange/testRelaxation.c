@@ -1,6 +1,7 @@
 /* Unit tests of the exact relaxation kernels (bfbRelaxation.h). */
 #include "bfbRelaxation.h"
 #include "bfbCheck.h"
+#include "bfbPhi.h"
 
 #include <math.h>
 
@@ -19,17 +20,21 @@ static double x_exact(double t, double m, double K, double u, double v0, double 
 
 int main(void)
 {
-    /* factors: continuity of the series/closed-form switch and the limits */
+    /* factors: bfbPhi.h's, continuous through its series/closed-form switch; the limits */
     double e, phi, psi, e2, phi2, psi2;
-    bfb_relaxation_factors(1e-4 * (1 - 1e-12), &e, &phi, &psi);
-    bfb_relaxation_factors(1e-4 * (1 + 1e-12), &e2, &phi2, &psi2);
+    bfb_relaxation_factors(BFB_PHI_SERIES_LIMIT * (1 - 1e-12), &e, &phi, &psi);
+    bfb_relaxation_factors(BFB_PHI_SERIES_LIMIT * (1 + 1e-12), &e2, &phi2, &psi2);
     BFB_CHECK_CLOSE(phi, phi2, 1e-12);
     BFB_CHECK_CLOSE(psi, psi2, 1e-10);
+    bfb_relaxation_factors(0.37, &e, &phi, &psi);
+    BFB_CHECK(e == exp(-0.37) && phi == bfb_phi(0.37) && psi == bfb_psi(0.37));
     bfb_relaxation_factors(0.0, &e, &phi, &psi);
     BFB_CHECK(e == 1.0 && phi == 1.0 && psi == 0.5);
     bfb_relaxation_factors(1e6, &e, &phi, &psi);
     BFB_CHECK(e == 0.0 && isfinite(phi) && isfinite(psi));
     BFB_CHECK_CLOSE(phi, 1e-6, 1e-12);
+    bfb_relaxation_factors(INFINITY, &e, &phi, &psi);
+    BFB_CHECK(e == 0.0 && phi == 0.0 && psi == 0.0);
 
     /* One step against the closed form for constant F, dt/tau from 1e-3 to 1e3. */
     const double m = 1.7e-9, u[3] = {0.1, 0.3, -0.2}, F[3] = {0.0, -1.7e-9 * 9.81, 2e-9};

@@ -1,6 +1,8 @@
 /* Particle heat transfer kernels (bfbHeat.h): Eq. (8) and Table 1 of the model paper. */
 #include "bfbHeat.h"
 
+#include "bfbPhi.h"
+
 #include <math.h>
 
 #ifndef M_PI
@@ -95,12 +97,6 @@ double bfb_heat_pgp_integral(double ri, double rj, double l, const bfb_heat_lens
     return clamp + M_PI * (smooth - correction);
 }
 
-double bfb_heat_exchange_factor(double x)
-{
-    /* 1 - x/2 + x^2/6 - x^3/24 below 1e-3 (truncation x^4/120 < 1e-14), else -expm1(-x)/x */
-    return bfb_heat_exchange_factor_inline(x);
-}
-
 void bfb_heat_pair(const bfb_heat_pair_model *model, const bfb_heat_particle *pi,
                    const bfb_heat_particle *pj, double l, double h, bfb_heat_pair_flux *out)
 {
@@ -117,7 +113,7 @@ void bfb_heat_pair(const bfb_heat_pair_model *model, const bfb_heat_particle *pi
     double phi = 1.0;
     if (model->exact_pair && (h_pp > 0.0 || h_pgp > 0.0)) {
         const double lambda = (h_pp + h_pgp) * (1.0 / pi->heat_capacity + 1.0 / pj->heat_capacity);
-        phi = bfb_heat_exchange_factor(lambda * h);
+        phi = bfb_phi(lambda * h);
     }
     const double dt = pj->temperature - pi->temperature;
     out->q_pp = h_pp * phi * dt;

@@ -119,15 +119,13 @@ void bfb_heat_pgp_table_free(bfb_heat_pgp_table *table);
  * x_lo. */
 double bfb_heat_pgp_table_integral(const bfb_heat_pgp_table *table, double l);
 
-/* Exact two-body factor phi(x) = (1 - exp(-x))/x, x = lambda h >= 0 (phi(0) = 1).
- * Two bodies of heat capacities C_i, C_j joined by a conductance H relax as
- * dT/dt = -lambda dT with lambda = H (1/C_i + 1/C_j); the heat passed over a time h is
- * exactly H dT_0 h phi(lambda h).  Used so that a pair's exchange over a sub-cycle of
- * N steps is exact for an isolated pair and never overshoots its equilibrium. */
-double bfb_heat_exchange_factor(double x);
-
 /* One pair: what particle i receives (W); particle j receives the negative, so the sum
- * over all pairs is zero to round-off. */
+ * over all pairs is zero to round-off.
+ * The exact pair exchange: two bodies of heat capacities C_i, C_j joined by a
+ * conductance H relax as dT/dt = -lambda dT with lambda = H (1/C_i + 1/C_j); the heat
+ * passed over a time h is exactly H dT_0 h phi(lambda h), phi(x) = (1 - e^-x)/x
+ * (bfbPhi.h).  So a pair's exchange over a sub-cycle of N steps is exact for an
+ * isolated pair and never overshoots its equilibrium. */
 typedef struct {
     double radius;           /* m */
     double temperature;      /* K */
@@ -202,15 +200,6 @@ static inline double bfb_heat_contact_radius_rsq_inline(double ri, double rj, do
     if (rsq < ri * ri) return ri;
     const double rc2 = 0.25 * (sum * sum - rsq);
     return rc2 > 0.0 ? __builtin_sqrt(rc2) : 0.0;
-}
-
-static inline double bfb_heat_exchange_factor_inline(double x)
-{
-    /* the series to x^3 (the next term, x^4/120, is below 1e-14 here); first, because a
-     * DEM step's x is small (about 1e-5) and a pair loop calls this for every pair */
-    if (x < 1e-3 && x >= 0.0) return 1.0 + x * (-0.5 + x * (1.0 / 6.0 - x * (1.0 / 24.0)));
-    if (!(x > 0.0)) return 1.0;
-    return -__builtin_expm1(-x) / x;
 }
 
 /* The table's near-contact cell for w (m^2) in [w_lo, w_s) (bfb_heat_pgp_table). */

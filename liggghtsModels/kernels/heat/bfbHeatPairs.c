@@ -1,5 +1,7 @@
 #include "bfbHeatPairs.h"
 
+#include "bfbPhi.h"
+
 #include <math.h>
 #include <stddef.h>
 
@@ -48,7 +50,7 @@ BFB_INLINE int pair_flux(const bfb_heat_pairs_model *m, int cond, int pgp, int a
         const double kf = P->kg ? P->kg[f] : m->kg, ks = P->kg ? P->kg[s] : m->kg;
         h_pgp = 0.5 * (kf + ks) * I;
     }
-    const double phi = m->exact ? bfb_heat_exchange_factor_inline((h_pp + h_pgp) * ((af->inv_c + as->inv_c) * m->h)) : 1.0;
+    const double phi = m->exact ? bfb_phi((h_pp + h_pgp) * ((af->inv_c + as->inv_c) * m->h)) : 1.0;
     const double phi_dT = phi * (P->state[s].T - P->state[f].T);
     *q_pp = h_pp * phi_dT;
     *q_pgp = h_pgp * phi_dT;
@@ -215,8 +217,9 @@ BFB_AVX2 BFB_INLINE int sum_avx2_body(const bfb_heat_pairs_model *m, const bfb_h
     const __m256d four = _mm256_set1_pd(4.0), pi = _mm256_set1_pd(3.14159265358979323846);
     const __m256d half = _mm256_set1_pd(0.5), quarter = _mm256_set1_pd(0.25), h = _mm256_set1_pd(m->h);
     const __m256d one = _mm256_set1_pd(1.0);
-    const __m256d s1 = _mm256_set1_pd(-0.5), s2 = _mm256_set1_pd(1.0 / 6.0), s3 = _mm256_set1_pd(1.0 / 24.0);
-    const __m256d limit = _mm256_set1_pd(1e-3);
+    /* bfb_phi_series (bfbPhi.h): its coefficients, evaluated in its order */
+    const __m256d c1 = _mm256_set1_pd(BFB_PHI_C1), c2 = _mm256_set1_pd(BFB_PHI_C2), c3 = _mm256_set1_pd(BFB_PHI_C3);
+    const __m256d limit = _mm256_set1_pd(BFB_PHI_SERIES_LIMIT);
     const __m256d flip = _mm256_setr_pd(-0.0, -0.0, 0.0, 0.0); /* j receives -q, and the contact */
     /* the constants of a uniform bed, computed as pair_flux computes them per pair */
     const double r_one = m->uniform_r, contact_one = r_one + r_one;
@@ -237,16 +240,16 @@ BFB_AVX2 BFB_INLINE int sum_avx2_body(const bfb_heat_pairs_model *m, const bfb_h
     }
     /* read once: the compiler cannot keep them across the sums' stores (they might alias) */
     const int exact = m->exact, liggghts_length = m->contact_mode == BFB_HEAT_CONTACT_LIGGGHTS;
-    /* The exchange factor's series serves x = lambda H below 1e-3 (bfb_heat_exchange_factor_inline).
+    /* The exchange factor's series serves x = lambda H below BFB_PHI_SERIES_LIMIT (bfb_phi).
      * In a bed of one size, one material and one k_g, H is at most factor r (sqrt(pi) r for
-     * LIGGGHTS's length) + k_g max_integral: when lambda times that is below 1e-3, every
-     * lane's x is, and no lane needs the range check. */
+     * LIGGGHTS's length) + k_g max_integral: when lambda times that is below the limit,
+     * every lane's x is, and no lane needs the range check. */
     int phi_checked = 1;
     if (uniform && !kg) {
         const double length_max = liggghts_length ? sqrt(3.14159265358979323846) * r_one : r_one;
         const double h_max = (cond ? m->contact_factor[m->ntypes1 + 1] * length_max : 0.0)
                              + (pgp ? 0.5 * (m->kg + m->kg) * t->max_integral : 0.0);
-        phi_checked = !((m->uniform_inv_c + m->uniform_inv_c) * m->h * h_max < 1e-3);
+        phi_checked = !((m->uniform_inv_c + m->uniform_inv_c) * m->h * h_max < BFB_PHI_SERIES_LIMIT);
     }
     const int done = n & ~3;
     for (int p = 0; p < done; p += 4) {
@@ -412,7 +415,7 @@ BFB_AVX2 BFB_INLINE int sum_avx2_body(const bfb_heat_pairs_model *m, const bfb_h
         if (exact) {
             const __m256d lambda = uniform ? lambda_u : _mm256_mul_pd(_mm256_add_pd(AA.inv_c, BB.inv_c), h);
             const __m256d xx = _mm256_mul_pd(_mm256_add_pd(h_pp, h_pgp), lambda);
-            phi = _mm256_add_pd(one, _mm256_mul_pd(xx, _mm256_add_pd(s1, _mm256_mul_pd(xx, _mm256_sub_pd(s2, _mm256_mul_pd(xx, s3))))));
+            phi = _mm256_add_pd(one, _mm256_mul_pd(xx, _mm256_add_pd(c1, _mm256_mul_pd(xx, _mm256_add_pd(c2, _mm256_mul_pd(xx, c3))))));
             int other = 0; /* lanes beyond the series */
             if (phi_checked) {
                 const __m256d series = _mm256_and_pd(_mm256_cmp_pd(xx, limit, _CMP_LT_OQ), _mm256_cmp_pd(xx, zero, _CMP_GE_OQ));
@@ -423,7 +426,7 @@ BFB_AVX2 BFB_INLINE int sum_avx2_body(const bfb_heat_pairs_model *m, const bfb_h
                 _mm256_storeu_pd(x_lane, xx);
                 _mm256_storeu_pd(phi_lane, phi);
                 for (int k = 0; k < 4; ++k)
-                    if (other >> k & 1) phi_lane[k] = bfb_heat_exchange_factor_inline(x_lane[k]);
+                    if (other >> k & 1) phi_lane[k] = bfb_phi(x_lane[k]);
                 phi = _mm256_loadu_pd(phi_lane);
             }
         }

@@ -302,13 +302,6 @@ static void test_pgp_beyond_lens_and_continuity(void)
 
 static void test_pair_and_exchange(void)
 {
-    /* phi(x) = (1 - e^-x)/x */
-    const double xs[] = {0.0, 1e-12, 1e-6, 5e-4, 9.99e-4, 1e-3, 0.01, 0.5, 1.0, 10.0, 1e3};
-    for (size_t k = 0; k < sizeof xs / sizeof xs[0]; ++k) {
-        const long double x = xs[k];
-        const double ref = x == 0 ? 1.0 : (double)(-expm1l(-x) / x);
-        BFB_CHECK_CLOSE(bfb_heat_exchange_factor(xs[k]), ref, 1e-14);
-    }
     /* antisymmetry and the exact two-body relaxation */
     const double m = 4.0 / 3.0 * M_PI * R * R * R * 1680.0, c = 1000.0;
     bfb_heat_particle a = {R, 900.0, 10.0, 0.05, m * c}, b = {0.8 * R, 300.0, 20.0, 0.07, 2.0 * m * c};
