@@ -8,7 +8,7 @@ add_library(bfbbubbles_core STATIC
   src/foamio.c src/mesh.c src/label.c src/correlations.c src/particles.c src/h5out.c)
 target_include_directories(bfbbubbles_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 # libbfbphysics: the bed surface of Eq. (31), the one bedStatistics takes (one H_bed for
-# one field).
+# one field), and the Wen-Yu U_mf.
 target_link_libraries(bfbbubbles_core PUBLIC bfbphysics PkgConfig::BFB_HDF5 ZLIB::ZLIB m)
 # Error messages and names are cut to fixed buffers on purpose (bounded output).
 target_compile_options(bfbbubbles_core PUBLIC -Wno-format-truncation)

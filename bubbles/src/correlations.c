@@ -2,13 +2,6 @@
 
 #include <math.h>
 
-double bfb_wen_yu_umf(double dp, double rho_p, double rho_g, double mu_g, double g)
-{
-    double Ar = dp * dp * dp * rho_g * (rho_p - rho_g) * g / (mu_g * mu_g);
-    double Re = sqrt(33.7 * 33.7 + 0.0408 * Ar) - 33.7;
-    return Re * mu_g / (rho_g * dp);
-}
-
 struct hn { double Dt, gammaM, DbM, Db0; };
 
 static int hn_params(double U, double Umf, double A, double Dt, double g, struct hn *p)

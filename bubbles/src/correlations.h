@@ -1,11 +1,9 @@
-/* Bubble-size and minimum-fluidisation correlations (SI units throughout).
- * Sources: /work/shared/reference/NOTES.md, section "Correlations". */
+/* Bubble-size correlations (SI units throughout).  The minimum fluidisation velocity
+ * they take is the project's one Wen-Yu U_mf, bfb_umf_wenyu (bfbFluidization.h). */
 #ifndef BFB_CORRELATIONS_H
 #define BFB_CORRELATIONS_H
 
-/* Wen & Yu (1966): Re_mf = sqrt(33.7^2 + 0.0408 Ar) - 33.7,
- * Ar = d^3 rho_g (rho_p - rho_g) g / mu^2; U_mf = Re_mf mu / (rho_g d). */
-double bfb_wen_yu_umf(double dp, double rho_p, double rho_g, double mu_g, double g);
+#include "bfbFluidization.h"
 
 /* Horio & Nonaka (1987): dD/dz = (0.3/Dt)(D_bM - D - gamma_M sqrt(Dt D)),
  * gamma_M = 0.0256 sqrt(Dt/g)/U_mf, D_bM = 2.59 g^-0.2 [A (U-U_mf)]^0.4,

@@ -1072,7 +1072,7 @@ static int write_outputs(ctx *C)
     double Umf = o->Umf;
     const char *umf_src = "given (-Umf)";
     if (isnan(Umf) && !isnan(o->dp) && !isnan(o->rho_p) && !isnan(o->rho_g) && !isnan(o->mu_g)) {
-        Umf = bfb_wen_yu_umf(o->dp, o->rho_p, o->rho_g, o->mu_g, o->g);
+        Umf = bfb_umf_wenyu(o->dp, o->rho_g, o->rho_p, o->mu_g, o->g);
         umf_src = "Wen-Yu";
     } else if (isnan(Umf)) umf_src = "not available";
     double area = o->area;

@@ -320,14 +320,11 @@ static void test_grid(void)
 
 static void test_correlations(void)
 {
-    /* Wen-Yu for the paper's base case: 125 um, 1680 kg/m3 in gas at 673 K */
-    double umf = bfb_wen_yu_umf(125e-6, 1680, 0.35, 3.2e-5, 9.81);
+    /* Wen-Yu (bfbFluidization.h, tested with it) for the paper's base case: 125 um,
+     * 1680 kg/m3 in gas at 673 K */
+    const double g = 9.81;
+    double umf = bfb_umf_wenyu(125e-6, 0.35, 1680, 3.2e-5, g);
     CHECK(umf > 0.002 && umf < 0.02, "Wen-Yu U_mf %g", umf);
-    /* Wen-Yu against a hand evaluation: d=500um, rho_p=2500, air */
-    double d = 500e-6, rp = 2500, rg = 1.2, mu = 1.8e-5, g = 9.81;
-    double Ar = d * d * d * rg * (rp - rg) * g / (mu * mu);
-    double ref = (sqrt(33.7 * 33.7 + 0.0408 * Ar) - 33.7) * mu / (rg * d);
-    CHECK(fabs(bfb_wen_yu_umf(d, rp, rg, mu, g) - ref) < 1e-15, "Wen-Yu formula");
     /* Horio-Nonaka closed form against RK4 integration of the growth law */
     double U = 0.165, Umf = 0.01, A = 0.015 * 0.0005, Dt = sqrt(4 * A / M_PI);
     for (double z = 0.001; z < 0.1; z *= 2) {

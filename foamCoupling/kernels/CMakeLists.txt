@@ -12,7 +12,8 @@ add_library(bfbcouplingkernels SHARED
   src/bfbGasParticleHeat.c)
 target_include_directories(bfbcouplingkernels PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
-target_link_libraries(bfbcouplingkernels PUBLIC m)
+# Re_p, Ar and U_mf (bfbFluidization.h) are libbfbphysics's.
+target_link_libraries(bfbcouplingkernels PUBLIC bfbphysics m)
 # particles.h5 (bfbParticlesH5.c): Debian's serial HDF5 ("hdf5" alone may be the
 # Open MPI build), else whatever "hdf5" is.  PRIVATE: the public header does not
 # include hdf5.h, and the shared library records libhdf5 as DT_NEEDED itself, so

@@ -19,6 +19,7 @@
 #ifndef BFB_DRAG_H
 #define BFB_DRAG_H
 
+#include "bfbFluidization.h"
 #include "bfbKernels.h"
 
 #ifdef __cplusplus
@@ -113,15 +114,7 @@ double bfb_stokes_K(double mu_g_Pa_s, double d_p_m);
  * slip U/eps. */
 double bfb_ergun_dpdl(double U_m_s, double eps, double d_p_m, double mu_g_Pa_s,
                       double rho_g_kg_m3);
-/* Archimedes number Ar = d^3 rho_g (rho_p - rho_g) g / mu^2 (rho_p > rho_g). */
-double bfb_archimedes(double d_p_m, double rho_g_kg_m3, double rho_p_kg_m3,
-                      double mu_g_Pa_s, double g_m_s2);
-/* Wen & Yu (1966) minimum fluidization velocity, m/s:
- *   Re_mf = sqrt(33.7^2 + 0.0408 Ar) - 33.7,  U_mf = Re_mf mu / (rho_g d),
- * evaluated as 0.0408 Ar / (sqrt(33.7^2 + 0.0408 Ar) + 33.7) to avoid the
- * cancellation for small Ar. */
-double bfb_umf_wenyu(double d_p_m, double rho_g_kg_m3, double rho_p_kg_m3,
-                     double mu_g_Pa_s, double g_m_s2);
+/* Re_p, the Archimedes number and the Wen-Yu U_mf: bfbFluidization.h (included). */
 /* Minimum fluidization velocity from Ergun at a given eps_mf: the U where
  * the Ergun dP/L equals the buoyant bed weight (1-eps_mf)(rho_p-rho_g) g,
  * the positive root of the quadratic, written in the cancellation-free form

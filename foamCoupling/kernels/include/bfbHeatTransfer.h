@@ -3,13 +3,15 @@
  *   q_gp,i = h A_p (T_g - T_p,i),   h = Nu kappa_g / d_p,   A_p = pi d_p^2.
  * The paper's Table 1 prints h = Nu d / kappa; that is dimensionally wrong (a
  * misprint, NOTES.md item 1) and h = Nu kappa_g / d_p is implemented.
- * Re_p = eps_g rho_g d_p |u_g - v_p| / mu_g, as for drag (issue 5).
+ * Re_p = eps_g rho_g d_p |u_g - v_p| / mu_g, as for drag (bfb_particle_reynolds,
+ * bfbFluidization.h, included).
  * Scalar functions return NaN on invalid input (negative or non-finite
  * arguments, or zero where a division needs a positive value).
  */
 #ifndef BFB_HEAT_TRANSFER_H
 #define BFB_HEAT_TRANSFER_H
 
+#include "bfbFluidization.h"
 #include "bfbKernels.h"
 
 #ifdef __cplusplus
@@ -34,9 +36,6 @@ int bfb_nusselt_model_from_name(const char *name, bfb_nusselt_model *model,
 const char *bfb_nusselt_model_name(bfb_nusselt_model model);
 const char *bfb_nusselt_model_allowed_names(void);
 
-/* Re_p = eps_g rho_g d_p slip / mu_g, - (slip = |u_g - v_p|, m/s). */
-double bfb_particle_reynolds(double eps_g, double rho_g_kg_m3, double d_p_m,
-                             double slip_m_s, double mu_g_Pa_s);
 /* Pr = mu_g c_p,g / kappa_g, - (c_p in J kg^-1 K^-1, kappa in W m^-1 K^-1). */
 double bfb_prandtl(double mu_g_Pa_s, double cp_g_J_kgK, double kappa_g_W_mK);
 double bfb_nusselt_ranz_marshall(double Re_p, double Pr);

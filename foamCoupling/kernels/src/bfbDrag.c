@@ -122,7 +122,7 @@ int bfb_drag(bfb_drag_model model, double e, double rho, double mu, double d, do
     if (!out || !(isfinite(e) && e > 0.0 && e <= 1.0) || !finite_pos(rho) ||
         !finite_pos(mu) || !finite_pos(d) || !(isfinite(s) && s >= 0.0))
         return BFB_EINVAL;
-    double Re = e * rho * d * s / mu;
+    const double Re = bfb_particle_reynolds(e, rho, d, s, mu);
     double b;
     switch (model) {
     case BFB_DRAG_GIDASPOW:
@@ -171,22 +171,6 @@ double bfb_ergun_dpdl(double U, double e, double d, double mu, double rho)
     double e3 = e * e * e;
     return 150.0 * (1.0 - e) * (1.0 - e) * mu * U / (e3 * d * d) +
            1.75 * (1.0 - e) * rho * U * U / (e3 * d);
-}
-
-double bfb_archimedes(double d, double rho_g, double rho_p, double mu, double g)
-{
-    if (!finite_pos(d) || !finite_pos(rho_g) || !finite_pos(mu) || !finite_pos(g) ||
-        !isfinite(rho_p) || !(rho_p > rho_g))
-        return NAN;
-    return d * d * d * rho_g * (rho_p - rho_g) * g / (mu * mu);
-}
-
-double bfb_umf_wenyu(double d, double rho_g, double rho_p, double mu, double g)
-{
-    double Ar = bfb_archimedes(d, rho_g, rho_p, mu, g);
-    if (isnan(Ar)) return NAN;
-    double Re_mf = 0.0408 * Ar / (sqrt(33.7 * 33.7 + 0.0408 * Ar) + 33.7);
-    return Re_mf * mu / (rho_g * d);
 }
 
 double bfb_umf_ergun(double d, double rho_g, double rho_p, double mu, double g, double eps_mf)

@@ -39,13 +39,6 @@ const char *bfb_nusselt_model_allowed_names(void) { return nu_allowed; }
 static int nonneg(double x) { return isfinite(x) && x >= 0.0; }
 static int pos(double x) { return isfinite(x) && x > 0.0; }
 
-double bfb_particle_reynolds(double e, double rho, double d, double s, double mu)
-{
-    if (!(nonneg(e) && e <= 1.0) || !nonneg(rho) || !nonneg(d) || !nonneg(s) || !pos(mu))
-        return NAN;
-    return e * rho * d * s / mu;
-}
-
 double bfb_prandtl(double mu, double cp, double kappa)
 {
     if (!nonneg(mu) || !nonneg(cp) || !pos(kappa)) return NAN;

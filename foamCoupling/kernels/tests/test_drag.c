@@ -81,6 +81,7 @@ static void test_hand_values(void)
      *   K = beta V_p / 0.1 = 2.2024549e-7 */
     r = drag(BFB_DRAG_WENYU, 0.9, 0.5);
     CHECK_REL(r.Re_p, 15.0, 1e-14);
+    CHECK(r.Re_p == bfb_particle_reynolds(0.9, RHO, D, 0.5, MU)); /* the one Re_p */
     CHECK_REL(r.beta, 336.5103270007956, 1e-12);
     CHECK_REL(r.K, 2.202454939922497e-7, 1e-12);
     /* Gidaspow above 0.8 is Wen-Yu. */
@@ -286,24 +287,13 @@ static void test_fluidization(void)
     CHECK(isnan(bfb_ergun_dpdl(-1, e, D, MU, RHO)));
     CHECK(bfb_ergun_dpdl(0.0, e, D, MU, RHO) == 0.0);
 
-    /* Wen-Yu U_mf, sand d = 0.5 mm, rho_p = 2500, air-like gas, g = 9.81:
-     *   Ar = 1.25e-10*1.2*2498.8*9.81/3.24e-10 = 11348.717
-     *   Re_mf = sqrt(1135.69 + 463.02764) - 33.7 = 6.2839673
-     *   U_mf = 6.2839673*1.8e-5/(1.2*5e-4) = 0.18851902 m/s */
-    CHECK_REL(bfb_archimedes(D, RHO, 2500, MU, 9.81), 11348.71666666667, 1e-13);
-    CHECK_REL(bfb_umf_wenyu(D, RHO, 2500, MU, 9.81), 0.1885190186070415, 1e-12);
     /* Ergun U_mf at eps_mf = 0.45: the positive root of
      *   a U^2 + b U = c, a = 1.75*0.55*1.2/(0.091125*5e-4), b = 150*0.3025*1.8e-5/(0.091125*2.5e-7),
      *   c = 0.55*2498.8*9.81  ->  U = 0.30868219 m/s, and dP/L(U_mf) = c. */
     double Umf = bfb_umf_ergun(D, RHO, 2500, MU, 9.81, 0.45);
     CHECK_REL(Umf, 0.3086821872251709, 1e-12);
     CHECK_REL(bfb_ergun_dpdl(Umf, 0.45, D, MU, RHO), 0.55 * 2498.8 * 9.81, 1e-12);
-    /* Tiny particles: no cancellation (Ar ~ 1e-7 -> Re_mf ~ 0.0408 Ar / 67.4). */
-    double Ar = bfb_archimedes(1e-6, RHO, 2500, MU, 9.81);
-    double U2 = bfb_umf_wenyu(1e-6, RHO, 2500, MU, 9.81);
-    CHECK_REL(U2 * RHO * 1e-6 / MU, 0.0408 * Ar / (sqrt(33.7 * 33.7 + 0.0408 * Ar) + 33.7), 1e-14);
-    CHECK(U2 > 0.0);
-    CHECK(isnan(bfb_umf_wenyu(D, RHO, 1.0, MU, 9.81))); /* rho_p < rho_g */
+    CHECK(isnan(bfb_umf_ergun(D, 2500, RHO, MU, 9.81, 0.45))); /* rho_p < rho_g */
     CHECK(isnan(bfb_umf_ergun(D, RHO, 2500, MU, 9.81, 1.0)));
 }
 

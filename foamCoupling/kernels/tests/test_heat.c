@@ -1,4 +1,4 @@
-/* test_heat.c -- Nusselt correlations, Pr, Re_p, h and hA. */
+/* test_heat.c -- Nusselt correlations, Pr, h and hA (Re_p: physics/tests). */
 #include "bfbHeatTransfer.h"
 #include "bfbTestAssert.h"
 
@@ -23,11 +23,6 @@ static void test_names(void)
 
 static void test_values(void)
 {
-    /* Re_p = eps rho d |u-v| / mu = 0.9*1.2*5e-4*0.5/1.8e-5 = 15 (same as drag). */
-    CHECK_REL(bfb_particle_reynolds(0.9, 1.2, 5e-4, 0.5, 1.8e-5), 15.0, 1e-14);
-    CHECK(bfb_particle_reynolds(0.9, 1.2, 5e-4, 0.0, 1.8e-5) == 0.0);
-    CHECK(isnan(bfb_particle_reynolds(0.9, 1.2, 5e-4, 0.5, 0.0)));
-    CHECK(isnan(bfb_particle_reynolds(1.1, 1.2, 5e-4, 0.5, 1.8e-5)));
     /* Pr = mu cp / kappa = 1.8e-5*1005/0.0259 = 0.69846 */
     CHECK_REL(bfb_prandtl(1.8e-5, 1005.0, 0.0259), 1.8e-5 * 1005.0 / 0.0259, 1e-15);
     CHECK(isnan(bfb_prandtl(1.8e-5, 1005.0, 0.0)));

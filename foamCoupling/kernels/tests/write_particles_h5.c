@@ -12,6 +12,7 @@
  * "wrote FILE: N particles, K outside the mesh"; exit 1 with the writer's
  * message on failure. */
 #define _POSIX_C_SOURCE 200809L
+#include "bfbFluidization.h"
 #include "bfbLocate.h"
 #include "bfbParticlesH5.h"
 
@@ -92,7 +93,7 @@ int main(int argc, char **argv)
         outside += cell[i] < 0;
         double eps = 0.4 + 0.6 * urand(), slip = 0.5 * urand();
         double d = 125e-6, rho_g = 0.35, mu_g = 3.2e-5, Pr = 0.7;
-        double Re = eps * rho_g * d * slip / mu_g;
+        double Re = bfb_particle_reynolds(eps, rho_g, d, slip, mu_g);
         s[0][i] = d;                                  /* diameter, m */
         s[1][i] = 1680.0;                             /* density, kg/m3 */
         s[2][i] = 673.0 + 20.0 * urand();             /* temperature, K */
