@@ -2,7 +2,8 @@
 # once: phi and psi of an exact relaxation step (bfbPhi.h, inline), Re_p, Ar and the
 # Wen-Yu U_mf (bfbFluidization.h), the LSD contact's damping, t_col and DEM step
 # (bfbLsd.h), the bed surface of Eq. (31) (bfbBedProfile.h). Shared: the coupling's
-# kernels, the LIGGGHTS styles, bfbBubbles and OpenFOAM's bedStatistics (wmake) link it.
+# kernels, the LIGGGHTS styles, bfbBubbles and OpenFOAM's bedStatistics (wmake) link it,
+# and the Python scripts load it with ctypes (python/bfbphysics.py).
 add_library(bfbphysics SHARED
   src/bfbFluidization.c
   src/bfbLsd.c
@@ -17,3 +18,8 @@ foreach(t phi fluidization lsd bedProfile)
   target_link_libraries(test_physics_${t} PRIVATE bfbphysics)
   bfb_add_test(NAME physics_${t} LABEL unit COMMAND test_physics_${t})
 endforeach()
+
+# The Python binding against the library it loads.
+bfb_add_test(NAME physics_python LABEL unit
+  COMMAND ${BFB_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_bfbphysics.py
+  ENVIRONMENT BFB_PHYSICS_LIBRARY=$<TARGET_FILE:bfbphysics> PYTHONDONTWRITEBYTECODE=1)

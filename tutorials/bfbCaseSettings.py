@@ -7,15 +7,22 @@ usage: bfbCaseSettings.py --T0 K --Ug m/s --dp m [--full] [--endTime s]
   quick (default): 5 x 30 x 0.5 mm, 3 mm bed, k_n = 10 N/m, CFD step 2e-5 s, 0.4 s
   --full: the paper's Table 2: 15 x 90 x 0.5 mm, 12 mm bed, k_n = 1000 N/m, 1e-5 s, 15 s
 The DEM step is the largest whole fraction of the CFD step at or below t_col/50 (fix
-contact/lsd's default check, dt_fraction 50), t_col of the LSD contact with e = 0.9."""
+contact/lsd's default check, dt_fraction 50), t_col of the LSD contact with e = 0.9: both
+from libbfbphysics (physics/python/bfbphysics.py), the code fix contact/lsd runs."""
 import argparse
 import math
+import os
+import sys
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "physics", "python"))
+import bfbphysics  # noqa: E402
 
 RHO_P = 1680.0          # kg/m3, Table 2
 RESTITUTION = 0.9       # Table 2
 CELL = 0.0005           # m, Table 2
 DEPTH = 0.0005          # m, the quasi-3D reactor's depth
 PACKING = 0.6           # solid fraction of the settled bed, for the particle count
+DT_FRACTION = 50        # fix contact/lsd's default: DEM step <= t_col/50
 
 
 def main():
@@ -39,10 +46,9 @@ def main():
     dt_write = min(dt_write, t_end)
     vp = math.pi / 6 * a.dp**3
     n = int(round(bed * width * DEPTH * PACKING / vp))
-    m_eff = 0.5 * RHO_P * vp
-    lne = math.log(RESTITUTION)
-    t_col = math.pi / math.sqrt(kn / m_eff) * math.sqrt(1 + lne**2 / math.pi**2)
-    sub = math.ceil(dt_cfd / (t_col / 50))
+    mass = bfbphysics.sphere_mass(a.dp / 2, RHO_P)
+    t_col = bfbphysics.lsd_collision_time(kn, bfbphysics.lsd_effective_mass(mass, mass), RESTITUTION)
+    sub = bfbphysics.lsd_substeps(dt_cfd, t_col, DT_FRACTION)
     print("// written by bfbCaseSettings.py: %s variant" % ("full" if a.full else "quick"))
     for k, v in [("width", width), ("height", height), ("depth", DEPTH),
                  ("cellsX", int(round(width / CELL))), ("cellsY", int(round(height / CELL))),
@@ -50,7 +56,7 @@ def main():
                  ("dtCfd", dt_cfd), ("dtDem", dt_cfd / sub),
                  ("endTime", t_end),
                  ("writeInterval", dt_write), ("sampleEvery", 5), ("heatEvery", every),
-                 ("T0", a.T0), ("Ug", a.Ug), ("collisionTime", t_col), ("dtFraction", 50)]:
+                 ("T0", a.T0), ("Ug", a.Ug), ("collisionTime", t_col), ("dtFraction", DT_FRACTION)]:
         print("%-14s %.10g;" % (k, v))
 
 

@@ -33,6 +33,8 @@ import numpy as np
 from scipy.optimize import brentq
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "python"))
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "physics", "python"))
+import bfbphysics  # noqa: E402
 from bfbtest import CATALYST, FEED_GAS, check, ergun_gradient, finish, read_scalar_field  # noqa: E402
 
 CASE = os.path.join(os.environ["BFB_PROJECT_DIR"], "tutorials", "verification", "fluidizationCurve")
@@ -68,9 +70,7 @@ def main():
     U = U_MAX * np.minimum(t, T_RAMP) / T_RAMP
 
     # eps_mf: the bed's gas fraction at the last write below U_mf (rows inside the bed)
-    u_wy = None
-    ar = D**3 * RHO_G * (RHO_P - RHO_G) * G / MU**2
-    u_wy = (math.sqrt(33.7**2 + 0.0408 * ar) - 33.7) * MU / (RHO_G * D)
+    u_wy = bfbphysics.umf_wenyu(D, RHO_G, RHO_P, MU, G)
     times = sorted((d for d in os.listdir(case) if re.match(r"^[0-9.]+$", d) and d != "0"), key=float)
     below = [d for d in times if U_MAX * float(d) / T_RAMP < 0.8 * u_wy]
     eps = read_scalar_field(os.path.join(case, below[-1], "voidfraction")).reshape(NZ, NY, NX).mean(axis=(0, 2))
