@@ -23,3 +23,7 @@ endforeach()
 bfb_add_test(NAME physics_python LABEL unit
   COMMAND ${BFB_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_bfbphysics.py
   ENVIRONMENT BFB_PHYSICS_LIBRARY=$<TARGET_FILE:bfbphysics> PYTHONDONTWRITEBYTECODE=1)
+# One definition of each shared formula, and no source compiled by two components.
+bfb_add_test(NAME physics_one_definition LABEL unit
+  COMMAND ${BFB_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/tests/check_one_definition.py ${PROJECT_SOURCE_DIR}
+  ENVIRONMENT PYTHONDONTWRITEBYTECODE=1)
