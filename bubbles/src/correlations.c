@@ -2,13 +2,6 @@
 
 #include <math.h>
 
-double bfb_wen_yu_umf(double dp, double rho_p, double rho_g, double mu_g, double g)
-{
-    double Ar = dp * dp * dp * rho_g * (rho_p - rho_g) * g / (mu_g * mu_g);
-    double Re = sqrt(33.7 * 33.7 + 0.0408 * Ar) - 33.7;
-    return Re * mu_g / (rho_g * dp);
-}
-
 struct hn { double Dt, gammaM, DbM, Db0; };
 
 static int hn_params(double U, double Umf, double A, double Dt, double g, struct hn *p)
@@ -19,6 +12,17 @@ static int hn_params(double U, double Umf, double A, double Dt, double g, struct
     p->DbM = 2.59 * pow(g, -0.2) * pow(A * (U - Umf), 0.4);
     p->Db0 = 3.77 * (U - Umf) * (U - Umf) / g;
     return 0;
+}
+
+int bfb_horio_nonaka_parameters(double U, double Umf, double A, double Dt, double g,
+                                double *Db0, double *DbM, double *gammaM)
+{
+    struct hn p;
+    const int rc = hn_params(U, Umf, A, Dt, g, &p);
+    if (Db0) *Db0 = rc < 0 ? NAN : p.Db0;
+    if (DbM) *DbM = rc < 0 ? NAN : p.DbM;
+    if (gammaM) *gammaM = rc < 0 ? NAN : p.gammaM;
+    return rc;
 }
 
 /* With s = sqrt(D/Dt) the law becomes 2 Dt s ds/dz = 0.3 (m - s^2 - gamma s),

@@ -46,16 +46,6 @@ int bfb_write_label_field(const bfb_mesh *m, const char *tdir, const char *tname
 
 /* ------------------------------------------------------------- correlations */
 
-/* D_bM, Horio & Nonaka's maximum size, is the limiting size of their law without the
- * gamma_M term.  gamma_M = 0.0256 sqrt(D_t/g)/U_mf while D_bM and D_b0 depend on U - U_mf
- * only, so the law evaluated far up with U_mf raised by 1e6 m/s (U - U_mf kept) gives
- * D_bM to ~1e-8 without restating its formula here. */
-static double horio_nonaka_max(double U, double Umf, double A, double Dt, double g)
-{
-    const double shift = 1e6;
-    return bfb_horio_nonaka(1e4 * Dt, shift + (U - Umf), shift, A, Dt, g);
-}
-
 void bfb_correlation_inputs_get(const bfb_ctx *C, bfb_correlation_inputs *ci)
 {
     const bfb_options *o = C->o;
@@ -63,7 +53,7 @@ void bfb_correlation_inputs_get(const bfb_ctx *C, bfb_correlation_inputs *ci)
     ci->Umf = o->Umf;
     ci->Umf_source = "given (-Umf)";
     if (isnan(ci->Umf) && !isnan(o->dp) && !isnan(o->rho_p) && !isnan(o->rho_g) && !isnan(o->mu_g)) {
-        ci->Umf = bfb_wen_yu_umf(o->dp, o->rho_p, o->rho_g, o->mu_g, o->g);
+        ci->Umf = bfb_umf_wenyu(o->dp, o->rho_g, o->rho_p, o->mu_g, o->g);
         ci->Umf_source = "Wen-Yu";
     } else if (isnan(ci->Umf)) ci->Umf_source = "not available";
     /* the horizontal extents of the mesh: width along the plane axis, depth across it */
@@ -90,8 +80,7 @@ void bfb_correlation_inputs_get(const bfb_ctx *C, bfb_correlation_inputs *ci)
              "sqrt(4 A / pi), the diameter of a circle of area A (the bed is %.4g m wide)", ci->width);
     ci->Db0 = ci->DbM = ci->Dlim = NAN;
     if (isnan(o->U) || isnan(ci->Umf) || !(o->U > ci->Umf)) return;
-    ci->Db0 = bfb_horio_nonaka(0, o->U, ci->Umf, ci->area, ci->Dt, o->g);
-    ci->DbM = horio_nonaka_max(o->U, ci->Umf, ci->area, ci->Dt, o->g);
+    bfb_horio_nonaka_parameters(o->U, ci->Umf, ci->area, ci->Dt, o->g, &ci->Db0, &ci->DbM, NULL);
     ci->Dlim = bfb_horio_nonaka(1e4 * ci->Dt, o->U, ci->Umf, ci->area, ci->Dt, o->g);
     if (ci->Db0 > ci->DbM)
         snprintf(ci->hn_note, sizeof ci->hn_note,

@@ -9,6 +9,8 @@ import sys
 import numpy as np
 
 sys.path.insert(0, os.path.dirname(__file__))
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "physics", "python"))
+import bfbphysics  # noqa: E402
 import foamcase as fc  # noqa: E402
 
 check = fc.Checker()
@@ -105,8 +107,7 @@ check(3.0e-5 < pa["mu_g"] < 3.3e-5 and "Chapman-Enskog" in pa["mu_g_source"], "m
 check("rho_g = %.6g kg/m3 (libbfbchem" % pa["rho_g"] in r.stderr and "mu_g = %.6g Pa s (libbfbchem" % pa["mu_g"] in r.stderr,
       "rho_g and mu_g printed")
 g = 9.81
-Ar = DP ** 3 * pa["rho_g"] * (RHOP - pa["rho_g"]) * g / pa["mu_g"] ** 2
-umf = (np.sqrt(33.7 ** 2 + 0.0408 * Ar) - 33.7) * pa["mu_g"] / (pa["rho_g"] * DP)
+umf = bfbphysics.umf_wenyu(DP, pa["rho_g"], RHOP, pa["mu_g"], g)
 check(abs(pa["U_mf"] - umf) < 1e-12 and pa["U_mf_source"] == "Wen-Yu", "U_mf %.5g m/s: Wen-Yu with that gas" % pa["U_mf"])
 A = 0.005 * DX
 check(abs(pa["area"] - A) < 1e-15 and "width 0.005 m x depth 0.0005 m" in pa["area_source"]

@@ -15,6 +15,7 @@ extern "C"
 #include "bfbGasParticleHeat.h"
 #include "bfbParticlesH5.h"
 #include "bfbFieldNames.h"
+#include "bfbPhi.h"
 }
 
 #include <chrono>
@@ -878,7 +879,7 @@ void Foam::bfb::demCoupling::evolve
         for (size_t i = 0; i < nAfter; ++i)
         {
             const scalar x = mc[i] > 0 ? hA_[i]*dtStep/mc[i] : GREAT;
-            hAstep_[i] = x < 1e-12 ? hA_[i] : mc[i]*(-std::expm1(-x))/dtStep;
+            hAstep_[i] = mc[i] > 0 ? hA_[i]*bfb_phi(x) : 0;
         }
         scalar Qsum = 0;
         bfb_heat_exchange_assemble_weighted
