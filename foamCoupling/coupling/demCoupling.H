@@ -57,6 +57,9 @@ Description
 
 SourceFiles
     demCoupling.C
+    demCouplingEvolve.C
+    demCouplingHeat.C
+    demCouplingIO.C
 \*---------------------------------------------------------------------------*/
 
 #ifndef bfb_demCoupling_H
@@ -197,7 +200,38 @@ private:
     vector gasMomentumAtRef_;   // the same at the gas velocity the particles saw, N s
 
 
+    //- Start-of-step per-particle values kept by atom id over the DEM run, which may
+    //  reorder and migrate the atoms
+    struct particleValuesById
+    {
+        std::vector<double> K, hA, Re, Nu, slip;
+    };
+
+
     // Private Member Functions
+
+        //- Wall clock, s
+        static double now();
+        //- The solids' share of -grad(p) per cell, N [3 nCells]: from the face pressure
+        //  gradients, particle-free cells' share moved to neighbours with particles
+        std::vector<double> solidsPressureForces(const volScalarField& p);
+        //- K_, uStar_, Fp_ (and particleScale_) of the particles at the step's start
+        void setParticleForces
+        (
+            const volVectorField& U,
+            const volScalarField& rho,
+            const volScalarField& mu,
+            const std::vector<double>& solidsForce
+        );
+        //- After the DEM run: the gas's heat source from the heat the particles received
+        void assembleHeatExchange(const particleValuesById& start);
+        //- After the DEM run: the gas's momentum source from the particles' impulses
+        void assembleMomentumExchange(const volVectorField& U);
+        //- A per-particle array by atom id (0 for ids not gathered), and back
+        std::vector<double> byId(const std::vector<double>& values) const;
+        std::vector<double> fromId(const std::vector<double>& valuesById) const;
+        //- The step's log line
+        void reportStep() const;
 
         void readSettings();
         void gatherParticles(bool withImpulses);
