@@ -91,10 +91,12 @@ foreach(entry ${BFBCHEM_TESTS})
 endforeach()
 
 bfb_add_test(NAME chem_cli LABEL unit
-  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_cli.sh $<TARGET_FILE:bfbChem> ${BFB_PYTHON})
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_cli.sh $<TARGET_FILE:bfbChem> ${BFB_PYTHON}
+          $<TARGET_FILE:bfbchem>)
 if(BFB_CHEM_SANITIZE)
   bfb_add_test(NAME chem_san_cli LABEL unit
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_cli.sh $<TARGET_FILE:bfbChem_san> ${BFB_PYTHON}
+            $<TARGET_FILE:bfbchem>
     ENVIRONMENT ${BFBCHEM_SAN_ENV})
 endif()
 

@@ -1,11 +1,14 @@
 #!/bin/bash
 # bfbChem command-line tests: the exact command forms of issue 6, -Y input, --json output
-# (parsed by Python's json module), and the error cases (bad species, negative fraction,
-# sum != 1, T or p out of range, bad option): each must fail with a clear message on
-# stderr and a non-zero exit status.
+# (parsed by Python's json module), transport (against libbfbchem's own
+# bfbchem_mixture_props, called through ctypes on LIB) and its --foam and --output forms,
+# and the error cases (bad species, negative fraction, sum != 1, T or p out of range, bad
+# option): each must fail with a clear message on stderr and a non-zero exit status.
+# usage: test_cli.sh BFBCHEM [PYTHON [LIBBFBCHEM.so]]
 set -u
 BIN="$1"
 PY="${2:-/usr/bin/python3}"
+LIB="${3:-}"
 fail=0
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
@@ -69,6 +72,82 @@ PYEOF
   }
 done
 ok "$BIN" equilibrium -T 673 -p 101325 -X $FEED --adiabatic && grep -q '^T_K 9' "$tmp/out" || { echo "FAIL: adiabatic"; fail=1; }
+# transport: the mixture properties of libbfbchem's API, as pairs, JSON and an OpenFOAM
+# constant-property gas; each printed to 10 digits
+for T in 673 700; do
+  ok "$BIN" transport -T $T -p 101325 -X $FEED && cp "$tmp/out" "$tmp/tr_plain.txt" && cat "$tmp/out"
+  ok "$BIN" transport -T $T -p 101325 -X $FEED --json && cp "$tmp/out" "$tmp/tr.json"
+  ok "$BIN" transport -T $T -p 101325 -X $FEED --foam && cp "$tmp/out" "$tmp/tr.foam"
+  "$PY" - "$tmp/tr_plain.txt" "$tmp/tr.json" "$tmp/tr.foam" "$LIB" "$T" <<'PYEOF' || { echo "FAIL: transport at $T K"; fail=1; }
+import ctypes, json, re, sys
+plain = dict((l.split()[0], float(l.split()[1])) for l in open(sys.argv[1]))
+js = json.load(open(sys.argv[2]))
+keys = ["T_K", "p_Pa", "M_kg_mol", "rho_kg_m3", "cp_J_kgK", "mu_Pa_s", "kappa_W_mK", "Pr"]
+assert list(plain) == keys and list(js) == keys and all(plain[k] == js[k] for k in keys), (plain, js)
+close = lambda a, b: abs(a - b) <= 1e-9 * abs(b)
+assert close(js["Pr"], js["mu_Pa_s"] * js["cp_J_kgK"] / js["kappa_W_mK"]), js
+foam = open(sys.argv[3]).read()
+num = lambda key: float(re.search(r"\b%s\s+([-+.eE0-9]+);" % key, foam).group(1))
+assert re.search(r"^specie\s*\{ molWeight [^;]+; \}", foam, re.M), foam
+assert close(num("molWeight"), 1e3 * js["M_kg_mol"]) and close(num("Cp"), js["cp_J_kgK"]), foam
+assert close(num("mu"), js["mu_Pa_s"]) and close(num("Pr"), js["Pr"]) and num("Hf") == 0, foam
+assert "transport -T %s -p 101325 -X CO=0.2,H2=0.6,Ar=0.2 --foam" % sys.argv[5] in foam, foam
+if sys.argv[4]:   # the library's own numbers
+    lib = ctypes.CDLL(sys.argv[4])
+    class Props(ctypes.Structure):
+        _fields_ = [(n, ctypes.c_double) for n in ("M", "rho", "cp", "h", "hs", "s", "g", "mu", "mu_wilke",
+                                                    "lam")] + [("D", ctypes.c_double * 6)]
+    chem = ctypes.c_void_p()
+    assert lib.bfbchem_create(ctypes.byref(chem), None, None, None) == 0
+    pr = Props()
+    X = (ctypes.c_double * 6)(0.2, 0.6, 0, 0, 0, 0.2)    # CO H2 CH4 H2O CO2 Ar
+    assert lib.bfbchem_mixture_props(chem, ctypes.c_double(float(sys.argv[5])), ctypes.c_double(101325.0),
+                                     X, ctypes.byref(pr)) == 0
+    lib.bfbchem_free(chem)
+    ref = {"M_kg_mol": pr.M, "rho_kg_m3": pr.rho, "cp_J_kgK": pr.cp, "mu_Pa_s": pr.mu, "kappa_W_mK": pr.lam}
+    assert all(close(js[k], ref[k]) for k in ref), (js, ref)
+    print("transport at %s K = bfbchem_mixture_props: %s" % (sys.argv[5], js))
+else:
+    print("transport: no library given, values not compared with the API")
+# the feed at 673 K: 14.8012 g/mol (0.2 x 28.010 + 0.6 x 2.016 + 0.2 x 39.948), mu 3.15e-5 Pa s
+# (also an independent Chapman-Enskog evaluation), c_p about 1.9e3 J/(kg K)
+if sys.argv[5] == "673":
+    assert abs(js["M_kg_mol"] / 14.8012e-3 - 1) < 1e-6 and abs(js["mu_Pa_s"] / 3.15e-5 - 1) < 0.005, js
+    assert 1850 < js["cp_J_kgK"] < 1950, js
+PYEOF
+done
+# -Y: the same gas by mass fractions; --output FILE: written through a temporary file
+ok "$BIN" transport -T 673 -p 101325 -X $FEED --json && cp "$tmp/out" "$tmp/short.json"
+ok "$BIN" transport -T 673 -p 101325 -Y CO=0.3784828257,H2=0.0817231035,Ar=0.5397940708 --json && {
+  "$PY" -c "import json,sys; a=json.load(open('$tmp/short.json')); b=json.load(open('$tmp/out'))
+assert all(abs(a[k] - b[k]) <= 1e-8 * abs(a[k]) for k in a if k != 'T_K'), (a, b)" || { echo "FAIL: transport -Y"; fail=1; }
+}
+mkdir "$tmp/case"
+ok "$BIN" transport -T 700 -p 101325 -X $FEED --foam --output "$tmp/case/gasProperties" && {
+  cmp -s <(grep -v '^//' "$tmp/case/gasProperties") <(grep -v '^//' "$tmp/tr.foam") && [ ! -s "$tmp/out" ] && [ "$(ls "$tmp/case")" = gasProperties ] \
+    || { echo "FAIL: --output"; ls -la "$tmp/case"; fail=1; }
+}
+bad "--output $tmp/none/gasProperties: cannot open" "$BIN" transport -T 673 -p 101325 -X $FEED --output "$tmp/none/gasProperties"
+# a composition of any length (here 1.5 kB of zeros after the decimal point) is read whole
+long="CO=0.2$(printf '0%.0s' $(seq 1500)),H2=0.6,Ar=0.2"
+ok "$BIN" transport -T 673 -p 101325 -X "$long" --json && {
+  cmp -s "$tmp/out" "$tmp/short.json" || { echo "FAIL: long -X"; cat "$tmp/out"; fail=1; }
+}
+ok "$BIN" rates -T 673 -p 101325 -X "$long" && [ "$(val r_METH)" = 0.6678818239 ] || { echo "FAIL: long -X (rates)"; fail=1; }
+bad "^bfbChem: error: -X: species 'H2' given twice" "$BIN" transport -T 673 -p 101325 -X "$long,H2=0"
+bad "^bfbChem: error: -T: temperature 200 K outside the thermo data range \[300, 3500\] K" \
+    "$BIN" transport -T 200 -p 101325 -X $FEED
+bad "^bfbChem: error: -p: pressure 1e+09 Pa outside the accepted range \[100, 1e+07\] Pa" \
+    "$BIN" transport -T 673 -p 1e9 -X $FEED
+bad "^bfbChem: error: -T: not a number: 'nan'" "$BIN" transport -T nan -p 101325 -X $FEED
+bad "^bfbChem: error: -X: unknown species 'N2'" "$BIN" transport -T 673 -p 101325 -X CO=0.2,H2=0.6,N2=0.2
+bad "^bfbChem: error: -X: fractions sum to 0.9, not 1" "$BIN" transport -T 673 -p 101325 -X CO=0.2,H2=0.5,Ar=0.2
+bad "^bfbChem: error: -Y: fraction of CO is negative" "$BIN" transport -T 673 -p 101325 -Y CO=-0.2,H2=1.0,Ar=0.2
+bad "^bfbChem: error: -X: composition entry 'CO' is not SPECIES=VALUE" "$BIN" transport -T 673 -p 101325 -X CO
+bad "missing -X or -Y" "$BIN" transport -T 673 -p 101325
+bad "at most one of --json and --foam" "$BIN" transport -T 673 -p 101325 -X $FEED --json --foam
+bad "--foam is for transport only" "$BIN" rates -T 673 -p 101325 -X $FEED --foam
+bad "--W-over-F is for pfr only" "$BIN" transport -T 673 -p 101325 -X $FEED --W-over-F 1
 # errors
 bad "unknown species 'Xe'" "$BIN" equilibrium -T 673 -p 101325 -X CO=0.2,H2=0.6,Xe=0.2
 bad "negative" "$BIN" rates -T 673 -p 101325 -X CO=-0.2,H2=1.0,Ar=0.2
