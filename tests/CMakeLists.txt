@@ -9,6 +9,11 @@ target_include_directories(bedProfileTest PRIVATE include
 target_link_libraries(bedProfileTest PRIVATE m)
 bfb_add_test(NAME foam_bed_profile_kernel LABEL unit COMMAND bedProfileTest)
 
+# The constant-property gases of the cases and the tests' gas constants come from
+# bfbChem transport, none is typed by hand (a scan of the sources).
+bfb_add_test(NAME gas_properties_generated LABEL unit
+  COMMAND ${BFB_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/tutorials/gasPropertiesGenerated.py)
+
 if(BFB_BUILD_FOAM_TESTS)
   # Runs Debian's OpenFOAM applications in the project's environment (etc/bashrc).
   set(BFB_FOAM_ENV ". ${PROJECT_SOURCE_DIR}/etc/bashrc &&")

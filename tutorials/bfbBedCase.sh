@@ -28,6 +28,13 @@ bfb_case_settings()
 
 bfb_get() { sed -n "s/^$1 *\([^;]*\);/\1/p" system/caseSettings; }
 
+# The properties of the paper's feed, CO:H2:Ar = 0.2:0.6:0.2 by mole, at T0 and the outlet's
+# 1 atm (Table 2), from libbfbchem, never typed by hand: bfb_feed_gas [bfbChem options]
+bfb_feed_gas() { bfbChem transport -T "$T0" -p 101325 -X CO=0.2,H2=0.6,Ar=0.2 "$@"; }
+# The feed as one gas of constant properties: constant/gasProperties, #include'd by
+# constant/thermophysicalProperties (coldBFB)
+bfb_gas_properties() { bfb_feed_gas --foam --output constant/gasProperties; }
+
 # blockMesh, then the bed poured and settled by LIGGGHTS (DEM/in.settle)
 bfb_mesh_and_bed()
 {
@@ -65,10 +72,14 @@ bfb_run_coupled()
 }
 
 # Bubbles and phases of the written times, with their plots (bfbBubbles -plot,
-# postProcessing/bubbles/)
+# postProcessing/bubbles/); U_mf (Wen-Yu) from the feed's density and viscosity at T0
 bfb_bubbles()
 {
-    bfbBubbles -case . -noZero -U "$Ug" -dp "$dp" -rhop 1680 -rhog 0.27 -mug 3.15e-5 \
+    local gas rhog mug
+    gas=$(bfb_feed_gas)
+    rhog=$(awk '$1 == "rho_kg_m3" {print $2}' <<< "$gas")
+    mug=$(awk '$1 == "mu_Pa_s" {print $2}' <<< "$gas")
+    bfbBubbles -case . -noZero -U "$Ug" -dp "$dp" -rhop 1680 -rhog "$rhog" -mug "$mug" \
         -bedSurface top -plot > log.bfbBubbles 2>&1 \
         || echo "$name: bfbBubbles failed (log.bfbBubbles)" >&2
 }

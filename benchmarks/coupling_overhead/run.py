@@ -2,9 +2,11 @@
 """Coupling overhead: bfbReactingDEMFoam against LIGGGHTS alone, side by side.
 
 The paper's mesh (30 x 180 x 1 cells) and a bed of 52800 catalyst spheres (0.125 mm)
-with gas at half U_mf (the bed stays packed, so both runs see the same contacts),
+with gas (the paper's feed at 673 K: case/constant/gasProperties, written here by bfbChem
+transport) at 0.6 U_mf (the bed stays packed, so both runs see the same contacts),
 10 CFD steps of 1e-5 s = 2000 DEM steps of 5e-8 s.  Reference: liggghtsBFB on the same
-particles, the same DEM steps and fix bfb/exchange fed constant values, run in one
+particles, the same DEM steps and fix bfb/exchange fed constant values (the coupled run's
+K of the packed bed, from bfb_drag with that gas, and its interstitial velocity), run in one
 'run' and, like the coupled solver drives it, in 'run 200 pre no post no' chunks.
 Each is run --repeats times, alternately; medians are reported, with the coupled run's
 breakdown (from its log).  Writes benchmarks/results/coupling_overhead.md.
@@ -19,10 +21,13 @@ import re
 import shutil
 import statistics
 import subprocess
+import sys
 import tempfile
 import time
 
 HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, os.path.join(HERE, "..", "..", "tests", "python"))
+from bfbtest import CATALYST, drag_K, gas_properties  # noqa: E402
 RESULTS = os.path.join(HERE, "..", "results")
 PHASES = ["DEM (LIGGGHTS)", "CFD solve and rest", "particle gather (MPI)", "locate", "voidage",
           "drag and hand-over", "exchange assembly"]
@@ -49,8 +54,19 @@ def main():
     cd = os.path.join(case, "system", "controlDict")
     text = open(cd).read().replace("endTime         1e-4;", "endTime         %g;" % (a.steps * 1e-5))
     open(cd, "w").write(text)
+    feed = ["-T", "673", "-p", "101325", "-X", "CO=0.2,H2=0.6,Ar=0.2"]   # the paper's feed
+    subprocess.run(["bfbChem", "transport"] + feed + ["--foam", "--output", "constant/gasProperties"],
+                   cwd=case, check=True)
     subprocess.run("liggghtsBFB -in DEM/in.init -log log.init > /dev/null && blockMesh > log.blockMesh",
                    cwd=case, shell=True, check=True)
+    # LIGGGHTS alone is fed the coupled run's K in the packed bed (Gidaspow's Ergun branch at
+    # the bed's eps_g) at the interstitial velocity of the inlet's superficial one.
+    gas = gas_properties(float(feed[1]), float(feed[3]), feed[5])
+    U = float(re.search(r"inlet\s*\{ type fixedValue; value uniform \(0 ([-0-9.e]+) 0\); \}",
+                        open(os.path.join(case, "0", "U")).read()).group(1))
+    eps_bed = 0.48
+    exchange = "-var dragK %.10g -var uGas %.10g" % (
+        drag_K("Gidaspow", eps_bed, gas.rho, gas.mu, CATALYST.d, U / eps_bed), U / eps_bed)
     if a.np > 1:
         with open(os.path.join(case, "system", "decomposeParDict"), "w") as f:
             f.write("FoamFile { version 2.0; format ascii; class dictionary; object decomposeParDict; }\n"
@@ -74,7 +90,7 @@ def main():
         plain.append(float(re.findall(r"Loop time of ([0-9.e+-]+) on", log)[-1]))
         for chunk, store in ((dem_steps, alone), (200, chunked)):
             subprocess.run(mpi + "liggghtsBFB -in DEM/in.alone -var demRestart DEM/restart.settled -var steps %d "
-                           "-var chunk %d -log log.alone.%d > /dev/null" % (dem_steps, chunk, r),
+                           "-var chunk %d %s -log log.alone.%d > /dev/null" % (dem_steps, chunk, exchange, r),
                            cwd=case, shell=True, check=True)
             log = open(os.path.join(case, "log.alone.%d" % r)).read()
             store.append(sum(float(x) for x in re.findall(r"Loop time of ([0-9.e+-]+) on", log)))

@@ -320,7 +320,8 @@ static void test_grid(void)
 
 static void test_correlations(void)
 {
-    /* Wen-Yu for the paper's base case: 125 um, 1680 kg/m3 in gas at 673 K */
+    /* Wen-Yu for the paper's particle (125 um, 1680 kg/m3) in a gas of round numbers,
+     * 0.35 kg/m3 and 3.2e-5 Pa s (a range check, not the feed) */
     double umf = bfb_wen_yu_umf(125e-6, 1680, 0.35, 3.2e-5, 9.81);
     CHECK(umf > 0.002 && umf < 0.02, "Wen-Yu U_mf %g", umf);
     /* Wen-Yu against a hand evaluation: d=500um, rho_p=2500, air */

@@ -1,10 +1,13 @@
 """Shared helpers of BFBcoupling's Python test drivers (run by Debian's /usr/bin/python3).
 
-    from bfbtest import check, finish, read_scalar_field, FEED_GAS
+    from bfbtest import check, finish, read_scalar_field, FEED_GAS, gas_properties
 Each driver reports 'PASS ...'/'FAIL ...' lines and ends with the plain
 'N passed, N failed' line that CI reads."""
 import argparse
 import collections
+import ctypes
+import functools
+import json
 import math
 import os
 import re
@@ -12,6 +15,7 @@ import shutil
 import subprocess
 import sys
 import tempfile
+import types
 
 import numpy as np
 
@@ -94,14 +98,68 @@ def read_scalar_field(path, n_cells=None):
     return np.full(n_cells, float(m.group(1)))
 
 
-class FEED_GAS:
-    """The verification cases' gas: the paper's feed CO:H2:Ar = 0.2:0.6:0.2 at 673 K and
-    1 atm as one ideal gas (constant/thermophysicalProperties of those cases)."""
-    T = 673.0                     # K
-    p = 101325.0                  # Pa
-    M = 15.0084e-3                # kg/mol
-    mu = 2.70e-5                  # Pa s
-    rho = p * M / (8.314462618 * T)   # kg/m3
+FEED_X = "CO=0.2,H2=0.6,Ar=0.2"   # the paper's feed, by mole (Table 2)
+
+
+def gas_properties(T_K, p_Pa=101325.0, X=FEED_X):
+    """The gas of constant properties that a case's ./Allrun writes into constant/gasProperties
+    with 'bfbChem transport -T T_K -p p_Pa -X X --foam', here from the same command's --json
+    (libbfbchem, so nothing is typed by hand): a namespace with T (K), p (Pa), M (kg/mol),
+    rho (kg/m3, ideal gas), cp (J/(kg K)), mu (Pa s), kappa (W/(m K)) and Pr = mu cp/kappa."""
+    out = subprocess.run(["bfbChem", "transport", "-T", repr(float(T_K)), "-p", repr(float(p_Pa)), "-X", X,
+                          "--json"], stdout=subprocess.PIPE, universal_newlines=True, check=True)
+    d = json.loads(out.stdout)
+    return types.SimpleNamespace(T=d["T_K"], p=d["p_Pa"], M=d["M_kg_mol"], rho=d["rho_kg_m3"],
+                                 cp=d["cp_J_kgK"], mu=d["mu_Pa_s"], kappa=d["kappa_W_mK"], Pr=d["Pr"])
+
+
+class _GasOnFirstUse:
+    """gas_properties(*args), run on the first attribute read (bfbChem is on the PATH once
+    etc/bashrc is sourced; drivers that do not use the gas never call it)."""
+
+    def __init__(self, *args):
+        self._args, self._gas = args, None
+
+    def __getattr__(self, name):
+        if name.startswith("_"):
+            raise AttributeError(name)
+        if self._gas is None:
+            self._gas = gas_properties(*self._args)
+        return getattr(self._gas, name)
+
+
+# The verification cases' gas: the paper's feed at 673 K and 1 atm as one ideal gas
+# (constant/gasProperties of those cases).
+FEED_GAS = _GasOnFirstUse(673.0, 101325.0, FEED_X)
+
+
+class _DragResult(ctypes.Structure):
+    """bfb_drag_result of bfbDrag.h."""
+    _fields_ = [("beta", ctypes.c_double), ("K", ctypes.c_double), ("Re_p", ctypes.c_double)]
+
+
+@functools.lru_cache(maxsize=None)
+def _drag_law(model):
+    """libbfbcouplingkernels.so of the build (the library the solver links) and the enum
+    value of the drag model's name."""
+    lib = ctypes.CDLL(os.path.join(os.environ["BFB_BUILD_DIR"], "lib", "libbfbcouplingkernels.so"))
+    lib.bfb_drag.argtypes = [ctypes.c_int] + [ctypes.c_double] * 5 + [ctypes.POINTER(_DragResult)]
+    m = ctypes.c_int()
+    err = ctypes.create_string_buffer(256)
+    if lib.bfb_drag_model_from_name(model.encode(), ctypes.byref(m), err, ctypes.c_size_t(len(err))) != 0:
+        raise ValueError(err.value.decode())
+    return lib, m.value
+
+
+def drag_K(model, eps_g, rho_g, mu_g, d_p, slip):
+    """K (kg/s, force per unit slip on one particle) of the drag law 'model' (Gidaspow,
+    WenYu, ...: couplingProperties' drag), from foamCoupling/kernels' bfb_drag itself, the
+    function the solver calls, through ctypes."""
+    lib, m = _drag_law(model)
+    r = _DragResult()
+    if lib.bfb_drag(m, eps_g, rho_g, mu_g, d_p, slip, ctypes.byref(r)) != 0:
+        raise ValueError("bfb_drag(%s, %r): invalid input" % (model, (eps_g, rho_g, mu_g, d_p, slip)))
+    return r.K
 
 
 class CATALYST:
@@ -112,8 +170,11 @@ class CATALYST:
     mass = rho * volume           # kg
 
 
-def ergun_gradient(U, eps, d=CATALYST.d, mu=FEED_GAS.mu, rho=FEED_GAS.rho):
-    """Ergun (1952): pressure gradient (Pa/m) of a packed bed at superficial velocity U."""
+def ergun_gradient(U, eps, d=CATALYST.d, mu=None, rho=None):
+    """Ergun (1952): pressure gradient (Pa/m) of a packed bed at superficial velocity U
+    (gas: FEED_GAS unless given)."""
+    mu = FEED_GAS.mu if mu is None else mu
+    rho = FEED_GAS.rho if rho is None else rho
     return 150 * mu * U * (1 - eps) ** 2 / (eps**3 * d**2) + 1.75 * rho * U**2 * (1 - eps) / (eps**3 * d)
 
 

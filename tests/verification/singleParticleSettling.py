@@ -2,12 +2,14 @@
 """Verification case 1: a single particle settling in the paper's feed gas at 673 K.
 
 Runs tutorials/verification/singleParticleSettling with bfbReactingDEMFoam and checks
-the particle against the Gidaspow drag law (dilute branch, NOTES.md) solved here,
-independently of the code under test:
+the particle against the Gidaspow drag law (dilute branch, NOTES.md), the ODE solved here:
     m dv/dt = -(m - rho_g V_p) g + K(eps, |v|) (0 - v),
     K = 3/4 C_d rho_g |v| eps^-1.65 V_p / d,  C_d = 24/Re (1 + 0.15 Re^0.687),
     Re = eps rho_g d |v| / mu,
-with eps the gas fraction of the particle's cell (1 - V_p/V_c).
+with eps the gas fraction of the particle's cell (1 - V_p/V_c).  K is bfb_drag's (the one
+definition of the law, checked against hand values by coupling_drag; here through ctypes),
+rho_g and mu those of constant/gasProperties (bfbChem transport: the feed at 673 K), so
+the reference follows the gas: a terminal velocity of about 0.4 m/s.
 usage: singleParticleSettling.py [--keep DIR]
        singleParticleSettling.py --stiff [--keep DIR]
 --stiff: verification case 6, a 20 um particle with the CFD and DEM steps 100 times
@@ -27,7 +29,7 @@ from scipy.integrate import solve_ivp
 from scipy.optimize import brentq
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "python"))
-from bfbtest import CATALYST, FEED_GAS, check, ergun_gradient, finish, read_scalar_field  # noqa: E402
+from bfbtest import CATALYST, FEED_GAS, check, drag_K, finish  # noqa: E402
 
 CASE = os.path.join(os.environ["BFB_PROJECT_DIR"], "tutorials", "verification", "singleParticleSettling")
 MU, RHO_P, G = FEED_GAS.mu, CATALYST.rho, 9.81
@@ -37,10 +39,7 @@ VP = math.pi / 6 * D**3
 MP = RHO_P * VP
 EPS = 1.0 - VP / (5e-3) ** 3          # one particle in a 5 mm cell
 def K_gidaspow(speed):
-    re = EPS * RHO_G * D * speed / MU
-    cd_re = 24.0 * (1 + 0.15 * re**0.687) if re <= 1000 else 0.44 * re
-    # 3/4 C_d rho |v| eps^-1.65 V_p/d with C_d |v| = (C_d Re) mu/(eps rho d)
-    return 0.75 * cd_re * MU / (EPS * D) * EPS**-1.65 * VP / D
+    return drag_K("Gidaspow", EPS, RHO_G, MU, D, speed)
 
 
 def edit(path, old, new):

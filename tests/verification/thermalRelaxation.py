@@ -22,10 +22,11 @@ import tempfile
 import time
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "python"))
-from bfbtest import check, finish  # noqa: E402
+from bfbtest import check, finish, gas_properties  # noqa: E402
 
 CASE = os.path.join(os.environ["BFB_PROJECT_DIR"], "tutorials", "verification", "thermalRelaxation")
-CP_GAS, MU, PR = 2180.0, 2.70e-5, 0.7     # constant/thermophysicalProperties
+GAS = gas_properties(700.0)               # constant/gasProperties (./Allrun: the feed at 700 K)
+CP_GAS, MU, PR = GAS.cp, GAS.mu, GAS.Pr
 D, RHO_P, CP_P = 1.25e-4, 1680.0, 1000.0  # DEM/in.liggghts
 NCELLS, TG0, TP0 = 8, 700.0, 600.0
 

@@ -34,8 +34,10 @@ def main():
     t, dp = pin[:n, 0], pin[:n, 1] - pout[:n, 1]
     r, N = setting(case, "radius"), setting(case, "nParticles")
     area = setting(case, "width") * setting(case, "depth")
-    # bed weight per area less buoyancy; the gas's own head (rho_g g H) is 0.1% of it
-    rho_g = 101325 * 14.8012e-3 / (8.314462618 * 673)
+    # bed weight per area less buoyancy; the gas's own head (rho_g g H) is 0.1% of it.
+    # rho_g: the perfect gas of constant/gasProperties (written by ./Allrun) at T0, 1 atm
+    M = float(re.search(r"molWeight\s+([-+.eE0-9]+);", open(os.path.join(case, "constant", "gasProperties")).read()).group(1))
+    rho_g = 101325 * M * 1e-3 / (8.314462618 * setting(case, "T0"))
     weight = N * 4 / 3 * math.pi * r**3 * (1680 - rho_g) * 9.81 / area
     head = rho_g * 9.81 * setting(case, "height")
     late = t >= t[-1] / 2
