@@ -8,7 +8,7 @@ two-temperature system
     C_g dT_g/dt = -hA (T_g - T_p),   C_p dT_p/dt = hA (T_g - T_p),
 so T_g - T_p = dT0 exp(-lambda t), lambda = hA (1/C_g + 1/C_p), around the mixed
 temperature T_eq = (C_g T_g0 + C_p T_p0)/(C_g + C_p).  Checks, at CFD steps of 2e-6 s
-and 1e-5 s (lambda dt = 0.002 and 0.01): both temperatures within 1% of dT0 of the
+and 1e-5 s (lambda dt = 0.0048 and 0.024): both temperatures within 1% of dT0 of the
 analytic solution at every step, and gas + particle energy conserved to 1e-10 relative.
 usage: thermalRelaxation.py [--keep DIR]"""
 import argparse
