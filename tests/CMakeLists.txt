@@ -7,6 +7,11 @@ if(TARGET bfbBubbles)
     COMMAND ${BFB_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/tutorials/postProcessingDefaults.py $<TARGET_FILE:bfbBubbles>)
 endif()
 
+# The constant-property gases of the cases and the tests' gas constants come from
+# bfbChem transport, none is typed by hand (a scan of the sources).
+bfb_add_test(NAME gas_properties_generated LABEL unit
+  COMMAND ${BFB_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/tutorials/gasPropertiesGenerated.py)
+
 if(BFB_BUILD_FOAM_TESTS)
   # Runs Debian's OpenFOAM applications in the project's environment (etc/bashrc).
   set(BFB_FOAM_ENV ". ${PROJECT_SOURCE_DIR}/etc/bashrc &&")

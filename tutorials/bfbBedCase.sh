@@ -28,6 +28,13 @@ bfb_case_settings()
 
 bfb_get() { sed -n "s/^$1 *\([^;]*\);/\1/p" system/caseSettings; }
 
+# The properties of the paper's feed, CO:H2:Ar = 0.2:0.6:0.2 by mole, at T0 and the outlet's
+# 1 atm (Table 2), from libbfbchem, never typed by hand: bfb_feed_gas [bfbChem options]
+bfb_feed_gas() { bfbChem transport -T "$T0" -p 101325 -X CO=0.2,H2=0.6,Ar=0.2 "$@"; }
+# The feed as one gas of constant properties: constant/gasProperties, #include'd by
+# constant/thermophysicalProperties (coldBFB)
+bfb_gas_properties() { bfb_feed_gas --foam --output constant/gasProperties; }
+
 # blockMesh, then the bed poured and settled by LIGGGHTS (DEM/in.settle)
 bfb_mesh_and_bed()
 {

@@ -320,8 +320,9 @@ static void test_grid(void)
 
 static void test_correlations(void)
 {
-    /* Wen-Yu (bfbFluidization.h, tested with it) for the paper's base case: 125 um,
-     * 1680 kg/m3 in gas at 673 K */
+    /* Wen-Yu (bfbFluidization.h, tested with it) for the paper's particle (125 um,
+     * 1680 kg/m3) in a gas of round numbers, 0.35 kg/m3 and 3.2e-5 Pa s (a range check,
+     * not the feed) */
     const double g = 9.81;
     double umf = bfb_umf_wenyu(125e-6, 0.35, 1680, 3.2e-5, g);
     CHECK(umf > 0.002 && umf < 0.02, "Wen-Yu U_mf %g", umf);
