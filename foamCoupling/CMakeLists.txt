@@ -1,2 +1,3 @@
 add_subdirectory(kernels)
 add_subdirectory(fvOptions/catalyticMethanation)
+add_subdirectory(fvOptions/frontBackWallHeat)

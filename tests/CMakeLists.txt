@@ -39,6 +39,9 @@ if(BFB_BUILD_FOAM_TESTS)
     COMMAND bash -c "${BFB_FOAM_ENV} exec ${BFB_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/verification/voidage.py")
   bfb_add_test(NAME coupled_thermal_relaxation LABEL integration
     COMMAND bash -c "${BFB_FOAM_ENV} exec ${BFB_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/verification/thermalRelaxation.py")
+  # The front/back wall sink (fvOption frontBackWallHeat) on a gas at rest, about 15 s
+  bfb_add_test(NAME coupled_front_back_walls LABEL integration
+    COMMAND bash -c "${BFB_FOAM_ENV} exec ${BFB_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/verification/frontBackWalls.py")
   bfb_add_test(NAME coupled_methanation_energy_balance LABEL integration TIMEOUT 900
     COMMAND bash -c "${BFB_FOAM_ENV} exec ${BFB_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/verification/methanationEnergyBalance.py")
   bfb_add_test(NAME coupled_fluidization_curve LABEL integration TIMEOUT 1200

@@ -67,6 +67,10 @@ int main(int argc, char *argv[])
             solveEnergy
           ? fvc::domainIntegrate(coupling.voidfraction()*rho*(thermo.he() + thermo.hc())).value()
           : 0;
+        const scalar gasSensibleOld =
+            solveEnergy
+          ? fvc::domainIntegrate(coupling.voidfraction()*rho*thermo.he()).value()
+          : 0;
         const scalar particleHeatOld =
             coupling.heatExchange() ? coupling.particleHeatContent() : 0;
 

@@ -1,14 +1,23 @@
-// Energy balance of the step, for the log and the verification tests: the gas's
-// absolute enthalpy (sensible + formation, so the heat of reaction is inside it), the
-// particles' heat m c_p T, the net enthalpy outflow and the heat through the walls.
-// accumulation(gas + particles) + outflow - wall heat in - radiation in = 0 up to the solver
-// tolerances (the reaction conserves absolute enthalpy; the exchange is exact).
+// Energy of the step, for the log, the summary and the verification tests.
+// "energy balance" (J over the step): the gas's absolute enthalpy (sensible + formation,
+// so the heat of reaction is inside it), the particles' heat m c_p T, the net enthalpy
+// outflow, the heat conducted in through the boundary, the radiation and the heat of the
+// fvOptions other than the reaction (the front/back walls):
+//   accumulation + outflow - conduction in - radiation in - sources in = 0
+// up to the solver tolerances (the reaction conserves absolute enthalpy; the exchange is
+// exact).  "energy budget" (W): the same in sensible terms, where the heat of reaction
+// goes:
+//   reaction + other sources + radiation in
+//     = to the walls (side walls, front/back) + outflow + accumulation (gas, particles)
+// with the outflow the sensible enthalpy leaving through the open patches (convected and
+// conducted) net of what the feed brings.
 {
-    const volScalarField ha("ha", thermo.he() + thermo.hc());
+    const volScalarField& he = thermo.he();
+    const volScalarField ha("ha", he + thermo.hc());
     const scalar gasEnthalpy = fvc::domainIntegrate(alpha*rho*ha).value();
+    const scalar gasSensible = fvc::domainIntegrate(alpha*rho*he).value();
     const scalar particleHeat =
         coupling.heatExchange() ? coupling.particleHeatContent() : 0;
-    const volScalarField& he = thermo.he();
     const surfaceScalarField heatFlux
     (
         fvc::interpolate(alpha*kappa/thermo.Cp())*fvc::snGrad(he)*mesh.magSf()
@@ -36,28 +45,78 @@
                 dHc*fvc::interpolate(alpha*rho*Dspecies[i])*fvc::snGrad(Y[i])*mesh.magSf();
         }
     }
-    scalar outflow = 0, wallHeatIn = 0;
+    // W: outflow of absolute and sensible enthalpy; conduction in, all patches and
+    // (sensible) through the walls and through the open patches
+    scalar outflow = 0, wallHeatIn = 0, sensibleOutflow = 0, sideWallsIn = 0;
     forAll(phi.boundaryField(), patchi)
     {
         if (phi.boundaryField()[patchi].coupled()) continue;
-        outflow += sum(phi.boundaryField()[patchi]*ha.boundaryField()[patchi]);
-        // conduction into the domain through the patch (walls, and inlet/outlet)
-        wallHeatIn += sum(heatFlux.boundaryField()[patchi])
-          + sum(speciesEnthalpyFlux.boundaryField()[patchi])
-          + sum(formationFlux.boundaryField()[patchi]);
+        const scalarField& phip = phi.boundaryField()[patchi];
+        outflow += sum(phip*ha.boundaryField()[patchi]);
+        const scalar sensibleIn =
+            sum(heatFlux.boundaryField()[patchi])
+          + sum(speciesEnthalpyFlux.boundaryField()[patchi]);
+        wallHeatIn += sensibleIn + sum(formationFlux.boundaryField()[patchi]);
+        if (mesh.boundaryMesh()[patchi].inGroup("wall"))
+        {
+            sideWallsIn += sensibleIn;
+        }
+        else
+        {
+            sensibleOutflow += sum(phip*he.boundaryField()[patchi]) - sensibleIn;
+        }
     }
     reduce(outflow, sumOp<scalar>());
     reduce(wallHeatIn, sumOp<scalar>());
+    reduce(sensibleOutflow, sumOp<scalar>());
+    reduce(sideWallsIn, sumOp<scalar>());
+
+    // Heat each fvOption puts into he at the solved state, W: the term of its own
+    // matrix, sum_c (diag_c he_c - source_c)
+    scalar reactionHeat = 0, frontBackHeat = 0, otherHeat = 0;
+    fv::optionList& heOptions = fvOptions;
+    forAll(heOptions, optioni)
+    {
+        fv::option& source = heOptions[optioni];
+        const label fieldi = source.applyToField(he.name());
+        if (fieldi < 0 || !source.isActive()) continue;
+        fvScalarMatrix S(he, dimEnergy/dimTime);
+        source.addSup(alpha, rho, S, fieldi);
+        const scalar Q = gSum(S.diag()*he.primitiveField() - S.source());
+        if (source.type() == "catalyticMethanation") reactionHeat += Q;
+        else if (source.type() == "frontBackWallHeat") frontBackHeat += Q;
+        else otherHeat += Q;
+    }
+
     const scalar dt = runTime.deltaTValue();
     const scalar accumulation =
         gasEnthalpy - gasEnthalpyOld + particleHeat - particleHeatOld;
     // radiation from the environment of Table 1 (the held q_rad over the step)
-    const scalar radiationIn = coupling.heatExchange() ? coupling.radiationPower()*dt : 0;
+    const scalar radiationPower = coupling.heatExchange() ? coupling.radiationPower() : 0;
+    const scalar radiationIn = radiationPower*dt;
+    const scalar sourcesIn = (frontBackHeat + otherHeat)*dt;
     Info<< "energy balance: gas H " << gasEnthalpy << " J, particles mcT " << particleHeat
         << " J, accumulation " << accumulation << " J, net outflow " << outflow*dt
         << " J, conduction in " << wallHeatIn*dt << " J, radiation in " << radiationIn
-        << " J, imbalance " << accumulation + outflow*dt - wallHeatIn*dt - radiationIn
+        << " J, sources in " << sourcesIn << " J, imbalance "
+        << accumulation + outflow*dt - wallHeatIn*dt - radiationIn - sourcesIn
         << " J; gas-particle heat "
         << coupling.heatTotal() << " J (+ " << coupling.heatCorrectionTotal()
         << " J implicit correction)" << endl;
+
+    const scalar gasAccumulation = (gasSensible - gasSensibleOld)/dt;
+    const scalar particleAccumulation = (particleHeat - particleHeatOld)/dt;
+    // (0 - x: a plain 0 in the log where nothing flows, not -0)
+    const scalar toSideWalls = 0 - sideWallsIn;
+    const scalar toFrontBack = 0 - frontBackHeat;
+    const scalar toWalls = toSideWalls + toFrontBack;
+    Info<< "energy budget: reaction heat " << reactionHeat << " W, other sources "
+        << otherHeat << " W, radiation in " << radiationPower << " W, to walls "
+        << toWalls << " W (side " << toSideWalls << " W, front/back " << toFrontBack
+        << " W), outflow " << sensibleOutflow << " W, accumulation "
+        << gasAccumulation + particleAccumulation << " W (gas " << gasAccumulation
+        << " W, particles " << particleAccumulation << " W), imbalance "
+        << reactionHeat + otherHeat + radiationPower - toWalls - sensibleOutflow
+         - gasAccumulation - particleAccumulation
+        << " W" << endl;
 }
