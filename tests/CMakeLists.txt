@@ -64,6 +64,10 @@ if(BFB_BUILD_FOAM_TESTS)
     COMMAND bash -c "${BFB_FOAM_ENV} exec ${BFB_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/tutorials/methanationCases.py")
   bfb_add_test(NAME tutorial_coldBFB_bubbles LABEL integration TIMEOUT 900
     COMMAND bash -c "${BFB_FOAM_ENV} exec ${BFB_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/tutorials/coldBubbles.py")
+  # The quick tutorial's thermal steady state at T0 = 623, 673, 723 K, 0.8 s each on 2 ranks
+  # (about 40 minutes of 2 cores): long, not in the default labels
+  bfb_add_test(NAME tutorial_methanation_steady_state LABEL long TIMEOUT 10800
+    COMMAND bash -c "${BFB_FOAM_ENV} exec ${BFB_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/tutorials/methanationSteadyState.py")
 endif()
 if(BFB_BUILD_FOAM_TESTS AND TARGET bfbWriteParticlesH5Test)
   # particles.h5 from the real writer in a case's time folders: OpenFOAM's utilities
