@@ -42,6 +42,9 @@ if(BFB_BUILD_FOAM_TESTS)
     COMMAND bash -c "${BFB_FOAM_ENV} exec ${BFB_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/verification/voidage.py")
   bfb_add_test(NAME coupled_thermal_relaxation LABEL integration
     COMMAND bash -c "${BFB_FOAM_ENV} exec ${BFB_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/verification/thermalRelaxation.py")
+  # The front/back wall sink (fvOption frontBackWallHeat) on a gas at rest, about 15 s
+  bfb_add_test(NAME coupled_front_back_walls LABEL integration
+    COMMAND bash -c "${BFB_FOAM_ENV} exec ${BFB_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/verification/frontBackWalls.py")
   bfb_add_test(NAME coupled_methanation_energy_balance LABEL integration TIMEOUT 900
     COMMAND bash -c "${BFB_FOAM_ENV} exec ${BFB_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/verification/methanationEnergyBalance.py")
   bfb_add_test(NAME coupled_fluidization_curve LABEL integration TIMEOUT 1200
@@ -64,6 +67,10 @@ if(BFB_BUILD_FOAM_TESTS)
     COMMAND bash -c "${BFB_FOAM_ENV} exec ${BFB_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/tutorials/methanationCases.py")
   bfb_add_test(NAME tutorial_coldBFB_bubbles LABEL integration TIMEOUT 900
     COMMAND bash -c "${BFB_FOAM_ENV} exec ${BFB_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/tutorials/coldBubbles.py")
+  # The quick tutorial's thermal steady state at T0 = 623, 673, 723 K, 0.8 s each on 2 ranks
+  # (about 40 minutes of 2 cores): long, not in the default labels
+  bfb_add_test(NAME tutorial_methanation_steady_state LABEL long TIMEOUT 10800
+    COMMAND bash -c "${BFB_FOAM_ENV} exec ${BFB_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/tutorials/methanationSteadyState.py")
 endif()
 if(BFB_BUILD_FOAM_TESTS AND TARGET bfbWriteParticlesH5Test)
   # particles.h5 from the real writer in a case's time folders: OpenFOAM's utilities
