@@ -27,37 +27,30 @@ extern "C"
 
 namespace
 {
-    // The gas fraction on the boundary faces.  A fixed-velocity (fixedValue-type) patch
-    // that is not a wall is a feed: its U is the superficial velocity of gas leaving a
-    // particle-free plenum (Table 3's U_g), so the gas fraction on its faces is 1 and the
-    // feed's mass flow is
-    // rho_b U_b . S whatever the first cell row holds.  zeroGradient elsewhere (walls
-    // carry no flux; on outlets the gas leaves with the gas fraction of its cell).
-    // Patches whose U is not yet known (no U registered) are zeroGradient.
-    Foam::wordList voidfractionPatchTypes(const Foam::fvMesh& mesh)
+    // The feed patches: a patch with a prescribed velocity (fixedValue and what derives
+    // from it: uniform, table, flowRate inlets; not an inletOutlet or pressure-driven
+    // one) that is not a wall.  Its U is the superficial velocity of gas leaving a
+    // particle-free plenum (Table 3's U_g): the gas crosses the face with gas fraction 1,
+    // so the feed's mass flux is rho_b U_b . S whatever the first cell row holds.
+    Foam::labelList feedPatchesOf(const Foam::fvMesh& mesh)
     {
         using namespace Foam;
-        wordList types
-        (
-            mesh.boundary().size(), zeroGradientFvPatchScalarField::typeName
-        );
-        if (!mesh.foundObject<volVectorField>("U")) return types;
+        labelList feeds;
+        if (!mesh.foundObject<volVectorField>("U")) return feeds;
         const volVectorField& U = mesh.lookupObject<volVectorField>("U");
         forAll(mesh.boundary(), patchi)
         {
             const fvPatch& patch = mesh.boundary()[patchi];
-            // a prescribed velocity (fixedValue and what derives from it: uniform,
-            // table, flowRate inlets), not an inletOutlet/pressure-driven one
             if
             (
                 !patch.coupled() && !isA<wallFvPatch>(patch)
              && isA<fixedValueFvPatchVectorField>(U.boundaryField()[patchi])
             )
             {
-                types[patchi] = fixedValueFvPatchScalarField::typeName;
+                feeds.append(patchi);
             }
         }
-        return types;
+        return feeds;
     }
 }
 
@@ -175,8 +168,9 @@ Foam::bfb::demCoupling::demCoupling(const fvMesh& mesh)
         ),
         mesh,
         dimensionedScalar("one", dimless, 1.0),
-        voidfractionPatchTypes(mesh)
+        zeroGradientFvPatchScalarField::typeName
     ),
+    feedPatches_(feedPatchesOf(mesh)),
     Ksum_
     (
         IOobject("Ksum", mesh.time().timeName(), mesh),
@@ -216,13 +210,9 @@ Foam::bfb::demCoupling::demCoupling(const fvMesh& mesh)
     readSettings();
     {
         wordList feeds;
-        for (const label patchi : feedPatches())
-        {
-            voidfraction_.boundaryFieldRef()[patchi] == 1.0;
-            feeds.append(mesh.boundary()[patchi].name());
-        }
-        Info<< "bfbCoupling: gas fraction 1 on the feed patches " << feeds
-            << " (fixed velocity: the gas leaves a particle-free plenum)" << endl;
+        for (const label patchi : feedPatches_) feeds.append(mesh.boundary()[patchi].name());
+        Info<< "bfbCoupling: feed patches " << feeds << " (fixed velocity: gas from a "
+            << "particle-free plenum, face mass flux rho_b U_b.S)" << endl;
     }
     if (carryMismatch_)
     {
@@ -407,18 +397,6 @@ Foam::bfb::demCoupling::demCoupling(const fvMesh& mesh)
 Foam::bfb::demCoupling::~demCoupling() = default;
 
 
-Foam::labelList Foam::bfb::demCoupling::feedPatches() const
-{
-    labelList feeds;
-    forAll(voidfraction_.boundaryField(), patchi)
-    {
-        if (isA<fixedValueFvPatchScalarField>(voidfraction_.boundaryField()[patchi]))
-        {
-            feeds.append(patchi);
-        }
-    }
-    return feeds;
-}
 
 
 void Foam::bfb::demCoupling::gatherParticles(bool withImpulses)

@@ -133,6 +133,7 @@ private:
 
     // Fields
     volScalarField voidfraction_;
+    labelList feedPatches_;     // see feedPatches()
     volScalarField Ksum_;       // A_c = sum K_i/V_c, kg/(m3 s)
     volVectorField Sexplicit_;  // B_c, N/m3
     vectorField uRef_;          // u at which the source was linearised, m/s
@@ -273,8 +274,9 @@ public:
     volScalarField& voidfraction() { return voidfraction_; }
 
     //- The feed patches: fixed-velocity patches that are not walls, where the gas
-    //  leaves a particle-free plenum and eps_g = 1 on the faces
-    labelList feedPatches() const;
+    //  leaves a particle-free plenum: their face mass flux is rho_b U_b . S (gas
+    //  fraction 1), while the face's momentum interpolation sees the first cell's eps_g
+    const labelList& feedPatches() const { return feedPatches_; }
 
     //- Number of DEM sub-steps per CFD step
     label nSubSteps() const { return nSubSteps_; }

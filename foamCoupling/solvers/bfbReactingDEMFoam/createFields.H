@@ -120,6 +120,13 @@ surfaceScalarField phi
     ),
     fvc::interpolate(coupling.voidfraction()*rho)*fvc::flux(U)
 );
+// the feed patches carry rho_b U_b . S (gas fraction 1, demCoupling::feedPatches)
+for (const label patchi : coupling.feedPatches())
+{
+    phi.boundaryFieldRef()[patchi] =
+        rho.boundaryField()[patchi]
+       *(U.boundaryField()[patchi] & mesh.Sf().boundaryField()[patchi]);
+}
 
 mesh.setFluxRequired(p.name());
 

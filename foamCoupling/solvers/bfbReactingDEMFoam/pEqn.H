@@ -10,14 +10,17 @@
     const volScalarField rAU("rAU", 1.0/UEqn.A());
     const surfaceScalarField alphaf("alphaf", fvc::interpolate(alpha));
     const surfaceScalarField alphaRhof("alphaRhof", fvc::interpolate(alpha*rho));
-    // (eps rho / A) on faces: turns a face force density into a face mass flux.  The
-    // harmonic mean (reverse-linear of 1/x) is the series resistance of the two half
-    // cells: where a bed meets particle-free gas, 1/A jumps by one to two orders of
-    // magnitude, and the linear mean lets the face carry the flux at almost no
-    // pressure difference -- the bed's first and last half cells then have no pressure
-    // drop, their particles lose their support and a fluidized bed's pressure drop
-    // falls short of its weight (verification case 3).  Uniform fields: as linear.
-    const surfaceScalarField aRf("aRf", harmonic(mesh).interpolate(alpha*rho*rAU));
+    // (eps rho / A) on faces: turns a face force density into a face mass flux, with
+    // eps rho and A (drag, inertia) each interpolated linearly.  The face momentum balance
+    // A_f u_f = H_f - eps_f grad(p)_f + (eps rho)_f g then sums over the faces' dual
+    // volumes to the cells' own (with U rebuilt from the face velocities): the drag the
+    // gas feels through its pressure equation is the drag the particles receive, also
+    // where eps jumps (a bed's bottom and top, bubbles, slugs).  A mean of eps rho/A
+    // (harmonic, as a series resistance) weights A by 1/(eps rho) across such a face: the
+    // gas then felt more drag than the particles received and a fluidized bed's pressure
+    // drop exceeded its weight (verification case 3).  The linear mean of eps rho/A lets a
+    // bed's edge face carry the flux at almost no pressure difference.  Uniform: as linear.
+    const surfaceScalarField aRf("aRf", alphaRhof/fvc::interpolate(UEqn.A()));
     const volVectorField H("H", UEqn.H());
 
     // Gravity on the gas, eps rho g, as a face flux; none through faces where U is
@@ -32,6 +35,22 @@
         }
     }
 
+    // The mass flux per unit U_b . S of a fixed-velocity patch: the feed patches' gas
+    // leaves a particle-free plenum (gas fraction 1: rho_b; Table 3's U_g is that
+    // superficial velocity), other fixed-velocity patches (walls) carry eps_b rho_b.  The
+    // face coefficients of the pressure term keep the first cell's eps_g: the half cell
+    // behind a feed face is bed, and its pressure gradient must drive the interstitial
+    // U_b/eps_g through it.
+    List<scalarField> fixedFluxDensity(mesh.boundary().size());
+    forAll(fixedFluxDensity, patchi)
+    {
+        fixedFluxDensity[patchi] = alphaRhof.boundaryField()[patchi];
+    }
+    for (const label patchi : coupling.feedPatches())
+    {
+        fixedFluxDensity[patchi] = rho.boundaryField()[patchi];
+    }
+
     // The face's share of H with the same face coefficient as the pressure term
     // (phi = aRf (H - eps grad(p) + eps rho g) . S); fixed-velocity patches get their
     // prescribed flux (what constrainHbyA does in OpenFOAM's solvers).
@@ -41,7 +60,7 @@
         if (!U.boundaryField()[patchi].coupled() && U.boundaryField()[patchi].fixesValue())
         {
             phiHbyA.boundaryFieldRef()[patchi] =
-                alphaRhof.boundaryField()[patchi]
+                fixedFluxDensity[patchi]
                *(U.boundaryField()[patchi] & mesh.Sf().boundaryField()[patchi]);
         }
     }
@@ -70,7 +89,7 @@
                 (
                     (
                         phiHbyA.boundaryField()[patchi]
-                      - alphaRhob*(U.boundaryField()[patchi] & patch.Sf())
+                      - fixedFluxDensity[patchi]*(U.boundaryField()[patchi] & patch.Sf())
                     )
                    /(patch.magSf()*(alphaf.boundaryField()[patchi]*aRf.boundaryField()[patchi]))
                 );
@@ -78,7 +97,7 @@
     }
 
     // The feed carries rho_b U_b . S with rho_b = psi_b p_b of the pressure the fluxes were
-    // built with (eps_g = 1 on its faces, demCoupling::feedPatches): recorded for the log
+    // built with (gas fraction 1, demCoupling::feedPatches): recorded for the log
     // before p moves, so that a test can check the face fluxes against psi_b p_b U_b . S.
     const feedState feedBefore(feedStateOf(coupling.feedPatches(), mesh, p, psi, T, U));
 
