@@ -13,15 +13,17 @@ periodic sideways, fluidized by a slow ramp of the superficial velocity U to abo
     as in the tutorials; the feed enters with gas fraction 1).
 usage: fluidizationCurve.py [--case DIR]  (DIR: an already run case, to re-check)
 
-Measured (2026-12-12): plateau +0.7% of the bed weight, U_mf +7.7% against Ergun at
-eps_mf = 0.408 (2.6 min, serial).  The bed is 6 cells high, so its edge cells decide:
-with a linear face mean of eps rho/A the faces where the bed meets particle-free gas
-carried the flux at almost no pressure difference, the bed's first and last half
-cells had no pressure drop, and the plateau lay 8% below the weight (U_mf +23%).  The
-solver now takes the harmonic mean (series resistance) on faces and rebuilds the cell
-velocity from the face velocities (pEqn.H), and the coupling hands the solids'
-pressure force of particle-free cells to their neighbours with particles
-(bfb_solids_force_to_particle_cells)."""
+Measured (2026-12-22, the bed on the inlet face, the feed's own viscosity 3.15e-5 Pa s):
+plateau +1.5% of the bed weight, U_mf -7.8% against Ergun at eps_mf = 0.408 (earlier,
+the bed on a floor 1 mm above the inlet and mu 2.70e-5: +0.7%, +7.7%).  The bed is 6
+cells high, so its edge cells decide: with a linear face mean of eps rho/A the faces
+where the bed meets particle-free gas carried the flux at almost no pressure difference
+(plateau -8%, U_mf +23%); with its harmonic mean the gas felt more drag across such a
+face than the particles received, ~4% of the weight in this slugging column (plateau
++5.0%, U_mf +15%).  The solver now interpolates eps rho and A separately (pEqn.H), which
+makes the faces' drag sum to the cells', rebuilds the cell velocity from the face
+velocities, and the coupling hands the solids' pressure force of particle-free cells to
+their neighbours with particles (bfb_solids_force_to_particle_cells)."""
 import argparse
 import math
 import os

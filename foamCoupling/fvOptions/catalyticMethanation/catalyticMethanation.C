@@ -6,6 +6,7 @@
 #include "catalyticMethanation.H"
 #include "addToRunTimeSelectionTable.H"
 #include "fvMatrices.H"
+#include "bfbGasThermo.H"
 #include "psiReactionThermo.H"
 #include "rhoReactionThermo.H"
 #include "basicSpecieMixture.H"
@@ -28,22 +29,6 @@ namespace fv
 namespace
 {
 
-const Foam::basicThermo& lookupThermo
-(
-    const Foam::fvMesh& mesh,
-    const Foam::dictionary& dict
-)
-{
-    using namespace Foam;
-    if (!mesh.foundObject<basicThermo>(basicThermo::dictName))
-    {
-        FatalIOErrorInFunction(dict)
-            << "catalyticMethanation: no gas thermo '" << basicThermo::dictName
-            << "' registered: the solver must create a psiReactionThermo or "
-            << "rhoReactionThermo before the fvOptions" << exit(FatalIOError);
-    }
-    return mesh.lookupObject<basicThermo>(basicThermo::dictName);
-}
 
 
 // The species mixture of a reacting thermo (the two v1912 families have no common base).
@@ -487,7 +472,7 @@ Foam::fv::catalyticMethanation::catalyticMethanation
     temperature_(BFB_CELLCHEM_COUPLED),
     cpP_(0),
     heatRelease_(heatReleaseMode::gas),
-    thermo_(lookupThermo(mesh, coeffs_)),
+    thermo_(bfb::lookupGasThermo(mesh, coeffs_, typeName, "a psiReactionThermo or rhoReactionThermo")),
     composition_(compositionOf(thermo_, coeffs_)),
     speciei_(-1),
     fieldSpecies_(),

@@ -6,6 +6,7 @@
 #include "frontBackWallHeat.H"
 #include "addToRunTimeSelectionTable.H"
 #include "fvMatrices.H"
+#include "bfbGasThermo.H"
 #include "basicThermo.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
@@ -18,29 +19,6 @@ namespace fv
     addToRunTimeSelectionTable(option, frontBackWallHeat, dictionary);
 }
 }
-
-
-namespace
-{
-
-const Foam::basicThermo& lookupThermo
-(
-    const Foam::fvMesh& mesh,
-    const Foam::dictionary& dict
-)
-{
-    using namespace Foam;
-    if (!mesh.foundObject<basicThermo>(basicThermo::dictName))
-    {
-        FatalIOErrorInFunction(dict)
-            << "frontBackWallHeat: no gas thermo '" << basicThermo::dictName
-            << "' registered: the solver must create its thermo before the fvOptions"
-            << exit(FatalIOError);
-    }
-    return mesh.lookupObject<basicThermo>(basicThermo::dictName);
-}
-
-} // End anonymous namespace
 
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
@@ -205,7 +183,7 @@ Foam::fv::frontBackWallHeat::frontBackWallHeat
 )
 :
     cellSetOption(name, modelType, dict, mesh),
-    thermo_(lookupThermo(mesh, coeffs_)),
+    thermo_(bfb::lookupGasThermo(mesh, coeffs_, typeName, "its thermo")),
     kappaName_("kappa"),
     depthFromMesh_(true),
     law_()
