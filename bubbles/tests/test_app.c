@@ -233,7 +233,7 @@ int main(int argc, char **argv)
     test_feed();
     test_gas_props();
     test_options();
-    test_species(argc > 1 ? argv[1] : "/tmp/bfbbubbles-test-app");
+    test_species(argc > 1 ? argv[1] : "bfbbubbles-test-app"); /* a work folder (ctest passes one) */
     test_correlation_inputs();
     printf("test_bubbles_app: %d checks, %d failed\n", checks, failures);
     return failures ? 1 : 0;

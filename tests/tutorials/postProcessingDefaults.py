@@ -64,11 +64,11 @@ def methanation_case(work):
     return case
 
 
-def run_bfb_bubbles(case, stub_dir):
+def run_bfb_bubbles(case, wrapper_dir):
     """bfb_bubbles as the Allrun scripts call it (case 1: T0 673 K, U_g 0.165 m/s)."""
     script = ('name=methanationBFB T0=673 Ug=0.165 dp=1.25e-4; . "%s/tutorials/bfbBedCase.sh"; set -e; bfb_bubbles'
               % PROJECT)
-    env = dict(os.environ, PATH=stub_dir + os.pathsep + os.environ["PATH"], BFB_PROJECT_DIR=PROJECT)
+    env = dict(os.environ, PATH=wrapper_dir + os.pathsep + os.environ["PATH"], BFB_PROJECT_DIR=PROJECT)
     p = subprocess.run(["bash", "-c", script], cwd=case, env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
                        universal_newlines=True)
     args = open(os.path.join(case, "bfbBubbles.args")).read().split() if os.path.exists(
@@ -82,16 +82,16 @@ def value_after(args, opt):
 
 
 def check_invocation(work, bubbles):
-    stub_dir = os.path.join(work, "bin")
-    os.makedirs(stub_dir)
-    stub = os.path.join(stub_dir, "bfbBubbles")
-    with open(stub, "w") as f:
+    wrapper_dir = os.path.join(work, "bin")
+    os.makedirs(wrapper_dir)
+    wrapper = os.path.join(wrapper_dir, "bfbBubbles")
+    with open(wrapper, "w") as f:
         f.write('#!/bin/bash\necho "$@" > bfbBubbles.args\nexec "%s" "$@"\n' % bubbles)
-    os.chmod(stub, os.stat(stub).st_mode | stat.S_IEXEC)
+    os.chmod(wrapper, os.stat(wrapper).st_mode | stat.S_IEXEC)
     case = methanation_case(work)
     bed_statistics(case, [[0.0005, 0.41, 1, 0.94, 0.00345, 0.00345, 0.00345, H0, 0.00025],
                           [0.02, 0.45, 1, 0.94, 0.0064, 0.0031, 0.0064, H0, 0.0032]])
-    p, args, log = run_bfb_bubbles(case, stub_dir)
+    p, args, log = run_bfb_bubbles(case, wrapper_dir)
     print(p.stdout, end="")
     check(p.returncode == 0 and args and "bfbBubbles failed" not in p.stdout, "bfb_bubbles ran bfbBubbles: %s" % " ".join(args))
     check("-vertexConnectivity" in args, "the paper's connectivity (Fig. 1: cells sharing a point)")
@@ -115,7 +115,7 @@ def check_invocation(work, bubbles):
     check(os.path.exists(os.path.join(case, "postProcessing", "bubbles", "bubbles_db_profile.png")), "plots written")
     # without bedStatistics' file, bfbBubbles takes H_0 from the earliest written field (and says so)
     os.remove(os.path.join(case, "postProcessing", "bed", "0", "bedStatistics.dat"))
-    p, args, log = run_bfb_bubbles(case, stub_dir)
+    p, args, log = run_bfb_bubbles(case, wrapper_dir)
     check(p.returncode == 0 and "-H0" not in args and "H_0 from the voidfraction of time 0.02" in log,
           "no bedStatistics.dat: no -H0, bfbBubbles notes where its H_0 comes from")
 
