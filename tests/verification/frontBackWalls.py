@@ -30,15 +30,16 @@ import tempfile
 import numpy as np
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "python"))
-from bfbtest import check, finish  # noqa: E402
+from bfbtest import check, finish, gas_properties  # noqa: E402
 
 CASE = os.path.join(os.environ["BFB_PROJECT_DIR"], "tutorials", "verification", "frontBackWalls")
-CP, MU, PR = 2180.0, 2.70e-5, 0.7          # constant/thermophysicalProperties
-KAPPA = MU * CP / PR                       # constTransport: kappa = mu c_p/Pr
+GAS = gas_properties(673.0)                # constant/gasProperties (./Allrun: the feed at 673 K)
+CP = GAS.cp
+KAPPA = GAS.mu * GAS.cp / GAS.Pr           # constTransport: kappa = mu c_p/Pr
 V_TOTAL = 1e-3 * 1e-3 * 0.5e-3             # m3, system/blockMeshDict
 DEPTH = 0.5e-3
 T0, TW = 683.0, 673.0                      # 0/T, constant/fvOptions.orig
-DT, END = 2e-6, 1e-3
+DT, END = 1e-6, 1e-3                       # k DT ~ 1%: the fitted rate is k within 1%
 
 
 def options(body):
