@@ -135,9 +135,13 @@ def main():
               "A: Nu_p is Gunn's correlation (within 1%% of one Pr per cell: %.0f%% of %d particles; Ranz-Marshall's: %.0f%%), "
               "Pr %.3f .. %.3f" % (100 * g, ng, 100 * r, pr[0], pr[1]))
 
-    # B. no gas-particle convection; the particle modes on
+    # B. no gas-particle convection; the particle modes on.  The in-cell chemistry's
+    # 'temperature coupled' needs the exchange's particle fields: the gas alone here
+    fv = os.path.join(case, "constant", "fvOptions")
+    fv_orig = open(fv).read()
     open(dem, "w").write(dem_orig.replace("bfb/exchange momentum yes heat yes", "bfb/exchange momentum yes heat no"))
     open(cp, "w").write(re.sub(r"\nheatTransfer[^\n]*", "", cp_orig))
+    open(fv, "w").write(re.sub(r"\n(\s*temperature\s+)coupled;", r"\n\g<1>adiabatic;", fv_orig))
     ok, out = run(case, "-case", "1")
     P = particles(case) if ok else None
     if P is not None:
@@ -154,6 +158,7 @@ def main():
               "B: radiation on, max |q_rad| = %.3g W" % np.abs(P["q_rad"]).max())
     open(dem, "w").write(dem_orig)
     open(cp, "w").write(cp_orig)
+    open(fv, "w").write(fv_orig)
 
     # Table 3 cases 2..7 (1 is the main job and the energy balance test)
     for n, settles in ((2, False), (3, False), (4, False), (5, False), (6, True), (7, True)):
