@@ -11,11 +11,13 @@ log's energy budget closes within 1% of the reaction heat and the accumulation i
 10% of it (the 1 K per 0.2 s allows the bed's 7.6e-3 J/K to store 5 K/s x that, ~10%);
 the steady bed is above T0 (the heat of reaction leaves through a temperature rise).
 Reports, per T0: t_s, the steady mean particle and gas temperatures, the budget's shares;
-with --results FILE also as a Markdown table (benchmarks/results/).  Each run costs
-about 16 minutes of 2 cores per simulated second.
+with --results FILE also as a Markdown table (benchmarks/results/); with --keep DIR each
+run's postProcessing, log and caseSettings in DIR/T0_<T0>/.  Each run costs about
+16 minutes of 2 cores per simulated second.
 usage: methanationSteadyState.py [--endTime s] [--T0 K,K,..] [--keep DIR] [--results FILE]"""
 import argparse
 import os
+import shutil
 import subprocess
 import sys
 import tempfile
@@ -53,6 +55,14 @@ def measure(case, T0):
     return r
 
 
+def keep_outputs(case, dest):
+    """The run's postProcessing, log and caseSettings, before the next T0 overwrites them."""
+    shutil.rmtree(dest, ignore_errors=True)
+    shutil.copytree(os.path.join(case, "postProcessing"), os.path.join(dest, "postProcessing"))
+    for f in ("log.bfbReactingDEMFoam", os.path.join("system", "caseSettings")):
+        shutil.copy(os.path.join(case, f), os.path.join(dest, os.path.basename(f)))
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--endTime", type=float, default=0.8)
@@ -76,6 +86,8 @@ def main():
         if not check(p.returncode == 0, "T0 = %g K (case %d): ran to %g s in %.0f s wall (load %.1f -> %.1f)"
                      % (T0, n, a.endTime, wall, load0, load1)):
             continue
+        if a.keep:
+            keep_outputs(case, os.path.join(work, "T0_%g" % T0))
         r = measure(case, T0)
         if not check(r is not None and r["end"] >= a.endTime * (1 - 1e-6), "T0 = %g K: bedTemperature to the end" % T0):
             continue
@@ -99,6 +111,8 @@ def main():
                      100 * B["accumulation"] / Q, 100 * B["imbalance"] / Q))
     if a.results and rows:
         write_results(a.results, rows, a.endTime)
+    if not a.keep:
+        shutil.rmtree(work, ignore_errors=True)
     finish()
 
 

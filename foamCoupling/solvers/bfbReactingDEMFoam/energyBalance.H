@@ -9,8 +9,11 @@
 // goes:
 //   reaction + other sources + radiation in
 //     = to the walls (side walls, front/back) + outflow + accumulation (gas, particles)
-// with the outflow the sensible enthalpy leaving through the open patches (convected and
-// conducted) net of what the feed brings.
+// with the reaction heat that of the fvOption, -sum_i Hc_i S_i (heats of formation at
+// 298.15 K), and the outflow the sensible enthalpy (from 298.15 K) leaving through the
+// open patches, convected and conducted, net of what the feed brings: it also carries
+// the difference between the heat of reaction at 298.15 K and at the gas temperature
+// (Kirchhoff), so it can be negative even when the gas leaves warmer than it came.
 {
     const volScalarField& he = thermo.he();
     const volScalarField ha("ha", he + thermo.hc());
@@ -71,22 +74,7 @@
     reduce(sensibleOutflow, sumOp<scalar>());
     reduce(sideWallsIn, sumOp<scalar>());
 
-    // Heat each fvOption puts into he at the solved state, W: the term of its own
-    // matrix, sum_c (diag_c he_c - source_c)
-    scalar reactionHeat = 0, frontBackHeat = 0, otherHeat = 0;
-    fv::optionList& heOptions = fvOptions;
-    forAll(heOptions, optioni)
-    {
-        fv::option& source = heOptions[optioni];
-        const label fieldi = source.applyToField(he.name());
-        if (fieldi < 0 || !source.isActive()) continue;
-        fvScalarMatrix S(he, dimEnergy/dimTime);
-        source.addSup(alpha, rho, S, fieldi);
-        const scalar Q = gSum(S.diag()*he.primitiveField() - S.source());
-        if (source.type() == "catalyticMethanation") reactionHeat += Q;
-        else if (source.type() == "frontBackWallHeat") frontBackHeat += Q;
-        else otherHeat += Q;
-    }
+    #include "fvOptionHeat.H"
 
     const scalar dt = runTime.deltaTValue();
     const scalar accumulation =
