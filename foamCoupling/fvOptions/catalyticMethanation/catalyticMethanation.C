@@ -126,8 +126,12 @@ void Foam::fv::catalyticMethanation::readCoeffs()
     temperature_ =
         modes[readChoice("temperature", {"coupled", "adiabatic", "frozen"}, "coupled")];
     cpP_ = 0;
+    // 'temperature coupled' takes the coupling's particle fields: refuse it before the run
+    // when there are none (reactingFoam, or the coupling without a heat exchange)
     if (temperature_ == BFB_CELLCHEM_COUPLED)
     {
+        particleField(particleTemperatureName);
+        particleField(particleHeatTransferName);
         cpP_ = coeffs_.get<scalar>("particleHeatCapacity");
         if (!(cpP_ > 0))
         {

@@ -17,7 +17,9 @@ Run A (heatRelease gas, rosenbrock, temperature adiabatic):
     'bfbChem rates' (0.66788 mol/(s kg_cat) at 673 K).
 Run B (heatRelease none, cvode, temperature frozen): T stays at 673 K.
 Run C: an unknown 'backend' is a FatalIOError naming the keyword and allowed values;
-a gas without CO2 is a FatalIOError naming CO2; a cell at 50 Pa (below libbfbchem's
+a gas without CO2 is a FatalIOError naming CO2; the default 'temperature coupled' without
+the coupling's particle fields (reactingFoam) is a FatalIOError naming them and the
+alternatives; a cell at 50 Pa (below libbfbchem's
 pressure range) is a FatalError naming the cell, its state and libbfbchem's message.
 usage: closedBox.py [--keep DIR]"""
 import argparse
@@ -218,8 +220,14 @@ def main():
     make_case(case, "", chem_inp=inp)
     rc, out = sh(["reactingFoam"], case, expect_ok=False)
     check(rc != 0 and "gas species CO2 is missing" in out, "a gas without CO2: FatalIOError naming CO2")
+    case = os.path.join(work, "boxNoParticles")
+    make_case(case, "")
+    rc, out = sh(["reactingFoam"], case, expect_ok=False)
+    check(rc != 0 and "temperature coupled" in out and "particleTemperature" in out and "adiabatic" in out,
+          "the default 'temperature coupled' without the CFD-DEM coupling's particle fields: FatalIOError "
+          "naming the field and the alternatives")
     case = os.path.join(work, "boxVacuum")
-    make_case(case, "", P0=50.0)
+    make_case(case, "    temperature adiabatic;", P0=50.0)
     rc, out = sh(["reactingFoam"], case, expect_ok=False)
     m = [l for l in out.splitlines() if "the chemistry failed in cell" in l]
     check(rc != 0 and len(m) == 1 and "T = 673 K, p = 50 Pa" in m[0] and "Y (CO H2 CH4 H2O CO2 Ar)" in m[0]
