@@ -7,6 +7,10 @@ if(TARGET bfbBubbles)
     COMMAND ${BFB_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/tutorials/postProcessingDefaults.py $<TARGET_FILE:bfbBubbles>)
 endif()
 
+# Time averages with autocorrelation-aware confidence intervals (tutorials/bfbTimeAverage.py).
+bfb_add_test(NAME tutorial_time_average LABEL unit
+  COMMAND ${BFB_PYTHON} ${PROJECT_SOURCE_DIR}/tutorials/tests/timeAverage.py)
+
 # The constant-property gases of the cases and the tests' gas constants come from
 # bfbChem transport, none is typed by hand (a scan of the sources).
 bfb_add_test(NAME gas_properties_generated LABEL unit

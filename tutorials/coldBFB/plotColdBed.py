@@ -2,7 +2,7 @@
 """Plots of the cold bubbling bed: the bed pressure drop (inlet - outlet, minus the gas's
 own hydrostatic head) against the bed weight per area, and the bed height, over time, in
 postProcessing/coldBFB.png; postProcessing/coldBFB_summary.txt has the averages over
-the second half.  usage: plotColdBed.py CASE"""
+the second half, the pressure drop with its 95% interval (bfbTimeAverage).  usage: plotColdBed.py CASE"""
 import glob
 import math
 import os
@@ -10,6 +10,12 @@ import re
 import sys
 
 import numpy as np
+
+# bfbTimeAverage lives in tutorials/ (this script's parent, or the project's when a copy of
+# the case runs it)
+sys.path[:0] = [os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."),
+                os.path.join(os.environ.get("BFB_PROJECT_DIR", ""), "tutorials")]
+from bfbTimeAverage import time_average  # noqa: E402
 
 
 def table(pattern):
@@ -41,9 +47,15 @@ def main():
     weight = N * 4 / 3 * math.pi * r**3 * (1680 - rho_g) * 9.81 / area
     head = rho_g * 9.81 * setting(case, "height")
     late = t >= t[-1] / 2
-    ratio = (dp[late].mean() - head) / weight
+    # the mean's 95% interval from the signal's autocorrelation (a slug period is
+    # ~10 ms: a 0.2 s window holds only ~30 independent samples)
+    avg = time_average(dp[late] - head)
+    ratio = avg["mean"] / weight
     lines = ["# coldBFB: averages over t = %.4g .. %.4g s" % (t[late][0], t[-1]),
-             "bed pressure drop %.3f Pa, bed weight per area %.3f Pa, ratio %.4f" % (dp[late].mean() - head, weight, ratio),
+             "bed pressure drop %.3f +- %.3f Pa (95%%; tau_int %.4f s, %.0f independent samples), "
+             "bed weight per area %.3f Pa, ratio %.4f +- %.4f"
+             % (avg["mean"], avg["half_width_95"], avg["tau_int"] * (t[1] - t[0]), avg["n_eff"], weight, ratio,
+                avg["half_width_95"] / weight),
              "bed height %.5f m (bedStatistics: surface of the particles, gas fraction 0.8)" % bed[bed[:, 0] >= t[-1] / 2, 4].mean()]
     open(os.path.join(pp, "coldBFB_summary.txt"), "w").write("\n".join(lines) + "\n")
     print("\n".join(lines))
