@@ -48,6 +48,20 @@ FEED_LINE = re.compile(
     r"p_b (\S+) Pa, T_b (\S+) K, psi_b (\S+) s2/m2\)", re.M)
 
 
+def solver_log_lines(text):
+    """Yields (t, Tmin, Tmax, line) for every line of an OpenFOAM solver log: the step's
+    time ('Time = ') and the latest 'min/max(T) = ' before the line (None until seen)."""
+    t = Tmin = Tmax = None
+    for line in text.splitlines():
+        m = re.match(r"^Time = (\S+)", line)
+        if m:
+            t = float(m.group(1))
+        m = re.match(r"^min/max\(T\) = (\S+), (\S+)", line)
+        if m:
+            Tmin, Tmax = float(m.group(1)), float(m.group(2))
+        yield t, Tmin, Tmax, line
+
+
 def check_feed(log_text, what, velocity, area, molar_mass=None, tolerance=1e-10):
     """The solver's 'feed <patch>: ...' lines (one per patch and CFD step): the inlet mass
     flow equals rho_b U_g A at every step, with rho_b = psi_b p_b the inlet face's density

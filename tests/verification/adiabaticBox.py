@@ -55,7 +55,7 @@ import time
 import numpy as np
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "python"))
-from bfbtest import check, finish, read_scalar_field  # noqa: E402
+from bfbtest import check, finish, read_scalar_field, solver_log_lines  # noqa: E402
 from foamthermo import ATOMS, R_FOAM, SPECIES, cp, ha, read_thermo  # noqa: E402
 
 CASE = os.path.join(os.environ["BFB_PROJECT_DIR"], "tutorials", "verification", "adiabaticBox")
@@ -71,15 +71,9 @@ RUNS = [(1e-4, 0.03, 50), (2e-5, 0.03, 250)]
 
 def parse_log(path):
     """Per step (time, gas H, particles mcT, min T, max T); whether 'End' and a fatal error appear."""
-    steps, t, Tmin, Tmax = [], None, None, None
+    steps = []
     text = open(path, errors="replace").read()
-    for line in text.splitlines():
-        m = re.match(r"^Time = (\S+)", line)
-        if m:
-            t = float(m.group(1))
-        m = re.match(r"^min/max\(T\) = (\S+), (\S+)", line)
-        if m:
-            Tmin, Tmax = float(m.group(1)), float(m.group(2))
+    for t, Tmin, Tmax, line in solver_log_lines(text):
         m = re.match(r"^energy balance: gas H (\S+) J, particles mcT (\S+) J", line)
         if m:
             steps.append((t, float(m.group(1)), float(m.group(2)), Tmin, Tmax))

@@ -30,7 +30,7 @@ import tempfile
 import numpy as np
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "python"))
-from bfbtest import check, finish, gas_properties  # noqa: E402
+from bfbtest import check, finish, gas_properties, solver_log_lines  # noqa: E402
 
 CASE = os.path.join(os.environ["BFB_PROJECT_DIR"], "tutorials", "verification", "frontBackWalls")
 GAS = gas_properties(673.0)                # constant/gasProperties (./Allrun: the feed at 673 K)
@@ -50,16 +50,9 @@ def options(body):
 def parse(log):
     """Per step: (t, T mean, T spread, heat to the front/back W, budget imbalance W, balance
     imbalance J); the gas mass; the log text."""
-    steps, t, T, spread, imb_J, mass = [], None, None, None, None, None
+    steps, imb_J, mass = [], None, None
     text = open(log, errors="replace").read()
-    for line in text.splitlines():
-        m = re.match(r"^Time = (\S+)", line)
-        if m:
-            t = float(m.group(1))
-        m = re.match(r"^min/max\(T\) = (\S+), (\S+)", line)
-        if m:
-            a, b = float(m.group(1)), float(m.group(2))
-            T, spread = 0.5 * (a + b), b - a
+    for t, a, b, line in solver_log_lines(text):
         m = re.match(r"^gas mass in the domain = (\S+) kg", line)
         if m and mass is None:
             mass = float(m.group(1))
@@ -68,7 +61,7 @@ def parse(log):
             imb_J = float(m.group(1))
         m = re.match(r"^energy budget: .* front/back (\S+) W\), .* imbalance (\S+) W", line)
         if m:
-            steps.append((t, T, spread, float(m.group(1)), float(m.group(2)), imb_J))
+            steps.append((t, 0.5 * (a + b), b - a, float(m.group(1)), float(m.group(2)), imb_J))
     return steps, mass, text
 
 
