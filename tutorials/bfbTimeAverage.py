@@ -27,13 +27,12 @@ def autocorrelation(x):
 
 def integrated_autocorrelation_time(x, window=SOKAL_WINDOW):
     """tau_int in samples (>= 1 for positively correlated data), Sokal's window."""
-    rho = autocorrelation(x)
-    tau = 1.0
-    for m in range(1, len(rho)):
-        tau = 1.0 + 2.0 * rho[1:m + 1].sum()
-        if m >= window * tau:
-            break
-    return max(tau, 1.0)
+    taus = 1.0 + 2.0 * np.cumsum(autocorrelation(x)[1:])   # tau_int(M), M = 1 .. N-1
+    if len(taus) == 0:
+        return 1.0
+    m = np.arange(1, len(taus) + 1)
+    stop = np.nonzero(m >= window * taus)[0]
+    return max(float(taus[stop[0]] if len(stop) else taus[-1]), 1.0)
 
 
 def time_average(samples):

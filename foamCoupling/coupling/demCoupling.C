@@ -129,10 +129,14 @@ void Foam::bfb::demCoupling::readSettings()
         dict_.lookupOrDefault<Vector2D<scalar>>("voidfractionBounds", Vector2D<scalar>(0.3, 1.0));
     epsMin_ = bounds.x();
     epsMax_ = bounds.y();
-    if (!(epsMin_ > 0 && epsMin_ < epsMax_ && epsMax_ <= 1))
+    // An upper bound below 1 would give every particle-free cell a solid volume
+    // (1 - max) V: the freeboard would count as bed (solids' pressure force, bed
+    // temperature) and a lone particle's drag would be scaled up to that volume
+    if (!(epsMin_ > 0 && epsMin_ < 1) || epsMax_ != 1)
     {
         FatalIOErrorInFunction(dict_)
-            << "voidfractionBounds " << bounds << " must satisfy 0 < min < max <= 1"
+            << "voidfractionBounds " << bounds << ": the lower bound must lie in (0, 1) and "
+            << "the upper one must be 1 (a particle-free cell is all gas)"
             << exit(FatalIOError);
     }
 }

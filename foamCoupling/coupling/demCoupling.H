@@ -25,7 +25,7 @@ Description
     demLogFile          "log.liggghts";
     demVariables        { kn 1000; dtDem 5e-8; } // more LIGGGHTS -var variables (optional)
     voidage             centre;             // centre | divided
-    voidfractionBounds  (0.3 1);            // eps_min eps_max: clipped, count reported
+    voidfractionBounds  (0.3 1);            // eps_min 1: clipped below eps_min, count reported
     drag                Gidaspow;           // Gidaspow GidaspowBlended WenYu DiFelice Beetstra
     gasVelocityAtParticle cell;             // cell | interpolated
     exchange            implicit;           // implicit | explicit (comparison only)

@@ -15,7 +15,8 @@ share of -grad(p) and the gas receives minus their drag impulse, to round-off, i
 models (the divided model hands forces and exchange over with the weights of its
 voidage).  Last, with voidfractionBounds (0.99 1) every cell holding particles is packed
 beyond the bound: eps_g sits at the bound there, the particle volume beyond it is reported
-(the constructed value), and the same conservation holds.  usage: voidage.py [--keep DIR]"""
+(the constructed value), and the same conservation holds; an upper bound below 1 is a
+FatalIOError.  usage: voidage.py [--keep DIR]"""
 import argparse
 import itertools
 import math
@@ -118,6 +119,14 @@ def main():
         check_momentum(log, "divided, packed beyond the bound")
     else:
         check(False, "the clipped case ran")
+    # An upper bound below 1 would put solids into every particle-free cell: refused
+    open(cp, "w").write(re.sub(r"voidfractionBounds\s*\([^)]*\);", "voidfractionBounds (0.3 0.99);", props))
+    p = subprocess.run(["./Allrun", "centre"], cwd=case)
+    open(cp, "w").write(props)
+    log = open(os.path.join(case, "log.bfbReactingDEMFoam.centre"), errors="replace").read()
+    check(p.returncode != 0 and "FOAM FATAL IO ERROR" in log and "voidfractionBounds" in log
+          and "upper one must be 1" in log,
+          "voidfractionBounds (0.3 0.99): a FatalIOError naming the keyword and the allowed upper bound")
     finish()
 
 

@@ -36,7 +36,6 @@ Description
 #include "multivariateScheme.H"
 #include "pimpleControl.H"
 #include "fixedFluxPressureFvPatchScalarField.H"
-#include "harmonic.H"
 #include "demCoupling.H"
 #include "feedFlux.H"
 #include "IOmanip.H"

@@ -7,7 +7,6 @@
     {
         rho = thermo.rho();
     }
-    const volScalarField rAU("rAU", 1.0/UEqn.A());
     const surfaceScalarField alphaf("alphaf", fvc::interpolate(alpha));
     const surfaceScalarField alphaRhof("alphaRhof", fvc::interpolate(alpha*rho));
     // (eps rho / A) on faces: turns a face force density into a face mass flux, with
@@ -98,8 +97,14 @@
 
     // The feed carries rho_b U_b . S with rho_b = psi_b p_b of the pressure the fluxes were
     // built with (gas fraction 1, demCoupling::feedPatches): recorded for the log
-    // before p moves, so that a test can check the face fluxes against psi_b p_b U_b . S.
-    const feedState feedBefore(feedStateOf(coupling.feedPatches(), mesh, p, psi, T, U));
+    // before p moves, so that a test can check the face fluxes against psi_b p_b U_b . S;
+    // only for the step's flux, the last pressure corrector of the last outer iteration
+    const bool stepFlux = pimple.finalIter() && pimple.corrPISO() == pimple.nCorrPISO();
+    feedState feedBefore;
+    if (stepFlux)
+    {
+        feedBefore = feedStateOf(coupling.feedPatches(), mesh, p, psi, T, U);
+    }
 
     fvScalarMatrix pDDtEqn
     (
@@ -122,8 +127,7 @@
             U.correctBoundaryConditions();
         }
     }
-    // the last pressure corrector of the last outer iteration: the step's flux
-    if (pimple.finalIter() && pimple.corrPISO() == pimple.nCorrPISO())
+    if (stepFlux)
     {
         reportFeed(feedBefore, coupling.feedPatches(), mesh, phi);
     }
