@@ -106,11 +106,12 @@ static void setup_heights(bfb_ctx *C)
     C->nbins = o->nbins > 0 ? o->nbins : bfb_bed_profile_rows(0.0, C->htop, hsum / (double)nc);
     C->bin_vol = bfb_xcalloc((size_t)C->nbins, sizeof(double));
     C->eps_prof_sum = bfb_xcalloc((size_t)C->nbins, sizeof(double));
+    /* the bins of bedStatistics (libbfbphysics); a centre cannot lie outside the mesh's
+     * height range, but round-off at its ends keeps to the end bins */
     for (long c = 0; c < nc; c++) {
-        int b = (int)floor(C->h[c] / C->htop * C->nbins);
-        if (b < 0) b = 0;
-        if (b >= C->nbins) b = C->nbins - 1;
-        C->bin[c] = b;
+        long b = bfb_bed_profile_bin(C->h[c], 0.0, C->htop, C->nbins);
+        if (b < 0) b = C->h[c] < 0.5 * C->htop ? 0 : C->nbins - 1;
+        C->bin[c] = (int32_t)b;
         C->bin_vol[b] += m->cell_vol[c];
     }
 }

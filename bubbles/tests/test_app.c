@@ -38,13 +38,13 @@ static void test_feed(void)
     CHECK(bfb_gas_parse_feed("CO=0.1,H2=0.1,CH4=0.2,H2O=0.2,CO2=0.2,Ar=0.2", X, err, sizeof err) == 0, "all six: %s", err);
     struct { const char *spec, *msg; } bad[] = {
         {"Xe=1", "unknown species 'Xe'; allowed (any case): CO H2 CH4 H2O CO2 Ar"},
-        {"CO=0.2,co=0.8", "species CO given twice"},
-        {"CO=abc,H2=1", "mole fraction of CO is 'abc'"},
-        {"CO=-0.1,H2=1.1", "mole fraction of CO is '-0.1', not a number in [0, 1]"},
+        {"CO=0.2,co=0.8", "species 'CO' given twice"},
+        {"CO=abc,H2=1", "fraction of CO is 'abc'"},
+        {"CO=-0.1,H2=1.1", "fraction of CO is negative: -0.1"},
         {"CO=0.5,H2=0.4", "sum to 0.9, not 1"},
         {"", "no species given"},
-        {"CO0.2", "entry 'CO0.2': expected SPECIES=MOLE_FRACTION"},
-        {"=1", "expected SPECIES=MOLE_FRACTION"},
+        {"CO0.2", "entry 'CO0.2' is not SPECIES=VALUE"},
+        {"=1", "is not SPECIES=VALUE"},
     };
     for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++) {
         err[0] = 0;

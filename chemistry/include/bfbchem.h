@@ -15,6 +15,8 @@
 #ifndef BFBCHEM_H
 #define BFBCHEM_H
 
+#include <stddef.h> /* size_t */
+
 #ifdef __cplusplus
 extern "C" {
 #endif
@@ -99,6 +101,11 @@ const char *bfbchem_species_name(int k); /* "CO","H2","CH4","H2O","CO2","Ar" */
 /* Case-insensitive lookup; returns the index or BFBCHEM_ESPECIES. */
 int bfbchem_species_index(const char *name);
 double bfbchem_molar_mass(const bfbchem_t *chem, int k); /* kg/mol, from the element fields */
+/* A composition "CO=0.2,H2=0.6,Ar=0.2" (entries split by commas or blanks, species in
+ * any case, each at most once, fractions >= 0 summing to 1 within 1e-6) -> x[NSP], the
+ * species not named 0.  BFBCHEM_EARG with the reason in msg (for example "species 'CO'
+ * given twice") otherwise; the caller names its option. */
+int bfbchem_parse_composition(const char *text, double x[BFBCHEM_NSP], char *msg, size_t msg_len);
 /* Validity range of the thermo data for all species, and the accepted pressure range. */
 void bfbchem_T_range(const bfbchem_t *chem, double *Tmin_K, double *Tmax_K);
 void bfbchem_p_range(double *pmin_Pa, double *pmax_Pa);

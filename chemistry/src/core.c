@@ -1,6 +1,7 @@
 /* Object life cycle, error reporting, species and composition helpers, parameters. */
 #include "bfbchem_internal.h"
 
+#include <errno.h>
 #include <math.h>
 #include <stdarg.h>
 #include <stdio.h>
@@ -72,6 +73,71 @@ int bfbchem_species_index(const char *name) {
   for (int k = 0; k < BFBCHEM_NSP; ++k)
     if (strcasecmp(name, species_names[k]) == 0) return k;
   return BFBCHEM_ESPECIES;
+}
+
+static int composition_entry(char *tok, double x[BFBCHEM_NSP], int seen[BFBCHEM_NSP], char *msg,
+                             size_t msg_len) {
+  char known[64] = "";
+  for (int k = 0; k < BFBCHEM_NSP; ++k)
+    snprintf(known + strlen(known), sizeof known - strlen(known), "%s%s", k ? " " : "", species_names[k]);
+  char *eq = strchr(tok, '=');
+  if (!eq || eq == tok) {
+    snprintf(msg, msg_len, "composition entry '%s' is not SPECIES=VALUE (species: %s)", tok, known);
+    return BFBCHEM_EARG;
+  }
+  *eq = '\0';
+  const int k = bfbchem_species_index(tok);
+  if (k < 0) {
+    snprintf(msg, msg_len, "unknown species '%s'; allowed (any case): %s", tok, known);
+    return BFBCHEM_EARG;
+  }
+  if (seen[k]) {
+    snprintf(msg, msg_len, "species '%s' given twice", species_names[k]);
+    return BFBCHEM_EARG;
+  }
+  char *end;
+  errno = 0;
+  const double v = strtod(eq + 1, &end);
+  if (end != eq + 1 && !*end && !errno && v < 0.0) {
+    snprintf(msg, msg_len, "fraction of %s is negative: %s", species_names[k], eq + 1);
+    return BFBCHEM_EARG;
+  }
+  if (end == eq + 1 || *end || errno || !isfinite(v) || v > 1.0) {
+    snprintf(msg, msg_len, "fraction of %s is '%s', not a number in [0, 1]", species_names[k], eq + 1);
+    return BFBCHEM_EARG;
+  }
+  seen[k] = 1;
+  x[k] = v;
+  return BFBCHEM_SUCCESS;
+}
+
+int bfbchem_parse_composition(const char *text, double x[BFBCHEM_NSP], char *msg, size_t msg_len) {
+  if (!text || !x || !msg || msg_len == 0) return BFBCHEM_EARG;
+  for (int k = 0; k < BFBCHEM_NSP; ++k) x[k] = 0.0;
+  char *buf = malloc(strlen(text) + 1);
+  if (!buf) {
+    snprintf(msg, msg_len, "out of memory");
+    return BFBCHEM_ENOMEM;
+  }
+  strcpy(buf, text);
+  int seen[BFBCHEM_NSP] = {0}, n = 0, rc = BFBCHEM_SUCCESS;
+  char *save = NULL;
+  for (char *tok = strtok_r(buf, ", \t", &save); tok && rc == BFBCHEM_SUCCESS;
+       tok = strtok_r(NULL, ", \t", &save), ++n)
+    rc = composition_entry(tok, x, seen, msg, msg_len);
+  free(buf);
+  if (rc != BFBCHEM_SUCCESS) return rc;
+  if (n == 0) {
+    snprintf(msg, msg_len, "no species given (e.g. CO=0.2,H2=0.6,Ar=0.2)");
+    return BFBCHEM_EARG;
+  }
+  double sum = 0.0;
+  for (int k = 0; k < BFBCHEM_NSP; ++k) sum += x[k];
+  if (fabs(sum - 1.0) > 1e-6) {
+    snprintf(msg, msg_len, "fractions sum to %.9g, not 1 (tolerance 1e-6)", sum);
+    return BFBCHEM_EARG;
+  }
+  return BFBCHEM_SUCCESS;
 }
 
 int bfbchem_create(bfbchem_t **out, const char *therm_path, const char *tran_path,

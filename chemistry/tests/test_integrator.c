@@ -103,18 +103,22 @@ int main(void) {
   bfbchem_stats_t st;
   CHECK_RC(bfbchem_cell_advance(c, &Ts, P, Ys, 0.0, 1e-5, 0, &st));
   CHECK(st.skipped == 1 && st.steps == 0 && memcmp(Ys, Y0, sizeof Ys) == 0, "skip leaves the cell alone");
-  const int N = 200000;
-  double t0 = now();
-  for (int i = 0; i < N; ++i) bfbchem_cell_advance(c, &Ts, P, Ys, 0.0, 1e-5, 0, &st);
-  double tskip = (now() - t0) / N;
-  t0 = now();
-  const int M = 2000;
-  for (int i = 0; i < M; ++i) {
-    memcpy(Ys, Y0, sizeof Ys);
-    Ts = 673.0;
-    bfbchem_cell_advance(c, &Ts, P, Ys, 2500.0, 1e-5, 0, &st);
+  /* the best of 7 repetitions of each: a loop of ~0.5 ms is easily preempted on a
+   * shared machine, and the minimum is the cost without the interruptions */
+  const int N = 200000, M = 2000;
+  double tskip = INFINITY, tcell = INFINITY;
+  for (int rep = 0; rep < 7; ++rep) {
+    double t0 = now();
+    for (int i = 0; i < N; ++i) bfbchem_cell_advance(c, &Ts, P, Ys, 0.0, 1e-5, 0, &st);
+    tskip = fmin(tskip, (now() - t0) / N);
+    t0 = now();
+    for (int i = 0; i < M; ++i) {
+      memcpy(Ys, Y0, sizeof Ys);
+      Ts = 673.0;
+      bfbchem_cell_advance(c, &Ts, P, Ys, 2500.0, 1e-5, 0, &st);
+    }
+    tcell = fmin(tcell, (now() - t0) / M);
   }
-  double tcell = (now() - t0) / M;
   printf("cost per cell-step: skipped %.1f ns, reacting (1e-5 s, rtol 1e-6) %.2f us, ratio %.0f\n", tskip * 1e9, tcell * 1e6, tcell / tskip);
   CHECK(tskip < 0.02 * tcell, "skipped cells cost < 2%% of a reacting cell");
   /* argument errors */

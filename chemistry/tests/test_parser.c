@@ -142,6 +142,28 @@ int main(void) {
   rc = bfbchem_create(&c2, "/nonexistent/therm.dat", NULL, NULL);
   CHECK(rc == BFBCHEM_EIO && strstr(bfbchem_last_error(NULL), "/nonexistent/therm.dat"), "missing file");
   CHECK(strcmp(bfbchem_strerror(BFBCHEM_EPARSE), "malformed data file") == 0, "strerror");
+
+  /* composition strings (bfbChem -X, bfbBubbles -feed) */
+  double x[BFBCHEM_NSP];
+  char msg[256];
+  CHECK_RC(bfbchem_parse_composition("co=0.2, H2=0.6 AR=0.2", x, msg, sizeof msg));
+  CHECK(x[BFBCHEM_CO] == 0.2 && x[BFBCHEM_H2] == 0.6 && x[BFBCHEM_AR] == 0.2 && x[BFBCHEM_CH4] == 0.0,
+        "feed parsed, any case, commas or blanks");
+  const struct { const char *text, *msg; } bad_comp[] = {
+      {"CO=0.2,co=0.8", "species 'CO' given twice"},
+      {"Xe=1", "unknown species 'Xe'; allowed (any case): CO H2 CH4 H2O CO2 Ar"},
+      {"CO=abc,H2=1", "fraction of CO is 'abc', not a number in [0, 1]"},
+      {"CO=-0.1,H2=1.1", "fraction of CO is negative: -0.1"},
+      {"CO=nan,H2=1", "fraction of CO is 'nan'"},
+      {"CO=0.5,H2=0.4", "fractions sum to 0.9, not 1 (tolerance 1e-6)"},
+      {" , ", "no species given"},
+      {"CO0.2", "composition entry 'CO0.2' is not SPECIES=VALUE"},
+  };
+  for (size_t i = 0; i < sizeof bad_comp / sizeof bad_comp[0]; ++i) {
+    msg[0] = '\0';
+    rc = bfbchem_parse_composition(bad_comp[i].text, x, msg, sizeof msg);
+    CHECK(rc == BFBCHEM_EARG && strstr(msg, bad_comp[i].msg), "'%s' -> '%s'", bad_comp[i].text, msg);
+  }
   snprintf(cmd, sizeof cmd, "rm -rf %s", dir);
   if (system(cmd) != 0) return 2;
   return test_finish("test_parser");

@@ -96,38 +96,13 @@ static int parse_number(const char *s, double *v) {
   return (end == s || *end != '\0' || errno != 0 || !isfinite(*v)) ? -1 : 0;
 }
 
-/* The entries of buf ("CO=0.2,H2=0.6,Ar=0.2", modified in place) -> f[6]; species not
- * named are 0. opt names the option in the messages. */
-static int parse_comp_entries(char *buf, const char *opt, double f[BFBCHEM_NSP]) {
-  for (int k = 0; k < BFBCHEM_NSP; ++k) f[k] = 0.0;
-  int seen[BFBCHEM_NSP] = {0};
-  char *save = NULL;
-  for (char *tok = strtok_r(buf, ",", &save); tok; tok = strtok_r(NULL, ",", &save)) {
-    char *eq = strchr(tok, '=');
-    if (!eq) return die(2, "%s: composition entry '%s' is not SPECIES=VALUE", opt, tok);
-    *eq = '\0';
-    int k = bfbchem_species_index(tok);
-    if (k < 0) return die(2, "%s: unknown species '%s' (known: CO H2 CH4 H2O CO2 Ar)", opt, tok);
-    if (seen[k]) return die(2, "%s: species '%s' given twice", opt, tok);
-    seen[k] = 1;
-    double v;
-    if (parse_number(eq + 1, &v) != 0) return die(2, "%s: fraction of %s is not a number: '%s'", opt, tok, eq + 1);
-    if (v < 0.0) return die(2, "%s: fraction of %s is negative: %s", opt, tok, eq + 1);
-    f[k] = v;
-  }
-  double s = 0.0;
-  for (int k = 0; k < BFBCHEM_NSP; ++k) s += f[k];
-  if (fabs(s - 1.0) > 1e-6) return die(2, "%s: fractions sum to %.9g, not 1 (tolerance 1e-6)", opt, s);
-  return 0;
-}
-
-/* A copy of the argument, whatever its length, is split in place. */
+/* A composition option's argument ("CO=0.2,H2=0.6,Ar=0.2") -> f[6] (libbfbchem's
+ * grammar); opt names the option in the messages. */
 static int parse_comp(const char *arg, const char *opt, double f[BFBCHEM_NSP]) {
-  char *buf = strdup(arg);
-  if (!buf) return die(2, "%s: out of memory", opt);
-  int rc = parse_comp_entries(buf, opt, f);
-  free(buf);
-  return rc;
+  char msg[256];
+  if (bfbchem_parse_composition(arg, f, msg, sizeof msg) != BFBCHEM_SUCCESS)
+    return die(2, "%s: %s", opt, msg);
+  return 0;
 }
 
 /* Least-squares fit of sqrt(T)/mu = 1/As + (Ts/As)/T (linear in 1/T) over [Tmin, Tmax]. */

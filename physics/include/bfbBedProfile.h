@@ -28,6 +28,10 @@ enum bfb_bed_status {
  * extent along the upward direction (1 without a positive one). */
 int bfb_bed_profile_rows(double height_min, double height_max, double mean_cell_height);
 
+/* The height bin (0 .. n_bins-1) holding a cell centre at height (m) when the bins
+ * split [height_min, height_max] evenly; -1 outside it or for a NaN height. */
+long bfb_bed_profile_bin(double height, double height_min, double height_max, int n_bins);
+
 /* Adds each cell's volume (m^3) and gas volume (m^3) to the height bin holding its
  * centre. height (m) is the cell centre along the upward direction; bins split
  * [height_min, height_max] evenly; cells outside it are left out (a gas layer

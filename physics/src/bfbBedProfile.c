@@ -9,18 +9,24 @@ int bfb_bed_profile_rows(double height_min, double height_max, double mean_cell_
     return rows < 1.0 ? 1 : (rows > 100000.0 ? 100000 : (int)rows);
 }
 
+long bfb_bed_profile_bin(double height, double height_min, double height_max, int n_bins)
+{
+    if (n_bins < 1 || !(height_max > height_min) || !(height >= height_min && height <= height_max))
+        return -1;
+    long bin = (long)floor((height - height_min) * (n_bins / (height_max - height_min)));
+    return bin >= n_bins ? n_bins - 1 : bin; /* a centre exactly on height_max */
+}
+
 int bfb_bed_profile_accumulate(size_t n_cells, const double *height, const double *volume,
                                const double *gas_fraction, double height_min,
                                double height_max, int n_bins, double *bin_volume,
                                double *bin_gas_volume)
 {
     if (n_bins < 1 || !(height_max > height_min)) return BFB_BED_BAD_INPUT;
-    const double bins_per_metre = n_bins / (height_max - height_min);
     for (size_t i = 0; i < n_cells; ++i) {
         if (!isfinite(height[i]) || !isfinite(gas_fraction[i])) return BFB_BED_BAD_INPUT;
-        if (height[i] < height_min || height[i] > height_max) continue;
-        long bin = (long)floor((height[i] - height_min) * bins_per_metre);
-        if (bin >= n_bins) bin = n_bins - 1; /* a centre exactly on height_max */
+        const long bin = bfb_bed_profile_bin(height[i], height_min, height_max, n_bins);
+        if (bin < 0) continue;
         bin_volume[bin] += volume[i];
         bin_gas_volume[bin] += volume[i] * gas_fraction[i];
     }

@@ -72,6 +72,12 @@ int main(void)
     BFB_CHECK(bfb_bed_profile_rows(0.0, 0.01, 0.0) == 1 && bfb_bed_profile_rows(0.01, 0.0, 0.001) == 1);
     BFB_CHECK(bfb_bed_profile_rows(0.0, 0.01, NAN) == 1);
 
+    /* the bin of a height: the ends belong to the end bins, outside or NaN is -1 */
+    BFB_CHECK(bfb_bed_profile_bin(0.0, 0.0, 0.01, 10) == 0 && bfb_bed_profile_bin(0.01, 0.0, 0.01, 10) == 9);
+    BFB_CHECK(bfb_bed_profile_bin(0.00549, 0.0, 0.01, 10) == 5 && bfb_bed_profile_bin(1.0055, 1.0, 1.01, 10) == 5);
+    BFB_CHECK(bfb_bed_profile_bin(-1e-9, 0.0, 0.01, 10) == -1 && bfb_bed_profile_bin(0.0100001, 0.0, 0.01, 10) == -1);
+    BFB_CHECK(bfb_bed_profile_bin(NAN, 0.0, 0.01, 10) == -1 && bfb_bed_profile_bin(0.005, 0.0, 0.01, 0) == -1);
+
     /* bad input */
     double bad = NAN;
     BFB_CHECK(bfb_bed_profile_accumulate(1, h, v, &bad, 0.0, 0.01, 10, bin_v, bin_g) == BFB_BED_BAD_INPUT);
