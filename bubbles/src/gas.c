@@ -1,7 +1,6 @@
 #define _POSIX_C_SOURCE 200809L
 #include "gas.h"
 
-#include <errno.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
