@@ -14,14 +14,19 @@ add_library(bfbliggghtskernels STATIC
   kernels/exchange/bfbRelaxation.c
   kernels/heat/bfbHeat.c
   kernels/heat/bfbHeatPairs.c
-  kernels/heat/bfbPairList.c)
-target_include_directories(bfbliggghtskernels PUBLIC kernels/exchange kernels/heat)
+  kernels/heat/bfbPairList.c
+  kernels/restart/bfbRestartFile.c)
+target_include_directories(bfbliggghtskernels PUBLIC kernels/exchange kernels/heat kernels/restart)
+# Also linked into the coupling kernels (shared): the restart check serves both sides.
+set_target_properties(bfbliggghtskernels PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_link_libraries(bfbliggghtskernels PUBLIC bfbphysics m)
 
 # The styles and their registration: one shared library, used by liggghtsBFB and by
 # the coupled solver (which calls bfbRegisterStyles on its in-process instance).
 add_library(bfbliggghts SHARED
   launcher/bfbRegisterStyles.cpp
+  launcher/bfbMessages.cpp
+  launcher/bfbRestartCommands.cpp
   styles/fix_contact_lsd.cpp
   styles/fix_bfb_exchange.cpp
   styles/fix_heat_gran_bfb.cpp)

@@ -42,6 +42,15 @@ if(BFB_BUILD_FOAM_TESTS)
     COMMAND bash -c "${BFB_FOAM_ENV} exec ${BFB_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/verification/fixedBedPfr.py")
   bfb_add_test(NAME coupled_fluidized_restart LABEL integration TIMEOUT 900
     COMMAND bash -c "${BFB_FOAM_ENV} exec ${BFB_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/verification/fluidizedRestart.py")
+  # Bad input to the solver: named errors within seconds, never a hang or a lost message
+  bfb_add_test(NAME coupled_bad_input LABEL integration
+    COMMAND bash -c "${BFB_FOAM_ENV} exec ${BFB_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/robustness/solverBadInput.py")
+  # Write times marked complete last; restarts from the latest complete one (2 ranks, s);
+  # the same under random SIGKILLs of the coldBFB tutorial (long, ~10 minutes)
+  bfb_add_test(NAME coupled_restart_latest_complete LABEL integration
+    COMMAND bash -c "${BFB_FOAM_ENV} exec ${BFB_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/robustness/restartLatestComplete.py corrupt")
+  bfb_add_test(NAME coupled_kill_restart LABEL long TIMEOUT 3600
+    COMMAND bash -c "${BFB_FOAM_ENV} exec ${BFB_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/robustness/restartLatestComplete.py kill")
   bfb_add_test(NAME coupled_voidage_constructed LABEL integration
     COMMAND bash -c "${BFB_FOAM_ENV} exec ${BFB_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/verification/voidage.py")
   bfb_add_test(NAME coupled_thermal_relaxation LABEL integration

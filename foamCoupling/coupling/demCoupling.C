@@ -66,6 +66,7 @@ double Foam::bfb::demCoupling::now()
 
 void Foam::bfb::demCoupling::readSettings()
 {
+    refuseUnknownKeywords();
     const word voidage = dict_.lookupOrDefault<word>("voidage", "centre");
     if (voidage == "centre") voidage_ = voidageModel::centre;
     else if (voidage == "divided") voidage_ = voidageModel::divided;
@@ -124,6 +125,13 @@ void Foam::bfb::demCoupling::readSettings()
         }
     }
     writeParticles_ = dict_.lookupOrDefault<bool>("writeParticles", true);
+    const scalar rhoP = dict_.lookupOrDefault<scalar>("particleDensity", 1680);
+    if (!(rhoP > 0 && rhoP < GREAT))
+    {
+        FatalIOErrorInFunction(dict_)
+            << "particleDensity " << rhoP << " kg/m3: must be positive and finite"
+            << exit(FatalIOError);
+    }
 
     const Vector2D<scalar> bounds =
         dict_.lookupOrDefault<Vector2D<scalar>>("voidfractionBounds", Vector2D<scalar>(0.3, 1.0));
@@ -239,86 +247,14 @@ Foam::bfb::demCoupling::demCoupling(const fvMesh& mesh)
         }
     }
 
-    // LIGGGHTS, in-process, from the case's DEM script.  The script reads its
-    // particles from ${demRestart}: the initial bed at the first start, else the
-    // restart written with the time directory the run starts from.
-    const fileName script = dict_.get<fileName>("demInputScript");
-    const fileName log = dict_.lookupOrDefault<fileName>("demLogFile", "log.liggghts");
-    const Time& time = mesh.time();
-    fileName restart = "DEM/restart." + time.timeName();
-    if (time.timeIndex() == 0 && time.value() == time.startTime().value() && !isFile(restart))
-    {
-        restart = dict_.lookupOrDefault<fileName>("demInitialRestart", "DEM/restart.settled");
-    }
-    if (!isFile(restart))
-    {
-        FatalIOErrorInFunction(dict_)
-            << "no LIGGGHTS restart " << restart << " to start from at time "
-            << time.timeName() << " (demInitialRestart, or DEM/restart.<time> written with "
-            << "each time directory)" << exit(FatalIOError);
-    }
-    // Further index-style variables for the script, from the dictionary demVariables
-    // (e.g. the case's stiffness, step, temperature): one source of the case's numbers.
-    std::vector<std::pair<std::string, std::string>> variables =
-        {{"demRestart", restart}, {"startTime", time.timeName()}};
-    if (dict_.found("demVariables"))
-    {
-        const dictionary& vars = dict_.subDict("demVariables");
-        for (const entry& e : vars)
-        {
-            ITstream& is = e.stream();
-            token t(is);
-            std::string value;
-            if (t.isNumber())
-            {
-                char buf[64];
-                std::snprintf(buf, sizeof buf, "%.17g", t.number());
-                value = buf;
-            }
-            else if (t.isWord()) value = t.wordToken();
-            else if (t.isString()) value = t.stringToken();
-            else
-            {
-                FatalIOErrorInFunction(vars)
-                    << "demVariables: " << e.keyword() << " must be a number, word or string"
-                    << exit(FatalIOError);
-            }
-            variables.emplace_back(e.keyword(), value);
-        }
-    }
-    Info<< "bfbCoupling: LIGGGHTS reads " << script << " with demRestart = " << restart << endl;
-    try
-    {
-        dem_.reset
-        (
-            new liggghtsInstance
-            (
-                script, log, variables
-            )
-        );
-    }
-    catch (const std::exception& e)
-    {
-        FatalIOErrorInFunction(dict_) << e.what() << exit(FatalIOError);
-    }
-
-    // Coupling interval = CFD step, an integer number of DEM steps
-    const scalar ratio = mesh.time().deltaTValue()/dem_->timeStep();
-    nSubSteps_ = label(std::lround(ratio));
-    if (nSubSteps_ < 1 || mag(ratio - nSubSteps_) > 1e-6*ratio)
-    {
-        FatalIOErrorInFunction(dict_)
-            << "the CFD time step " << mesh.time().deltaTValue()
-            << " s is not an integer multiple of the DEM time step "
-            << dem_->timeStep() << " s (ratio " << ratio << ") set in " << script
-            << exit(FatalIOError);
-    }
+    startDem();
 
     heat_ = dem_->heatExchangeOn();
     if (dict_.found("heatTransfer") && !heat_)
     {
         FatalIOErrorInFunction(dict_)
-            << "heatTransfer is set but the fix bfb/exchange of " << script
+            << "heatTransfer is set but the fix bfb/exchange of "
+            << dict_.get<fileName>("demInputScript")
             << " has 'heat no': add 'heat yes' (and fix heat/gran/bfb) or remove heatTransfer"
             << exit(FatalIOError);
     }

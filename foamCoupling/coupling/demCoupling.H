@@ -57,6 +57,7 @@ Description
 
 SourceFiles
     demCoupling.C
+    demCouplingStart.C
     demCouplingEvolve.C
     demCouplingHeat.C
     demCouplingIO.C
@@ -235,6 +236,12 @@ private:
         void reportStep() const;
 
         void readSettings();
+
+        //- Refuses keywords of couplingProperties (and heatTransfer) that are not ours
+        void refuseUnknownKeywords() const;
+
+        //- LIGGGHTS from the case's script and restart, both checked first
+        void startDem();
         void gatherParticles(bool withImpulses);
         void locateParticles();
         void computeVoidfraction();
@@ -353,6 +360,10 @@ public:
     //- Writes the LIGGGHTS restart DEM/restart.<time> for a restart from this time
     //  (the DEM script reads it as ${demRestart}) and <time>/particles.h5
     void write() const;
+
+    //- Before a write time's fields are written: the time is incomplete until
+    //  write() has put the DEM restart in place and marked it (bfbWriteTimes.h)
+    void beginWrite() const;
 
     //- Writes <case>/<time>/particles.h5 (format of bubbles/README.md)
     void writeParticlesH5() const;

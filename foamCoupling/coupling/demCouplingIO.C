@@ -8,6 +8,7 @@
 extern "C"
 {
 #include "bfbParticlesH5.h"
+#include "bfbWriteTimes.h"
 }
 
 #include <mpi.h>
@@ -76,11 +77,47 @@ void Foam::bfb::demCoupling::reportTiming() const
 }
 
 
+void Foam::bfb::demCoupling::beginWrite() const
+{
+    const Time& time = mesh_.time();
+    if (Pstream::master())
+    {
+        char message[1024];
+        const fileName root = time.rootPath()/time.globalCaseName();
+        if (bfb_write_times_unmark(root.c_str(), time.timeName().c_str(), message, sizeof message) != BFB_OK)
+        {
+            FatalErrorInFunction << message << exit(FatalError);
+        }
+    }
+}
+
+
 void Foam::bfb::demCoupling::write() const
 {
-    const fileName restart = "DEM/restart." + mesh_.time().timeName();
+    const Time& time = mesh_.time();
+    const fileName restart = "DEM/restart." + time.timeName();
+    // write_restart is bfbRegisterStyles' atomic one: a temporary file, then a rename
     dem_->command("write_restart " + restart);
     if (writeParticles_) writeParticlesH5();
+    // Every rank's fields (runTime.write, before this) and the restart are on disk:
+    // the marker goes last, so a kill at any earlier point leaves the time unmarked
+    MPI_Barrier(MPI_COMM_WORLD);
+    if (Pstream::master())
+    {
+        char message[1024];
+        const fileName root = time.rootPath()/time.globalCaseName();
+        if
+        (
+            bfb_write_times_mark
+            (
+                root.c_str(), time.timeName().c_str(), Pstream::nProcs(), restart.c_str(),
+                message, sizeof message
+            ) != BFB_OK
+        )
+        {
+            FatalErrorInFunction << message << exit(FatalError);
+        }
+    }
 }
 
 

@@ -9,11 +9,16 @@ add_library(bfbcouplingkernels SHARED
   src/bfbExchange.c
   src/bfbLocate.c
   src/bfbParticlesH5.c
-  src/bfbGasParticleHeat.c)
+  src/bfbGasParticleHeat.c
+  src/bfbWriteTimes.c)
 target_include_directories(bfbcouplingkernels PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 # Re_p, Ar and U_mf (bfbFluidization.h) are libbfbphysics's.
 target_link_libraries(bfbcouplingkernels PUBLIC bfbphysics m)
+# A write time is complete only with a whole DEM restart: LIGGGHTS's format check
+# (liggghtsModels/kernels/restart) is linked in.
+target_link_libraries(bfbcouplingkernels PRIVATE bfbliggghtskernels)
+target_include_directories(bfbcouplingkernels PRIVATE ${PROJECT_SOURCE_DIR}/liggghtsModels/kernels/restart)
 # particles.h5 (bfbParticlesH5.c): Debian's serial HDF5 ("hdf5" alone may be the
 # Open MPI build), else whatever "hdf5" is.  PRIVATE: the public header does not
 # include hdf5.h, and the shared library records libhdf5 as DT_NEEDED itself, so
@@ -26,7 +31,11 @@ set_target_properties(bfbcouplingkernels PROPERTIES
   LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 
 # Unit tests: one executable per header, a tiny assert helper, no framework.
-foreach(t drag heat voidage exchange locate gasParticleHeat)
+# The time a case restarts from, for scripts (study driver, chained jobs)
+add_executable(bfbLatestTime tools/bfbLatestTime.c)
+target_link_libraries(bfbLatestTime PRIVATE bfbcouplingkernels)
+
+foreach(t drag heat voidage exchange locate gasParticleHeat writeTimes)
   add_executable(test_coupling_${t} tests/test_${t}.c)
   target_link_libraries(test_coupling_${t} PRIVATE bfbcouplingkernels)
   target_include_directories(test_coupling_${t} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/tests)

@@ -3,13 +3,18 @@
  * Modify::fix_map is private.  An explicit template instantiation may name a private
  * member ([temp.explicit]/14 of C++11: the usual access checking rules do not apply
  * to names used to specify explicit instantiations), so the template below captures
- * the member pointer &Modify::fix_map in a friend function defined at instantiation.
- * Force::pair_map is public and needs no such step. */
+ * the member pointer &Modify::fix_map in a friend function defined at instantiation;
+ * the same for the protected Input::command_map, where read_restart and write_restart
+ * are replaced by checked and atomic ones.  Force::pair_map is public and needs no
+ * such step. */
 #include "bfbRegisterStyles.h"
 
 #include "force.h"
+#include "input.h"
 #include "lammps.h"
 #include "modify.h"
+
+#include "bfbRestartCommands.h"
 
 #include "fix_bfb_exchange.h"
 #include "fix_contact_lsd.h"
@@ -31,11 +36,21 @@ struct ModifyFixMap {
     friend type member(ModifyFixMap);
 };
 
+typedef void (*CommandCreator)(LAMMPS *, int, char **);
+typedef std::map<std::string, CommandCreator> CommandMap;
+
+// Tag type naming the protected member Input::command_map.
+struct InputCommandMap {
+    typedef CommandMap *Input::*type;
+    friend type member(InputCommandMap);
+};
+
 template <typename Tag, typename Tag::type Member>
 struct ExposeMember {
     friend typename Tag::type member(Tag) { return Member; }
 };
 template struct ExposeMember<ModifyFixMap, &Modify::fix_map>;
+template struct ExposeMember<InputCommandMap, &Input::command_map>;
 
 template <typename T>
 Fix *createFix(LAMMPS *lmp, int narg, char **arg) { return new T(lmp, narg, arg); }
@@ -44,6 +59,8 @@ const char *const styleNames[] = {
     "fix contact/lsd",
     "fix bfb/exchange",
     "fix heat/gran/bfb",
+    "command read_restart (checked)",
+    "command write_restart (atomic)",
     nullptr
 };
 
@@ -56,6 +73,10 @@ void bfbRegisterStyles(LAMMPS *lmp)
     fixes["contact/lsd"] = &createFix<FixContactLsd>;
     fixes["bfb/exchange"] = &createFix<FixBfbExchange>;
     fixes["heat/gran/bfb"] = &createFix<FixHeatGranBfb>;
+    // A cut restart file must stop the run with its name, not hang it (bfbRestartCommands.h)
+    CommandMap &commands = *(lmp->input->*member(InputCommandMap()));
+    commands["read_restart"] = &bfbReadRestartCommand;
+    commands["write_restart"] = &bfbWriteRestartCommand;
 }
 
 extern "C" int bfb_liggghts_register_styles(void *lmp)

@@ -10,6 +10,7 @@
 #include "lammps.h"
 #include "modify.h"
 #include "update.h"
+#include "bfbMessages.h"
 #include "bfbRegisterStyles.h"
 
 #include <mpi.h>
@@ -62,6 +63,12 @@ Foam::bfb::liggghtsInstance::liggghtsInstance
     for (auto& a : args) argv.push_back(&a[0]);
     LAMMPS_NS::LAMMPS* lmp = new LAMMPS_NS::LAMMPS(int(argv.size()), argv.data(), MPI_COMM_WORLD);
     bfbRegisterStyles(lmp);
+    // LIGGGHTS's own screen is off (its chatter goes to the log), but its errors must
+    // reach the solver's output on every rank before LIGGGHTS exits or aborts: rank 0
+    // beside OpenFOAM's Info, the others on standard error.
+    int rank = 0;
+    MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+    bfbForwardMessages(lmp, BFB_SCREEN_ERRORS, rank == 0 ? stdout : stderr, inputScript, "LIGGGHTS ");
     lmp_ = lmp;
     lmp->input->file(inputScript.c_str());
 
@@ -94,6 +101,12 @@ void Foam::bfb::liggghtsInstance::command(const std::string& line)
 double Foam::bfb::liggghtsInstance::timeStep() const
 {
     return L(lmp_)->update->dt;
+}
+
+
+bool Foam::bfb::liggghtsInstance::timeStepSet() const
+{
+    return L(lmp_)->update->timestep_set;
 }
 
 

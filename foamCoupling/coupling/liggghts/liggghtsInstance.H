@@ -53,6 +53,9 @@ public:
     //- DEM time step, s
     double timeStep() const;
 
+    // Whether the script set 'timestep' (else LIGGGHTS runs at its default of 1e-8 s)
+    bool timeStepSet() const;
+
     //- Smallest collision time of fix contact/lsd, s (0 if the script has none)
     double minCollisionTime() const;
 

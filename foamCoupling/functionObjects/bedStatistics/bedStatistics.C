@@ -1,4 +1,5 @@
 #include "bedStatistics.H"
+#include "bfbKeywordCheck.H"
 #include "addToRunTimeSelectionTable.H"
 #include "volFields.H"
 #include "uniformDimensionedFields.H"
@@ -207,6 +208,11 @@ Foam::functionObjects::bedStatistics::bedStatistics
 
 bool Foam::functionObjects::bedStatistics::read(const dictionary& dict)
 {
+    bfb::checkKeywords
+    (
+        dict, dict, {"field", "direction", "threshold", "surface", "heightRange", "nBins"},
+        bfb::functionObjectKeywords(), "bedStatistics " + name()
+    );
     fvMeshFunctionObject::read(dict);
     writeFile::read(dict);
 

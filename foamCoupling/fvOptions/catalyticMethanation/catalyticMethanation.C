@@ -4,6 +4,7 @@
 \*---------------------------------------------------------------------------*/
 
 #include "catalyticMethanation.H"
+#include "bfbKeywordCheck.H"
 #include "addToRunTimeSelectionTable.H"
 #include "fvMatrices.H"
 #include "bfbGasThermo.H"
@@ -91,6 +92,16 @@ void Foam::fv::catalyticMethanation::freeChemistry()
 
 void Foam::fv::catalyticMethanation::readCoeffs()
 {
+    bfb::checkKeywords
+    (
+        coeffs_, coeffs_,
+        {
+            "voidfraction", "particleDensity", "minSolidFraction", "rtol", "atol", "backend",
+            "method", "temperature", "particleHeatCapacity", "heatRelease", "thermFile",
+            "tranFile", "mechanismFile"
+        },
+        bfb::fvOptionKeywords(), "catalyticMethanation " + name_
+    );
     voidfractionName_ =
         coeffs_.lookupOrDefault<word>("voidfraction", "voidfraction");
     rhoP_ = coeffs_.get<scalar>("particleDensity");

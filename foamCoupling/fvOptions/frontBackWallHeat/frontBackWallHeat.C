@@ -4,6 +4,7 @@
 \*---------------------------------------------------------------------------*/
 
 #include "frontBackWallHeat.H"
+#include "bfbKeywordCheck.H"
 #include "addToRunTimeSelectionTable.H"
 #include "fvMatrices.H"
 #include "bfbGasThermo.H"
@@ -49,6 +50,11 @@ Foam::scalar Foam::fv::frontBackWallHeat::meshDepth() const
 
 void Foam::fv::frontBackWallHeat::readCoeffs()
 {
+    bfb::checkKeywords
+    (
+        coeffs_, coeffs_, {"heatTransfer", "Nusselt", "wallTemperature", "depth", "kappa"},
+        bfb::fvOptionKeywords(), "frontBackWallHeat " + name_
+    );
     const wordList models({"halfDepthConduction", "slotFlow"});
     const word model(coeffs_.lookupOrDefault<word>("heatTransfer", "slotFlow"));
     const label modeli = models.find(model);

@@ -39,6 +39,16 @@ Description
 #include "demCoupling.H"
 #include "feedFlux.H"
 #include "IOmanip.H"
+#include "IFstream.H"
+#include "IStringStream.H"
+
+extern "C"
+{
+#include "bfbKernels.h"
+#include "bfbWriteTimes.h"
+}
+
+#include <vector>
 
 int main(int argc, char *argv[])
 {
@@ -49,6 +59,7 @@ int main(int argc, char *argv[])
 
     #include "postProcess.H"
     #include "setRootCaseLists.H"
+    #include "selectStartTime.H"
     #include "createTime.H"
     #include "createMesh.H"
     #include "createControl.H"
@@ -153,6 +164,10 @@ int main(int argc, char *argv[])
                 << setprecision(IOstream::defaultPrecision()) << endl;
         }
 
+        if (runTime.writeTime())
+        {
+            coupling.beginWrite();
+        }
         runTime.write();
         if (runTime.writeTime())
         {
