@@ -5,7 +5,7 @@ pkg_check_modules(BFB_HDF5 REQUIRED IMPORTED_TARGET hdf5-serial)
 find_package(ZLIB REQUIRED)
 
 add_library(bfbbubbles_core STATIC
-  src/foamio.c src/mesh.c src/label.c src/correlations.c src/particles.c src/h5out.c)
+  src/foamio.c src/foamlist.c src/mesh.c src/label.c src/correlations.c src/particles.c src/h5out.c)
 target_include_directories(bfbbubbles_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 # libbfbphysics: the bed surface of Eq. (31), the one bedStatistics takes (one H_bed for
 # one field), and the Wen-Yu U_mf.
@@ -19,7 +19,7 @@ if(NOT TARGET bfbchem)
   message(FATAL_ERROR "bubbles/: bfbBubbles needs libbfbchem (BFB_BUILD_CHEMISTRY=ON) for its gas properties")
 endif()
 add_library(bfbbubbles_app STATIC src/util.c src/times.c src/options.c src/gas.c src/species.c
-  src/analysis.c src/tracking.c src/writer.c)
+  src/analysis.c src/ranges.c src/tracking.c src/writer.c src/outset.c)
 target_link_libraries(bfbbubbles_app PUBLIC bfbbubbles_core bfbchem)
 
 add_executable(bfbBubbles src/main.c)
@@ -46,6 +46,8 @@ bfb_add_test(NAME bubbles_fig1 LABEL unit COMMAND ${BFB_PYTHON} ${BT}/test_fig1.
 bfb_add_test(NAME bubbles_synthetic LABEL unit COMMAND ${BFB_PYTHON} ${BT}/test_synthetic.py ENVIRONMENT ${BENV})
 bfb_add_test(NAME bubbles_formats LABEL unit COMMAND ${BFB_PYTHON} ${BT}/test_formats.py ENVIRONMENT ${BENV})
 bfb_add_test(NAME bubbles_badinput LABEL unit COMMAND ${BFB_PYTHON} ${BT}/test_badinput.py ENVIRONMENT ${BENV})
+bfb_add_test(NAME bubbles_ranges LABEL unit COMMAND ${BFB_PYTHON} ${BT}/test_ranges.py ENVIRONMENT ${BENV})
+bfb_add_test(NAME bubbles_outset LABEL unit COMMAND ${BFB_PYTHON} ${BT}/test_outset.py ENVIRONMENT ${BENV})
 bfb_add_test(NAME bubbles_times LABEL unit COMMAND ${BFB_PYTHON} ${BT}/test_times_tracking.py ENVIRONMENT ${BENV})
 bfb_add_test(NAME bubbles_particles LABEL unit COMMAND ${BFB_PYTHON} ${BT}/test_particles.py ENVIRONMENT ${BENV})
 bfb_add_test(NAME bubbles_plot LABEL unit COMMAND ${BFB_PYTHON} ${BT}/test_plot.py ENVIRONMENT ${BENV})
@@ -66,7 +68,7 @@ endif()
 # libFuzzer target built with Debian's clang (the project compiler may be gcc).
 find_program(BFB_CLANG NAMES clang clang-14)
 if(BFB_CLANG)
-  set(FUZZ_SRC ${BT}/fuzz_parser.c src/foamio.c src/mesh.c src/label.c)
+  set(FUZZ_SRC ${BT}/fuzz_parser.c src/foamio.c src/foamlist.c src/mesh.c src/label.c)
   set(FUZZ_BIN ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}/bubbles_fuzz_parser)
   add_custom_command(OUTPUT ${FUZZ_BIN}
     COMMAND ${BFB_CLANG} -std=c11 -g -O1 -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined

@@ -4,6 +4,7 @@
 #include "bfbBedProfile.h"
 #include "foamio.h"
 #include "particles.h"
+#include "ranges.h"
 #include "species.h"
 #include "util.h"
 #include "writer.h"
@@ -65,7 +66,10 @@ static int setup_vertical(bfb_ctx *C)
     int gfound;
     if (read_gravity(o->case_dir, g, &gfound) < 0) return -1;
     o->g = sqrt(g[0] * g[0] + g[1] * g[1] + g[2] * g[2]);
-    if (!(o->g > 0)) o->g = 9.81;
+    /* no bed without gravity: the vertical, Wen-Yu's U_mf and the rise velocities need |g| > 0 */
+    if (!(o->g > 0) || !isfinite(o->g))
+        return bfb_bubbles_fail("%s/constant/g: value (%g %g %g), |g| = %g m/s2; allowed: |g| in (0, inf)", o->case_dir,
+                                g[0], g[1], g[2], o->g);
     if (o->up_axis < 0) {
         if (gfound && (g[0] != 0 || g[1] != 0 || g[2] != 0)) {
             int k = 0;
@@ -251,12 +255,18 @@ void bfb_bed_heights(const bfb_ctx *C, const double *eps, double *sec, double *f
     free(gas);
 }
 
-static int read_gas_fraction(const bfb_ctx *C, const char *tdir, double **eps)
+/* eps_g of a time directory, every value in [0, 1] (ranges.h); *clip: values clipped,
+ * *worst: the largest distance clipped. */
+static int read_gas_fraction(const bfb_ctx *C, const char *tdir, double **eps, long *clip, double *worst)
 {
     char path[1400], err[FOAM_ERRLEN + 64];
+    bfb_field_range fr;
+    bfb_range_gas_fraction(C->o, &fr);
     snprintf(path, sizeof path, "%s/%s", tdir, C->o->field);
-    if (foam_read_field(path, 1, C->m.ncells, eps, err, sizeof err) < 0) return bfb_bubbles_fail("%s", err);
+    if (foam_read_field_checked(path, 1, C->m.ncells, &fr.r, eps, err, sizeof err) < 0) return bfb_bubbles_fail("%s", err);
     if (C->o->solid) for (long c = 0; c < C->m.ncells; c++) (*eps)[c] = 1 - (*eps)[c];
+    *clip = fr.r.n_clipped;
+    if (worst) *worst = fr.r.worst_clip;
     return 0;
 }
 
@@ -285,6 +295,7 @@ static int settled_dir(const bfb_ctx *C, bfb_time_dir *out)
 int bfb_settled_bed(bfb_ctx *C)
 {
     const bfb_options *o = C->o;
+    C->clip_settled = 0;
     if (!isnan(o->H0_given)) {
         C->H0_first = C->H0_top = C->H0 = o->H0_given;
         snprintf(C->H0_source, sizeof C->H0_source, "given (-H0)");
@@ -295,7 +306,7 @@ int bfb_settled_bed(bfb_ctx *C)
     char tdir[1200];
     snprintf(tdir, sizeof tdir, "%s/%s", o->case_dir, td.name);
     double *eps = NULL;
-    if (read_gas_fraction(C, tdir, &eps) < 0) return -1;
+    if (read_gas_fraction(C, tdir, &eps, &C->clip_settled, NULL) < 0) return -1;
     bfb_bed_heights(C, eps, NULL, &C->H0_first, &C->H0_top);
     free(eps);
     C->H0 = o->bed_from_top ? C->H0_top : C->H0_first;
@@ -309,12 +320,15 @@ int bfb_settled_bed(bfb_ctx *C)
 
 /* ----------------------------------------------------------------- per time */
 
-static int read_optional(const char *path, int ncomp, long n, double **out)
+/* A field that may be absent (0; 1 when read), its values checked against range. */
+static int read_optional(const char *path, long n, foam_range *range, double **out)
 {
     char err[FOAM_ERRLEN + 64];
     *out = NULL;
+    range->n_clipped = 0;
+    range->worst_clip = 0;
     if (!foam_file_exists(path)) return 0;
-    if (foam_read_field(path, ncomp, n, out, err, sizeof err) < 0) return bfb_bubbles_fail("%s", err);
+    if (foam_read_field_checked(path, 1, n, range, out, err, sizeof err) < 0) return bfb_bubbles_fail("%s", err);
     return 1;
 }
 
@@ -362,7 +376,11 @@ static int analyse_particles(bfb_ctx *C, int ti, const char *tdir, const double 
     return 0;
 }
 
-typedef struct { double *eps, *T, *Y[BFB_MAX_SPECIES]; } time_fields;
+typedef struct {
+    double *eps, *T, *Y[BFB_MAX_SPECIES];
+    long clip[1 + BFB_MAX_SPECIES];     /* values clipped onto [0, 1]: eps, then each Y */
+    double worst[1 + BFB_MAX_SPECIES];
+} time_fields;
 
 static void free_fields(time_fields *F)
 {
@@ -374,13 +392,18 @@ static int read_fields(const bfb_ctx *C, const char *tdir, time_fields *F)
 {
     const bfb_options *o = C->o;
     char path[1400];
+    bfb_field_range fr;
     memset(F, 0, sizeof *F);
-    if (read_gas_fraction(C, tdir, &F->eps) < 0) return -1;
+    if (read_gas_fraction(C, tdir, &F->eps, &F->clip[0], &F->worst[0]) < 0) return -1;
     snprintf(path, sizeof path, "%s/%s", tdir, o->Tname);
-    if (read_optional(path, 1, C->m.ncells, &F->T) < 0) { free_fields(F); return -1; }
+    bfb_range_temperature(o, &fr);
+    if (read_optional(path, C->m.ncells, &fr.r, &F->T) < 0) { free_fields(F); return -1; }
     for (int k = 0; k < o->nspecies; k++) {
         snprintf(path, sizeof path, "%s/%s", tdir, o->species_field[k]);
-        if (read_optional(path, 1, C->m.ncells, &F->Y[k]) < 0) { free_fields(F); return -1; }
+        bfb_range_mass_fraction(o->species[k], o->species_field[k], &fr);
+        if (read_optional(path, C->m.ncells, &fr.r, &F->Y[k]) < 0) { free_fields(F); return -1; }
+        F->clip[1 + k] = fr.r.n_clipped;
+        F->worst[1 + k] = fr.r.worst_clip;
     }
     return 0;
 }
@@ -518,6 +541,13 @@ int bfb_analyse_time(bfb_ctx *C, int ti, const bfb_time_dir *td)
     bfb_time_stats *S = &C->ts[ti];
     memset(S, 0, sizeof *S);
     S->time = td->t;
+    for (int k = 0; k <= o->nspecies; k++) {
+        if (!F.clip[k]) continue;
+        S->n_clipped += F.clip[k];
+        C->clip_count[k] += F.clip[k];
+        C->clip_times[k]++;
+        if (F.worst[k] > C->clip_worst[k]) C->clip_worst[k] = F.worst[k];
+    }
 
     /* Eq. (31): both rules (bfbBedProfile.h, shared with bedStatistics); H_bed by -bedSurface */
     double *sec = bfb_xcalloc((size_t)C->nbins, sizeof(double));

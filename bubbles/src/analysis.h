@@ -46,6 +46,11 @@ typedef struct {
     long q_count[BFB_NQBINS];
     double q_sum[5][BFB_NQBINS];
     double setup_s;       /* mesh reading and topology preparation (s) */
+    /* fraction values clipped onto [0, 1] (ranges.h): [0] the gas fraction, [1 + s] species s */
+    long clip_count[1 + BFB_MAX_SPECIES];
+    int clip_times[1 + BFB_MAX_SPECIES];
+    double clip_worst[1 + BFB_MAX_SPECIES];
+    long clip_settled;    /* in the settled bed's field (H_0) */
 } bfb_ctx;
 
 /* Mesh, gravity and heights, Eq. (31) sections, patches, cell adjacency. 0 or -1. */

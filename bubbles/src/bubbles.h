@@ -88,6 +88,7 @@ typedef struct {
     long np_outside;                /* particles with cell -1 (outside the mesh, skipped); -1: file absent */
     long np_phase[3];
     double elapsed;                 /* wall time of this time directory's analysis (s) */
+    long n_clipped;                 /* fraction values within the tolerance outside [0, 1], clipped */
     double re_phase[3], nu_phase[3];
 } bfb_time_stats;
 

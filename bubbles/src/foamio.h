@@ -1,5 +1,6 @@
 /* OpenFOAM file-format reader: FoamFile header, ASCII and binary lists,
- * gzip-compressed files, uniform and nonuniform fields.
+ * gzip-compressed files, uniform and nonuniform fields (foamio.c: streams, tokens,
+ * header; foamlist.c: lists, faces, fields and their range check).
  *
  * Everything works on a whole file held in memory, with explicit bounds checks,
  * so that a corrupt or truncated file gives an error naming the file, the line
@@ -13,6 +14,23 @@
 
 #define FOAM_ERRLEN 768
 
+/* The physical range of a field's values, checked as they are parsed (so that an error
+ * names the file, line and byte offset like a parse error, and the cell). A value just
+ * outside a closed end, by at most clip_tol, is round-off: it is set to that end and
+ * counted. */
+typedef struct {
+    const char *what;      /* the quantity in messages, e.g. "gas fraction (-field)" */
+    const char *unit;      /* "" or e.g. "K" */
+    double lo, hi;
+    int lo_open, hi_open;  /* the end itself is excluded */
+    double clip_tol;       /* >= 0; clipping applies to closed ends only */
+    long n_clipped;        /* out: values clipped onto an end */
+    double worst_clip;     /* out: the largest distance clipped */
+} foam_range;
+
+/* "[lo, hi]", "(lo, hi]", ... */
+void foam_range_text(const foam_range *rg, char *buf, size_t len);
+
 typedef struct {
     char path[512];        /* name used in error messages */
     unsigned char *buf;    /* whole file, NUL-terminated (len excludes the NUL) */
@@ -25,6 +43,7 @@ typedef struct {
     char object[128];      /* FoamFile object */
     char note[256];        /* FoamFile note (polyMesh sizes) */
     char err[FOAM_ERRLEN];
+    foam_range *range;     /* NULL, or the range every scalar of a list/field is checked against */
 } foam_stream;
 
 enum { FT_EOF = 0, FT_PUNCT, FT_WORD, FT_NUMBER, FT_STRING };
@@ -80,6 +99,9 @@ int foam_expect_eof(foam_stream *s);
 /* Read a volScalarField/volVectorField internalField. ncomp 1 or 3; n = expected
  * number of cells. Returns values (n*ncomp) in *out. */
 int foam_read_field(const char *path, int ncomp, long n, double **out, char *err, size_t errlen);
+/* The same with every value checked against range (NULL: none), its clip counters reset. */
+int foam_read_field_checked(const char *path, int ncomp, long n, foam_range *range, double **out, char *err,
+                            size_t errlen);
 int foam_read_field_stream(foam_stream *s, int ncomp, long n, double **out);
 
 #endif

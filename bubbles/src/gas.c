@@ -39,7 +39,7 @@ int bfb_gas_props(double T_K, double p_Pa, const double X[BFBCHEM_NSP], double *
     bfbchem_props_t pr;
     rc = bfbchem_mixture_props(chem, T_K, p_Pa, X, &pr);
     if (rc != BFBCHEM_SUCCESS) {
-        snprintf(err, errlen, "gas properties at T0 %g K, p %g Pa: %s", T_K, p_Pa, bfbchem_last_error(chem));
+        snprintf(err, errlen, "-T0 %g K, -p %g Pa: gas properties of the -feed gas: %s", T_K, p_Pa, bfbchem_last_error(chem));
         bfbchem_free(chem);
         return -1;
     }

@@ -6,6 +6,8 @@
 #include "analysis.h"
 #include "foamio.h"
 #include "options.h"
+#include "outset.h"
+#include "ranges.h"
 #include "times.h"
 #include "util.h"
 #include "writer.h"
@@ -77,6 +79,9 @@ static int select_times(const bfb_options *o, const bfb_time_sel *ts, bfb_time_d
     snprintf(p, sizeof p, "%s/processor0", o->case_dir);
     if (stat(p, &st) == 0)
         return bfb_bubbles_fail("no selected time directory with field '%s' (decomposed case? run reconstructPar first)", o->field);
+    if (ts->spec)
+        return bfb_bubbles_fail("-time %s: no time directory of %s in that selection has the field '%s'", ts->spec,
+                                o->case_dir, o->field);
     return bfb_bubbles_fail("no selected time directory in %s has the field '%s'", o->case_dir, o->field);
 }
 
@@ -120,6 +125,13 @@ static int analyse_all(bfb_ctx *C, const bfb_time_dir *times, int nt)
         }
     }
     if (!o->quiet && tty) fprintf(stderr, "\n");
+    int pinned = 0;
+    for (int i = 0; i < nt; i++) pinned += C->ts[i].hbed >= C->htop;
+    if (pinned)
+        bfb_bubbles_note("H_bed is the mesh top (%.6g m) in %d of %d time(s): the section-mean voidage stays below "
+                         "-bedVoidage %g there (the bed fills the column, or -bedVoidage is above the freeboard's "
+                         "voidage)", C->htop, pinned, nt, o->bed_voidage);
+    bfb_report_clipped(C);
     if (C->missing_particles) {
         if (C->have_particles) bfb_bubbles_note("particles.h5 absent in %d of %d times; those times are skipped in the particle analysis", C->missing_particles, nt);
         else bfb_bubbles_note("no particles.h5 in the selected times: particle phase analysis skipped");
@@ -134,6 +146,9 @@ int main(int argc, char **argv)
     bfb_options o;
     bfb_time_sel ts;
     if (bfb_options_parse(argc, argv, &o, &ts) < 0) return 1;
+    /* first of all: a set that a killed run left half renamed is completed, stale
+     * temporary files are removed (whether or not this run gets to write) */
+    if (bfb_outset_prepare(o.out_dir) < 0) return 1;
     bfb_ctx C;
     memset(&C, 0, sizeof C);
     C.o = &o;
@@ -146,7 +161,8 @@ int main(int argc, char **argv)
     if (select_times(&o, &ts, &times, &nt) < 0) { bfb_ctx_free(&C); return 1; }
     char first_dir[1200];
     snprintf(first_dir, sizeof first_dir, "%s/%s", o.case_dir, times[0].name);
-    int r = bfb_resolve_species(&C, first_dir) < 0 || bfb_settled_bed(&C) < 0 ? -1 : 0;
+    int r = bfb_check_average_window(&o, times, nt) < 0 || bfb_resolve_species(&C, first_dir) < 0
+            || bfb_settled_bed(&C) < 0 || bfb_check_case_options(&C) < 0 ? -1 : 0;
     if (r == 0) {
         report_inputs(&C);
         r = analyse_all(&C, times, nt);

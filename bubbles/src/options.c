@@ -110,8 +110,51 @@ static int split_names(const char *v, char *dst, size_t width, int max, int *n)
     return 0;
 }
 
+/* The physical range of each real-valued option (SI units). A value outside it would turn
+ * into NaN, inf or a pinned height downstream, so it is an error naming the option, the
+ * value and the range. Ranges that need the mesh or other options (-H0 below the mesh
+ * top, -A0 below the bed area, -U above U_mf, -rhog below -rhop, -bins against the cell
+ * rows, a non-empty -average window) are checked once those are known (ranges.c). */
+typedef struct { const char *name; double lo, hi; int lo_open, hi_open; const char *meaning; } option_range;
+static const option_range option_ranges[] = {
+    /* Section 2.3: bubble boundaries are isosurfaces of eps_g = 0.6..0.8 [38,39]; allow up to 0.9. */
+    {"-threshold", 0.6, 0.9, 0, 0, "the bubble-gas threshold on eps_g"},
+    /* 0 marks every section, 1 none: both pin H_bed to the bottom or the top */
+    {"-bedVoidage", 0, 1, 1, 1, "the section-mean voidage of the bed surface"},
+    {"-settledTime", -INFINITY, INFINITY, 1, 1, "a time (s)"},
+    {"-H0", 0, INFINITY, 0, 1, "the settled bed height (m)"},
+    {"-U", 0, INFINITY, 1, 1, "the superficial gas velocity (m/s)"},
+    {"-Umf", 0, INFINITY, 1, 1, "the minimum fluidisation velocity (m/s)"},
+    /* fluidised particles are below 1e-2 m; 0.1 m also catches a diameter given in mm or um */
+    {"-dp", 0, 0.1, 1, 0, "the particle diameter (m)"},
+    /* the densest solid (osmium) is 22600 kg/m3 */
+    {"-rhop", 0, 25000, 1, 0, "the particle density (kg/m3)"},
+    {"-rhog", 0, INFINITY, 1, 1, "the gas density (kg/m3)"},
+    /* gases are 1e-6..1e-4 Pa s; 1e-3 (water) also catches a value given in cP */
+    {"-mug", 0, 1e-3, 1, 0, "the gas viscosity (Pa s)"},
+    {"-T0", 0, INFINITY, 1, 1, "the feed temperature (K)"},
+    {"-p", 0, INFINITY, 1, 1, "the gas pressure (Pa)"},
+    {"-area", 0, INFINITY, 1, 1, "the bed cross-section (m2)"},
+    {"-A0", 0, INFINITY, 0, 1, "the distributor area per orifice (m2, 0: porous plate)"},
+};
+
+/* A real option value in its range; 0 or -1 (message printed). */
+static int parse_ranged(const char *opt, const char *text, double *dst)
+{
+    const option_range *r = NULL;
+    for (size_t k = 0; k < sizeof option_ranges / sizeof option_ranges[0]; k++)
+        if (!strcmp(option_ranges[k].name, opt)) r = &option_ranges[k];
+    char range[96] = "";
+    if (r) snprintf(range, sizeof range, "; %s must lie in %c%g, %g%c", r->meaning, r->lo_open ? '(' : '[', r->lo,
+                    r->hi, r->hi_open ? ')' : ']');
+    if (bfb_parse_double(text, dst) < 0) return bfb_bubbles_fail("%s %s: not a finite number%s", opt, text, range);
+    double x = *dst;
+    if (!r || ((r->lo_open ? x > r->lo : x >= r->lo) && (r->hi_open ? x < r->hi : x <= r->hi))) return 0;
+    return bfb_bubbles_fail("%s %s: outside the allowed range%s", opt, text, range);
+}
+
 #define NEED() do { if (!v) return bfb_bubbles_fail("option %s needs a value", a); (*i)++; } while (0)
-#define NUM(dst) do { NEED(); if (bfb_parse_double(v, &(dst)) < 0) return bfb_bubbles_fail("option %s: '%s' is not a number", a, v); } while (0)
+#define NUM(dst) do { NEED(); if (parse_ranged(a, v, &(dst)) < 0) return -1; } while (0)
 
 /* Input, identification and bed-height options; 1: not one of them. */
 static int parse_identification(int argc, char **argv, int *i, bfb_options *o, bfb_time_sel *ts)
@@ -130,11 +173,7 @@ static int parse_identification(int argc, char **argv, int *i, bfb_options *o, b
     else if (!strcmp(a, "-time")) { NEED(); ts->spec = v; }
     else if (!strcmp(a, "-latestTime")) ts->latest = 1;
     else if (!strcmp(a, "-noZero")) ts->nozero = 1;
-    else if (!strcmp(a, "-threshold")) {
-        NUM(o->threshold);
-        /* Section 2.3: bubble boundaries are isosurfaces of eps_g = 0.6..0.8 [38,39]; allow up to 0.9. */
-        if (o->threshold < 0.6 || o->threshold > 0.9) return bfb_bubbles_fail("-threshold %g outside 0.6..0.9", o->threshold);
-    }
+    else if (!strcmp(a, "-threshold")) NUM(o->threshold);
     else if (!strcmp(a, "-vertexConnectivity")) o->vertex = 1;
     else if (!strcmp(a, "-freeboard")) {
         NEED();
@@ -156,20 +195,22 @@ static int parse_identification(int argc, char **argv, int *i, bfb_options *o, b
         else return bfb_bubbles_fail("-bedSurface %s: expected first or top", v);
     }
     else if (!strcmp(a, "-settledTime")) NUM(o->settled_time);
-    else if (!strcmp(a, "-H0")) {
-        NUM(o->H0_given);
-        if (o->H0_given < 0) return bfb_bubbles_fail("-H0 %g: a height (m) >= 0", o->H0_given);
-    }
+    else if (!strcmp(a, "-H0")) NUM(o->H0_given);
     else if (!strcmp(a, "-bins")) {
-        double d; NUM(d);
-        if (d < 1 || d > 1e6 || d != floor(d)) return bfb_bubbles_fail("-bins: a positive integer, not %s", v);
+        NEED();
+        double d;
+        if (bfb_parse_double(v, &d) < 0 || d < 1 || d > 1e6 || d != floor(d))
+            return bfb_bubbles_fail("-bins %s: the number of height sections must be an integer in [1, 1000000]", v);
         o->nbins = (int)d;
     }
     else if (!strcmp(a, "-phaseThresholds")) {
         if (*i + 2 >= argc) return bfb_bubbles_fail("-phaseThresholds needs two values");
         if (bfb_parse_double(argv[*i + 1], &o->es_bp) < 0 || bfb_parse_double(argv[*i + 2], &o->es_ep) < 0)
-            return bfb_bubbles_fail("-phaseThresholds: two numbers expected");
-        if (!(0 < o->es_bp && o->es_bp < o->es_ep && o->es_ep < 1)) return bfb_bubbles_fail("-phaseThresholds: need 0 < A < B < 1");
+            return bfb_bubbles_fail("-phaseThresholds %s %s: two finite numbers expected, the solid-holdup limits "
+                                    "A B with 0 < A < B < 1", argv[*i + 1], argv[*i + 2]);
+        if (!(0 < o->es_bp && o->es_bp < o->es_ep && o->es_ep < 1))
+            return bfb_bubbles_fail("-phaseThresholds %s %s: the solid-holdup limits A B need 0 < A < B < 1",
+                                    argv[*i + 1], argv[*i + 2]);
         *i += 2;
     }
     else if (!strcmp(a, "-vertical")) {
@@ -182,6 +223,8 @@ static int parse_identification(int argc, char **argv, int *i, bfb_options *o, b
     else return 1;
     return 0;
 }
+
+#define AVERAGE_ALLOWED "; allowed: T0:T1 with finite times (s) T0 <= T1, either empty for no limit"
 
 /* Correlation, statistics and output options; 1: not one of them. */
 static int parse_correlations(int argc, char **argv, int *i, bfb_options *o)
@@ -204,19 +247,24 @@ static int parse_correlations(int argc, char **argv, int *i, bfb_options *o)
     else if (!strcmp(a, "-area")) NUM(o->area);
     else if (!strcmp(a, "-A0")) NUM(o->A0);
     else if (!strcmp(a, "-profileBins")) {
-        double d; NUM(d);
-        if (d < 1 || d > 100000 || d != floor(d)) return bfb_bubbles_fail("-profileBins: a positive integer, not %s", v);
+        NEED();
+        double d;
+        if (bfb_parse_double(v, &d) < 0 || d < 1 || d > 100000 || d != floor(d))
+            return bfb_bubbles_fail("-profileBins %s: the number of d_b(h) bins must be an integer in [1, 100000]", v);
         o->profile_bins = (int)d;
     }
     else if (!strcmp(a, "-average")) {
         NEED();
         const char *c = strchr(v, ':');
-        if (!c) return bfb_bubbles_fail("-average %s: expected T0:T1", v);
+        if (!c) return bfb_bubbles_fail("-average %s: expected T0:T1%s", v, AVERAGE_ALLOWED);
         char b0[64] = "", b1[64] = "";
         snprintf(b0, sizeof b0, "%.*s", (int)(c - v), v);
         snprintf(b1, sizeof b1, "%s", c + 1);
-        if (*b0 && bfb_parse_double(b0, &o->avg_t0) < 0) return bfb_bubbles_fail("-average: bad start '%s'", b0);
-        if (*b1 && bfb_parse_double(b1, &o->avg_t1) < 0) return bfb_bubbles_fail("-average: bad end '%s'", b1);
+        if (*b0 && bfb_parse_double(b0, &o->avg_t0) < 0) return bfb_bubbles_fail("-average %s: start '%s' is not a finite time (s)%s", v, b0, AVERAGE_ALLOWED);
+        if (*b1 && bfb_parse_double(b1, &o->avg_t1) < 0) return bfb_bubbles_fail("-average %s: end '%s' is not a finite time (s)%s", v, b1, AVERAGE_ALLOWED);
+        if (o->avg_t0 > o->avg_t1)
+            return bfb_bubbles_fail("-average %s: an empty window, the start must not exceed the end%s", v,
+                                    AVERAGE_ALLOWED);
     }
     else if (!strcmp(a, "-output")) { NEED(); snprintf(o->out_dir, sizeof o->out_dir, "%s", v); }
     else if (!strcmp(a, "-writeLabels")) o->write_labels = 1;
@@ -241,7 +289,8 @@ static int resolve_gas(bfb_options *o)
     if (!o->have_feed) return o->p_given ? bfb_bubbles_fail("-p is the pressure of the -T0/-feed gas; give those too") : 0;
     double rho, mu;
     char err[1024], feed[256];
-    if (bfb_gas_props(o->T0, o->p_gas, o->feed_X, &rho, &mu, err, sizeof err) < 0) return bfb_bubbles_fail("%s", err);
+    if (bfb_gas_props(o->T0, o->p_gas, o->feed_X, &rho, &mu, err, sizeof err) < 0)
+        return bfb_bubbles_fail("%s", err);
     bfb_gas_format_feed(o->feed_X, feed, sizeof feed);
     if (!given_rho) {
         o->rho_g = rho;
@@ -256,6 +305,15 @@ static int resolve_gas(bfb_options *o)
     return 0;
 }
 
+/* The gas must be lighter than the particles (Wen-Yu's (rho_p - rho_g) g would turn
+ * negative: no U_mf, a NaN profile). */
+static int check_densities(const bfb_options *o)
+{
+    if (isnan(o->rho_g) || isnan(o->rho_p) || o->rho_g < o->rho_p) return 0;
+    return bfb_bubbles_fail("-rhop %g kg/m3: the particles must be denser than the gas, rho_g = %g kg/m3 (%s); "
+                            "allowed: -rhop in (%g, 25000]", o->rho_p, o->rho_g, o->rho_g_source, o->rho_g);
+}
+
 int bfb_options_parse(int argc, char **argv, bfb_options *o, bfb_time_sel *ts)
 {
     set_defaults(o, ts);
@@ -268,5 +326,6 @@ int bfb_options_parse(int argc, char **argv, bfb_options *o, bfb_time_sel *ts)
         if (r == 1) { bfb_usage(stderr); return bfb_bubbles_fail("unknown option '%s'", a); }
     }
     if (!o->out_dir[0]) snprintf(o->out_dir, sizeof o->out_dir, "%s/postProcessing/bubbles", o->case_dir);
-    return resolve_gas(o);
+    if (resolve_gas(o) < 0) return -1;
+    return check_densities(o);
 }

@@ -2,6 +2,7 @@
 #include "particles.h"
 
 #include <hdf5.h>
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -47,6 +48,28 @@ static int read_1d(hid_t f, const char *path, const char *name, hid_t memtype, s
     return 0;
 }
 
+/* The quantities read, with their physical range: dimensionless numbers are >= 0, the
+ * heat flows (W) have either sign; every value must be finite (the writer never writes
+ * NaN, not even for a particle outside the mesh). */
+typedef struct { const char *name; double lo; const char *meaning; } particle_quantity;
+static const particle_quantity quantities[6] = {
+    {"Re_p", 0, "a particle Reynolds number"}, {"Nu_p", 0, "a particle Nusselt number"},
+    {"q_gp", -INFINITY, "a heat flow (W)"}, {"q_pp", -INFINITY, "a heat flow (W)"},
+    {"q_pgp", -INFINITY, "a heat flow (W)"}, {"q_rad", -INFINITY, "a heat flow (W)"},
+};
+
+static int check_quantity(const char *path, const particle_quantity *q, const double *v, const int64_t *id, long n,
+                          char *err, size_t errlen)
+{
+    for (long i = 0; i < n; i++) {
+        if (isfinite(v[i]) && v[i] >= q->lo) continue;
+        snprintf(err, errlen, "%s: particle %ld (id %lld): %s %.10g outside the allowed range %s%g, inf) (%s)", path, i,
+                 (long long)id[i], q->name, v[i], isfinite(q->lo) ? "[" : "(", q->lo, q->meaning);
+        return -1;
+    }
+    return 0;
+}
+
 int bfb_particles_read(const char *path, long ncells, bfb_particles *p, char *err, size_t errlen)
 {
     struct stat st;
@@ -56,15 +79,15 @@ int bfb_particles_read(const char *path, long ncells, bfb_particles *p, char *er
     hid_t f = H5Fopen(path, H5F_ACC_RDONLY, H5P_DEFAULT);
     if (f < 0) { snprintf(err, errlen, "%s: not a readable HDF5 file", path); return -1; }
     long n = -1;
-    void *id = NULL;
-    int r = read_1d(f, path, "id", H5T_NATIVE_INT64, 8, &n, &id, err, errlen);
-    free(id);
+    int64_t *id = NULL;
+    int r = read_1d(f, path, "id", H5T_NATIVE_INT64, 8, &n, (void **)&id, err, errlen);
     if (r == 0) r = read_1d(f, path, "cell", H5T_NATIVE_INT64, 8, &n, (void **)&p->cell, err, errlen);
-    const char *names[6] = {"Re_p", "Nu_p", "q_gp", "q_pp", "q_pgp", "q_rad"};
     double **dst[6] = {&p->Re, &p->Nu, &p->q_gp, &p->q_pp, &p->q_pgp, &p->q_rad};
     for (int k = 0; k < 6 && r == 0; k++)
-        r = read_1d(f, path, names[k], H5T_NATIVE_DOUBLE, 8, &n, (void **)dst[k], err, errlen);
+        r = read_1d(f, path, quantities[k].name, H5T_NATIVE_DOUBLE, 8, &n, (void **)dst[k], err, errlen);
     H5Fclose(f);
+    for (int k = 0; k < 6 && r == 0; k++) r = check_quantity(path, &quantities[k], *dst[k], id, n, err, errlen);
+    free(id);
     if (r < 0) { bfb_particles_free(p); return -1; }
     /* A particle that has left the mesh (cell -1) belongs to no phase: it is
      * skipped and counted, the others are compacted in file order. */

@@ -19,6 +19,8 @@ static int cmp_time(const void *a, const void *b)
 
 int bfb_time_eq(double a, double b) { return fabs(a - b) <= 1e-9 * fmax(1.0, fmax(fabs(a), fabs(b))); }
 
+#define TIME_ALLOWED "; allowed: finite times T and ranges T0:T1, either end empty for no limit"
+
 int bfb_time_in_spec(double t, const char *spec, int *ok)
 {
     char buf[1024];
@@ -30,12 +32,12 @@ int bfb_time_in_spec(double t, const char *spec, int *ok)
         if (c) {
             *c = 0;
             double lo = -INFINITY, hi = INFINITY;
-            if (*tok && bfb_parse_double(tok, &lo) < 0) return bfb_bubbles_fail("-time: bad range start '%s'", tok);
-            if (c[1] && bfb_parse_double(c + 1, &hi) < 0) return bfb_bubbles_fail("-time: bad range end '%s'", c + 1);
+            if (*tok && bfb_parse_double(tok, &lo) < 0) return bfb_bubbles_fail("-time %s: range start '%s' is not a finite time (s)%s", spec, tok, TIME_ALLOWED);
+            if (c[1] && bfb_parse_double(c + 1, &hi) < 0) return bfb_bubbles_fail("-time %s: range end '%s' is not a finite time (s)%s", spec, c + 1, TIME_ALLOWED);
             if ((t >= lo || bfb_time_eq(t, lo)) && (t <= hi || bfb_time_eq(t, hi))) *ok = 1;
         } else {
             double v;
-            if (bfb_parse_double(tok, &v) < 0) return bfb_bubbles_fail("-time: bad time '%s'", tok);
+            if (bfb_parse_double(tok, &v) < 0) return bfb_bubbles_fail("-time %s: '%s' is not a finite time (s)%s", spec, tok, TIME_ALLOWED);
             if (bfb_time_eq(t, v)) *ok = 1;
         }
     }

@@ -3,15 +3,15 @@
 
 #include "correlations.h"
 #include "h5out.h"
+#include "outset.h"
+#include "ranges.h"
 #include "util.h"
 
-#include <errno.h>
 #include <math.h>
 #include <stddef.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <unistd.h>
 
 #ifndef M_PI
 #define M_PI 3.14159265358979323846
@@ -39,6 +39,8 @@ int bfb_write_label_field(const bfb_mesh *m, const char *tdir, const char *tname
     bfb_sb_printf(&b, "}\n");
     char path[1300];
     snprintf(path, sizeof path, "%s/bubbleLabel", tdir);
+    const char *label_name[] = {"bubbleLabel"};
+    bfb_remove_stale_tmp(tdir, label_name, 1);          /* of a killed earlier run */
     int r = bfb_write_atomic_text(path, b.s, b.n);
     free(b.s);
     return r;
@@ -131,10 +133,11 @@ static const char *bed_rule_text(const bfb_options *o)
 
 /* ------------------------------------------------------------------- groups */
 
-static int write_root(hid_t f, const bfb_ctx *C)
+static int write_root(hid_t f, const bfb_ctx *C, const char *run_id)
 {
     const bfb_options *o = C->o;
     int r = 0;
+    r |= h5o_attr_str(f, "run_id", run_id);
     r |= h5o_attr_str(f, "case", o->case_dir);
     r |= h5o_attr_str(f, "field", o->field);
     r |= h5o_attr_str(f, "field_kind", o->solid ? "solid fraction (eps_g = 1 - value)" : "gas fraction");
@@ -163,6 +166,7 @@ static int write_root(hid_t f, const bfb_ctx *C)
     r |= h5o_attr_str(f, "vertical", up);
     r |= h5o_attr_double(f, "n_cells", (double)C->m.ncells);
     r |= h5o_attr_double(f, "setup_time", C->setup_s);
+    r |= h5o_attr_double(f, "clip_tolerance", BFB_FRACTION_CLIP_TOL);
     return r;
 }
 
@@ -187,6 +191,9 @@ static int write_per_time(hid_t f, const bfb_ctx *C)
     r |= h5o_long(g, "coalescences", lcol, nt, "1");
     for (int i = 0; i < nt; i++) lcol[i] = C->ts[i].splits;
     r |= h5o_long(g, "splits", lcol, nt, "1");
+    /* values of the gas- and mass-fraction fields within clip_tolerance outside [0, 1], clipped */
+    for (int i = 0; i < nt; i++) lcol[i] = C->ts[i].n_clipped;
+    r |= h5o_long(g, "n_clipped", lcol, nt, "1");
     for (int k = 0; k < NSTAT; k++) {
         for (int i = 0; i < nt; i++) col[i] = stat_get(&C->ts[i], k);
         r |= h5o_double(g, stat_cols[k].name, col, nt, 1, stat_cols[k].units);
@@ -453,7 +460,7 @@ static int write_particles(hid_t f, const bfb_ctx *C)
 }
 
 /* bubbles_summary.csv: one row per time */
-static int write_summary_csv(const bfb_ctx *C)
+static void summary_csv(const bfb_ctx *C, bfb_sbuf *out)
 {
     bfb_sbuf b = {0};
     bfb_sb_printf(&b, "time,N_b,V_b,d_b_mean,H_bed,H_bed_first,H_bed_top,H_0,dH,V_BP,V_IP,V_EP,BE_ratio,T_BP,T_EP,T_diff,"
@@ -468,38 +475,44 @@ static int write_summary_csv(const bfb_ctx *C)
         for (int k = 0; k < 3; k++) bfb_sb_printf(&b, ",%.10g", s->np > 0 ? (double)s->np_phase[k] / s->np : NAN);
         bfb_sb_printf(&b, "\n");
     }
-    char path[1200];
-    snprintf(path, sizeof path, "%s/bubbles_summary.csv", C->o->out_dir);
-    int r = bfb_write_atomic_text(path, b.s, b.n);
-    free(b.s);
-    return r;
+    *out = b;
 }
 
-int bfb_write_outputs(const bfb_ctx *C)
+static int write_h5(const bfb_ctx *C, const char *path, const char *run_id, bfb_sbuf *av)
 {
-    const bfb_options *o = C->o;
-    if (bfb_mkdirs(o->out_dir) < 0) return -1;
-    char path[1200], tmp[1300];
-    snprintf(path, sizeof path, "%s/bubbles.h5", o->out_dir);
-    snprintf(tmp, sizeof tmp, "%s.tmp.%ld", path, (long)getpid());
     H5Eset_auto2(H5E_DEFAULT, NULL, NULL);
-    hid_t f = H5Fcreate(tmp, H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
-    if (f < 0) return bfb_bubbles_fail("cannot create %s", tmp);
-    bfb_sbuf av = {0};
-    int r = write_root(f, C);
+    hid_t f = H5Fcreate(path, H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+    if (f < 0) return bfb_bubbles_fail("cannot create %s", path);
+    int r = write_root(f, C, run_id);
     r |= write_per_time(f, C);
     r |= write_bubbles(f, C);
     r |= write_events(f, C);
     r |= write_tracks(f, C);
-    r |= write_averages(f, C, &av);
+    r |= write_averages(f, C, av);
     r |= write_profiles(f, C);
     if (C->have_particles) r |= write_particles(f, C);
     if (H5Fclose(f) < 0) r = -1;
-    if (r != 0) { unlink(tmp); free(av.s); return bfb_bubbles_fail("writing %s failed", tmp); }
-    if (rename(tmp, path) != 0) { unlink(tmp); free(av.s); return bfb_bubbles_fail("cannot rename %s to %s: %s", tmp, path, strerror(errno)); }
-    r = write_summary_csv(C);
-    snprintf(path, sizeof path, "%s/bubbles_averages.csv", o->out_dir);
-    if (r == 0) r = bfb_write_atomic_text(path, av.s, av.n);
+    return r != 0 ? bfb_bubbles_fail("writing %s failed", path) : 0;
+}
+
+/* The three files as one set (outset.h: written in full, then committed and renamed). */
+int bfb_write_outputs(const bfb_ctx *C)
+{
+    const bfb_options *o = C->o;
+    if (bfb_mkdirs(o->out_dir) < 0) return -1;
+    bfb_outset set;
+    bfb_outset_begin(&set, o->out_dir);
+    bfb_sbuf av = {0}, sum = {0};
+    const char *h5_tmp = bfb_outset_tmp_path(&set, "bubbles.h5");
+    int r = h5_tmp ? write_h5(C, h5_tmp, set.run_id, &av) : bfb_bubbles_fail("output set: too many files");
+    if (r == 0) r = bfb_outset_staged(&set, "bubbles.h5");
+    if (r == 0) {
+        summary_csv(C, &sum);
+        r = bfb_outset_stage_text(&set, "bubbles_summary.csv", sum.s, sum.n);
+    }
+    if (r == 0) r = bfb_outset_stage_text(&set, "bubbles_averages.csv", av.s, av.n);
     free(av.s);
-    return r;
+    free(sum.s);
+    if (r != 0) { bfb_outset_abandon(&set); return -1; }
+    return bfb_outset_commit(&set);
 }

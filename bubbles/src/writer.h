@@ -1,7 +1,7 @@
 /* bfbBubbles: the outputs, bubbles.h5 (groups perTime, bubbles, events, tracks,
  * averages, profiles, particles), bubbles_summary.csv, bubbles_averages.csv, and the
  * bubbleLabel field of -writeLabels. Every file is written to a temporary name and
- * renamed. */
+ * renamed; the three output files are replaced as one set (outset.h). */
 #ifndef BFB_WRITER_H
 #define BFB_WRITER_H
 
@@ -23,7 +23,8 @@ typedef struct {
 
 void bfb_correlation_inputs_get(const bfb_ctx *C, bfb_correlation_inputs *ci);
 
-/* bubbles.h5, bubbles_summary.csv, bubbles_averages.csv in o->out_dir. 0 or -1. */
+/* bubbles.h5, bubbles_summary.csv, bubbles_averages.csv and their manifest in o->out_dir,
+ * as one set (outset.h). 0 or -1. */
 int bfb_write_outputs(const bfb_ctx *C);
 
 /* <tdir>/bubbleLabel: bubble index, -1 no bubble gas, -2 gas excluded as freeboard. */

@@ -360,9 +360,83 @@ def run(args, expect_ok=True):
     return r
 
 
+def run_timed(args, timeout, env=None):
+    """bfbBubbles with a time limit: the CompletedProcess, or None when it had to be killed."""
+    try:
+        return subprocess.run([tool()] + list(args), stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+                              timeout=timeout, env=env)
+    except subprocess.TimeoutExpired:
+        return None
+
+
+def write_particles(path, cells, Re, Nu, q, gas_fraction, drop=None, time=0.1):
+    """A particles.h5 of bfb_particles_h5_write's format (format_version 1): cells, Re_p, Nu_p,
+    the four heat flows q = (q_gp, q_pp, q_pgp, q_rad) and each particle's gas fraction;
+    the other datasets constant. drop: a dataset left out."""
+    import h5py
+    N = len(cells)
+    with h5py.File(path, "w") as f:
+        f.attrs["time"] = time
+        f.attrs["format_version"] = 1
+        data = {
+            "id": (np.arange(N, dtype=np.int64), "1"), "position": (np.zeros((N, 3)), "m"),
+            "velocity": (np.zeros((N, 3)), "m/s"), "diameter": (np.full(N, 125e-6), "m"),
+            "density": (np.full(N, 1680.0), "kg/m^3"), "temperature": (np.full(N, 673.0), "K"),
+            "gas_fraction": (np.asarray(gas_fraction, float), "1"), "slip_velocity": (np.zeros(N), "m/s"),
+            "Re_p": (Re, "1"), "Nu_p": (Nu, "1"), "q_gp": (q[0], "W"), "q_pp": (q[1], "W"),
+            "q_pgp": (q[2], "W"), "q_rad": (q[3], "W"), "cell": (np.asarray(cells, np.int64), "1"),
+        }
+        for k, (v, u) in data.items():
+            if k == drop:
+                continue
+            d = f.create_dataset(k, data=v)
+            d.attrs["units"] = u
+
+
+OUTPUT_SET = ("bubbles.h5", "bubbles_summary.csv", "bubbles_averages.csv")
+MANIFEST = "bubbles_manifest.txt"
+
+
+def output_set_state(out):
+    """What a reader finds in the output directory out, by bubbles_manifest.txt (outset.h):
+    ('complete', run_id) when every file it lists has the listed size and CRC-32 and
+    bubbles.h5 the run_id; ('none', None) without a manifest; ('incomplete', reason)."""
+    import zlib
+    import h5py
+    path = os.path.join(out, MANIFEST)
+    if not os.path.exists(path):
+        return "none", None
+    run_id, files = None, {}
+    for line in open(path):
+        w = line.split()
+        if w[:1] == ["run_id"]:
+            run_id = w[1]
+        elif w[:1] == ["file"]:
+            files[w[1]] = (int(w[2]), int(w[3], 16))
+    if set(files) != set(OUTPUT_SET):
+        return "incomplete", "manifest lists %s" % sorted(files)
+    for name, (size, crc) in files.items():
+        p = os.path.join(out, name)
+        if not os.path.exists(p):
+            return "incomplete", "%s missing" % name
+        data = open(p, "rb").read()
+        if len(data) != size or zlib.crc32(data) != crc:
+            return "incomplete", "%s does not match the manifest" % name
+    with h5py.File(os.path.join(out, "bubbles.h5"), "r") as f:
+        rid = f.attrs.get("run_id")
+    rid = rid.decode() if isinstance(rid, bytes) else str(rid)
+    if rid != run_id:
+        return "incomplete", "bubbles.h5 run_id %s, manifest %s" % (rid, run_id)
+    return "complete", run_id
+
+
 def load(case, out=None):
     import h5py
-    path = os.path.join(out or os.path.join(case, "postProcessing", "bubbles"), "bubbles.h5")
+    outdir = out or os.path.join(case, "postProcessing", "bubbles")
+    state, info = output_set_state(outdir)
+    if state != "complete":
+        raise SystemExit("FAIL output set in %s is not complete: %s %s" % (outdir, state, info))
+    path = os.path.join(outdir, "bubbles.h5")
     res = {}
     with h5py.File(path, "r") as f:
         for g in f:

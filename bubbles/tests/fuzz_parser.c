@@ -29,18 +29,24 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 {
     if (size < 1) return 0;
     /* selector byte: target = b % 3; expected cell count 6 for b < 3 (the seed
-     * meshes have 6 cells), otherwise (b / 3) % 16 */
+     * meshes have 6 cells), otherwise (b / 3) % 16; an odd b / 48: a scalar field is
+     * read with the fraction range [0, 1] (round-off within 1e-6 clipped) */
     int mode = data[0] % 3;
     long n = data[0] < 3 ? 6 : (data[0] / 3) % 16;
+    int ranged = mode == 0 && (data[0] / 48) % 2;
     data++; size--;
     if (mode < 2) {
         foam_stream s;
         if (foam_open_mem(&s, "fuzz", data, size) < 0) return 0;
         double *v = NULL;
         int ncomp = mode == 0 ? 1 : 3;
+        foam_range rg = {"fraction", "", 0, 1, 0, 0, 1e-6, 0, 0};
+        if (ranged) s.range = &rg;
         int r = foam_read_field_stream(&s, ncomp, n, &v);
         if (r < 0 && s.err[0] == 0) abort();       /* every error has a message */
         if (r == 0) { volatile double x = 0; for (long i = 0; i < n * ncomp; i++) x += v[i]; (void)x; }
+        if (r == 0 && ranged)                       /* a ranged read returns only values in range */
+            for (long i = 0; i < n; i++) if (!(v[i] >= 0 && v[i] <= 1)) abort();
         free(v);
         foam_close(&s);
         return 0;

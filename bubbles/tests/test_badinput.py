@@ -104,10 +104,10 @@ expect_error("owner length mismatch", case, [r"polyMesh/owner:\d+", r"expected %
 case = fresh("nan_ascii")
 e2 = eps.copy(); e2[17] = np.nan
 fc.write_field(case, 0, "voidfraction", e2, m)
-expect_error("NaN (ASCII)", case, [r"0/voidfraction:\d+", r"non-finite value 'nan'"])
+expect_error("NaN (ASCII)", case, [r"0/voidfraction:\d+", r"non-finite value 'nan'", r"cell 17", r"allowed range \[0, 1\]"])
 case = fresh("nan_binary", binary=True)
 fc.write_field(case, 0, "voidfraction", e2, m, binary=True)
-expect_error("NaN (binary)", case, [r"0/voidfraction: byte \d+", r"non-finite", r"entry 17"])
+expect_error("NaN (binary)", case, [r"0/voidfraction: byte \d+", r"non-finite", r"cell 17", r"allowed range \[0, 1\]"])
 
 # point label out of range
 case = fresh("bad_point")
@@ -134,6 +134,6 @@ expect_error("binary bytes in ASCII", case, [r"0/voidfraction:\d+", r"(unexpecte
 
 # option errors
 case = fresh("options")
-expect_error("threshold out of range", case, [r"-threshold 0.95 outside 0.6..0.9"], ["-threshold", "0.95"])
+expect_error("threshold out of range", case, [r"-threshold 0.95: outside the allowed range; .* must lie in \[0.6, 0.9\]"], ["-threshold", "0.95"])
 expect_error("unknown option", case, [r"unknown option '-frobnicate'"], ["-frobnicate"])
 check.done()

@@ -79,6 +79,64 @@ static void test_parser(void)
     foam_close(&s);
 }
 
+static int ranged_from(const void *text, size_t len, long n, foam_range *rg, double **out, char *err)
+{
+    foam_stream s;
+    foam_open_mem(&s, "mem", text, len);
+    s.range = rg;
+    rg->n_clipped = 0; rg->worst_clip = 0;
+    int r = foam_read_field_stream(&s, 1, n, out);
+    snprintf(err, FOAM_ERRLEN, "%s", s.err);
+    foam_close(&s);
+    return r;
+}
+
+/* foam_range: values checked as parsed, round-off clipped onto closed ends only. */
+static void test_ranges(void)
+{
+    char err[FOAM_ERRLEN];
+    double *v = NULL;
+    foam_range frac = {"gas fraction", "", 0, 1, 0, 0, 1e-6, 0, 0};
+    const char *a = "FoamFile { format ascii; class volScalarField; }\n"
+                    "internalField nonuniform List<scalar> 4(1.0000005 -4e-7 0.5\n1.5);\n";
+    CHECK(ranged_from(a, strlen(a), 4, &frac, &v, err) < 0 && strstr(err, "mem:3 (byte 109): cell 3: gas fraction 1.5")
+          && strstr(err, "[0, 1]"), "1.5 refused with line, byte, cell, range: %s", err);
+    const char *b = "FoamFile { format ascii; class volScalarField; }\n"
+                    "internalField nonuniform List<scalar> 4(1.0000005 -4e-7 0.5 1);\n";
+    CHECK(ranged_from(b, strlen(b), 4, &frac, &v, err) == 0 && frac.n_clipped == 2 && v[0] == 1 && v[1] == 0
+          && fabs(frac.worst_clip - 5e-7) < 1e-12, "round-off clipped: %ld, worst %g (%s)", frac.n_clipped,
+          frac.worst_clip, err);
+    free(v); v = NULL;
+    const char *c = "FoamFile { format ascii; class volScalarField; }\ninternalField uniform 1.1;\n";
+    CHECK(ranged_from(c, strlen(c), 3, &frac, &v, err) < 0 && strstr(err, "uniform gas fraction 1.1 (every cell)"),
+          "uniform refused: %s", err);
+    foam_range temp = {"temperature", "K", 0, 1e4, 1, 0, 0, 0, 0};
+    const char *d = "FoamFile { format ascii; class volScalarField; }\ninternalField nonuniform List<scalar> 2(300 0);\n";
+    CHECK(ranged_from(d, strlen(d), 2, &temp, &v, err) < 0 && strstr(err, "cell 1: temperature 0")
+          && strstr(err, "(0, 10000] K"), "open end: 0 K refused: %s", err);
+    const char *e = "FoamFile { format ascii; class volScalarField; }\n"
+                    "internalField nonuniform List<scalar> 2(300 1e-300);\n";
+    CHECK(ranged_from(e, strlen(e), 2, &temp, &v, err) == 0 && temp.n_clipped == 0, "open end: 1e-300 K kept: %s", err);
+    free(v); v = NULL;
+    /* binary: the byte offset of the value */
+    unsigned char bin[512];
+    const char *hd = "FoamFile { format binary; class volScalarField; arch \"LSB;label=32;scalar=64\"; }\n"
+                     "internalField nonuniform List<scalar> 3\n(";
+    size_t k = strlen(hd);
+    memcpy(bin, hd, k);
+    double vals[3] = {0.5, -0.25, NAN};
+    memcpy(bin + k, vals, 24);
+    memcpy(bin + k + 24, ");\n", 3);
+    char want[64];
+    snprintf(want, sizeof want, "mem: byte %zu: cell 1: gas fraction -0.25", k + 8);
+    CHECK(ranged_from(bin, k + 27, 3, &frac, &v, err) < 0 && strstr(err, want), "binary: %s (want %s)", err, want);
+    vals[1] = 0.25;
+    memcpy(bin + k, vals, 24);
+    snprintf(want, sizeof want, "mem: byte %zu: cell 2: non-finite value 'nan'", k + 16);
+    CHECK(ranged_from(bin, k + 27, 3, &frac, &v, err) < 0 && strstr(err, want) && strstr(err, "[0, 1]"),
+          "binary NaN with the range: %s", err);
+}
+
 /* A unit hex [0,1]^3 as a polyMesh with one cell, and a tetrahedron. */
 static void test_geometry(void)
 {
@@ -347,6 +405,7 @@ static void test_correlations(void)
 int main(void)
 {
     test_parser();
+    test_ranges();
     test_geometry();
     test_fig1();
     test_lower_vs_reference();

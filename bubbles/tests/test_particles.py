@@ -23,23 +23,7 @@ fc.write_field(case, "0.2", "voidfraction", eps, m)
 
 
 def write_particles(path, cells, Re, Nu, q, drop=None, time=0.1):
-    N = len(cells)
-    with h5py.File(path, "w") as f:
-        f.attrs["time"] = time
-        f.attrs["format_version"] = 1
-        data = {
-            "id": (np.arange(N, dtype=np.int64), "1"), "position": (np.zeros((N, 3)), "m"),
-            "velocity": (np.zeros((N, 3)), "m/s"), "diameter": (np.full(N, 125e-6), "m"),
-            "density": (np.full(N, 1680.0), "kg/m^3"), "temperature": (np.full(N, 673.0), "K"),
-            "gas_fraction": (eps[np.clip(cells, 0, n - 1)], "1"), "slip_velocity": (np.zeros(N), "m/s"),
-            "Re_p": (Re, "1"), "Nu_p": (Nu, "1"), "q_gp": (q[0], "W"), "q_pp": (q[1], "W"),
-            "q_pgp": (q[2], "W"), "q_rad": (q[3], "W"), "cell": (np.asarray(cells, np.int64), "1"),
-        }
-        for k, (v, u) in data.items():
-            if k == drop:
-                continue
-            d = f.create_dataset(k, data=v)
-            d.attrs["units"] = u
+    fc.write_particles(path, cells, Re, Nu, q, eps[np.clip(cells, 0, n - 1)], drop=drop, time=time)
 
 
 rng = np.random.default_rng(5)
