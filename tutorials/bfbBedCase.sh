@@ -55,7 +55,7 @@ bfb_mesh_and_bed()
 # The coupled run from time 0 (serial, or decomposed on np ranks and reconstructed)
 bfb_run_coupled()
 {
-    rm -rf 0 [1-9]* 0.[0-9]* processor* postProcessing DEM/restart.[0-9]*
+    rm -rf 0 [1-9]* 0.[0-9]* processor* incompleteTimes postProcessing DEM/restart.[0-9]*
     cp -r 0.orig 0
     echo "$name: running bfbReactingDEMFoam (log.bfbReactingDEMFoam)"
     if [ "$np" -gt 1 ]; then

@@ -8,9 +8,11 @@ last (bfbWriteTimes.h), and a 'startFrom latestTime' start uses the latest compl
            make bfbLatestTime choose the time before; the solver's restart says which
            times it skipped, moves them to incompleteTimes/, continues to its end time
            and leaves that time complete.
-  kill     (long) tutorials/coldBFB (quick, 2 ranks) writing every 4 steps, killed with
-           SIGKILL at random moments, several times in a row: after every kill the case
-           restarts from a complete time (the one bfbLatestTime names) and runs on.
+  kill     (long) tutorials/coldBFB (quick, 2 ranks) writing every 2 steps, killed with
+           SIGKILL (every rank at once) several times in a row, at random moments and,
+           every other time, a few milliseconds after a write began: after every kill
+           the case restarts from a complete time (the one bfbLatestTime names) and
+           runs on.
 usage: restartLatestComplete.py corrupt|kill [--trials N] [--seed S] [--keep DIR]"""
 import argparse
 import os
@@ -128,6 +130,15 @@ def kill_job(proc):
         time.sleep(0.1)
 
 
+def wait_for_new_time(case, timeout=30.0):
+    folder = os.path.join(case, "processor0")
+    seen, start = set(os.listdir(folder)), time.time()
+    while time.time() - start < timeout:
+        if set(os.listdir(folder)) - seen:
+            return
+        time.sleep(0.002)
+
+
 def check_kill(work, trials, seed):
     rng = random.Random(seed)
     case = os.path.join(work, "coldBFB")
@@ -135,12 +146,18 @@ def check_kill(work, trials, seed):
     p = subprocess.run(["./Allrun", "-np", "2", "-endTime", "0.0004", "-writeInterval", "0.0002",
                         "-noPost"], cwd=case, env=ENV)
     check(p.returncode == 0, "coldBFB settled and ran to 0.0004 s on 2 ranks")
-    set_control(case, startFrom="latestTime", endTime="1", writeControl="timeStep", writeInterval="4")
+    # writing every other step: most of the run is writing, so kills land in writes
+    set_control(case, startFrom="latestTime", endTime="1", writeControl="timeStep", writeInterval="2")
     mid_write = 0
     for trial in range(trials):
         before, delay = time.time(), rng.uniform(4.0, 25.0)
         proc = solver(case, "log.kill%d" % trial, background=True)
         time.sleep(delay)
+        if trial % 2:
+            # odd trials aim at a write: when rank 0's next time folder appears, a few
+            # milliseconds later (fields, DEM restart or marker still being written)
+            wait_for_new_time(case)
+            time.sleep(rng.uniform(0.0, 0.03))
         kill_job(proc)
         rc, t, report = latest(case)
         skipped = "skipped" in report
@@ -149,12 +166,13 @@ def check_kill(work, trials, seed):
         check(ok_time, "kill %d after %.1f s: restart time %s%s" % (
             trial + 1, time.time() - before, t,
             " (skipped: %s)" % report.splitlines()[0] if skipped else ""))
-        # the restart from it runs on: a few more steps
-        set_control(case, endTime=repr(float(t) + 0.0002))
+        # the restart from it runs on: 20 more steps of the quick variant's 2e-5 s
+        set_control(case, endTime=repr(float(t) + 20 * 2e-5))
         rc = solver(case, "log.after%d" % trial)
         log = open(os.path.join(case, "log.after%d" % trial)).read()
-        end = "%g" % (float(t) + 0.0002)
-        check(rc == 0 and ("the latest complete write time is %s" % t) in log and complete(case, end),
+        _, end, _ = latest(case)
+        check(rc == 0 and ("the latest complete write time is %s" % t) in log
+              and abs(float(end) - float(t) - 4e-4) < 1e-9,
               "the case restarts from %s and runs to %s, which is complete" % (t, end))
         set_control(case, endTime="1")
     print("kills: %d, of which %d left an incomplete latest time (a kill while writing)" %
