@@ -91,6 +91,10 @@ typedef struct {
 int bfbchem_create(bfbchem_t **out, const char *therm_path, const char *tran_path,
                    const char *mech_path);
 void bfbchem_free(bfbchem_t *chem);
+/* Which file the last failed bfbchem_create could not read or parse: 0 therm, 1 tran,
+ * 2 mechanism; -1 when none was at fault (out of memory) or the last create succeeded.
+ * For a caller that names the option or setting that chose the file. */
+int bfbchem_create_failed_file(void);
 const char *bfbchem_strerror(int code);
 /* Detailed message of the last failure on chem (or of the last failed create if NULL). */
 const char *bfbchem_last_error(const bfbchem_t *chem);
@@ -101,10 +105,13 @@ const char *bfbchem_species_name(int k); /* "CO","H2","CH4","H2O","CO2","Ar" */
 /* Case-insensitive lookup; returns the index or BFBCHEM_ESPECIES. */
 int bfbchem_species_index(const char *name);
 double bfbchem_molar_mass(const bfbchem_t *chem, int k); /* kg/mol, from the element fields */
-/* A composition "CO=0.2,H2=0.6,Ar=0.2" (entries split by commas or blanks, species in
- * any case, each at most once, fractions >= 0 summing to 1 within 1e-6) -> x[NSP], the
- * species not named 0.  BFBCHEM_EARG with the reason in msg (for example "species 'CO'
- * given twice") otherwise; the caller names its option. */
+/* A composition "CO=0.2,H2=0.6,Ar=0.2" of any length (entries split by commas or blanks,
+ * species in any case, each at most once, fractions >= 0 summing to 1 within 1e-6) -> x[NSP],
+ * the species not named 0.  BFBCHEM_EARG with the reason in msg (for example "species 'CO'
+ * given twice") otherwise; the caller names its option.  A msg of BFBCHEM_MSG_LEN holds
+ * every reason whole: an entry longer than 48 characters is quoted by its first 40 and its
+ * length. */
+#define BFBCHEM_MSG_LEN 256
 int bfbchem_parse_composition(const char *text, double x[BFBCHEM_NSP], char *msg, size_t msg_len);
 /* Validity range of the thermo data for all species, and the accepted pressure range. */
 void bfbchem_T_range(const bfbchem_t *chem, double *Tmin_K, double *Tmax_K);

@@ -35,7 +35,7 @@ struct bfb_cvode; /* CVODE work space (integrate_cvode.c), one per state dimensi
 #define BFB_CVODE_SLOTS 3 /* state dimensions 2 (isothermal), 3 (adiabatic), 4 (coupled) */
 
 struct bfbchem_s {
-  char errmsg[640];
+  char *errmsg; /* the last failure's message (allocated, NULL: none) */
   /* NASA 7-coefficient polynomials from therm.dat: [0] low range, [1] high range. */
   double nasa[BFBCHEM_NSP][2][7];
   double T_lo[BFBCHEM_NSP], T_mid[BFBCHEM_NSP], T_hi[BFBCHEM_NSP];
@@ -65,7 +65,8 @@ int bfb_fail(bfbchem_t *chem, int code, const char *fmt, ...)
     __attribute__((format(printf, 3, 4)))
 #endif
     ;
-void bfb_set_create_error(const char *msg);
+/* Moves chem's message to the global one of a failed bfbchem_create. */
+void bfb_set_create_error(bfbchem_t *chem);
 
 /* Parsers (parse.c). */
 int bfb_read_therm(bfbchem_t *c, const char *path);

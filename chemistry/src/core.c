@@ -17,22 +17,41 @@ static const char *species_names[BFBCHEM_NSP] = {"CO", "H2", "CH4", "H2O", "CO2"
 
 /* The message of the last failed bfbchem_create (no object exists to hold it). Not
  * thread-safe by design: creation happens once, at start-up. */
-static char create_errmsg[640];
+static char *create_errmsg;
 
-void bfb_set_create_error(const char *msg) {
-  snprintf(create_errmsg, sizeof create_errmsg, "%s", msg);
+/* Stands for a message that could not be allocated (never freed). */
+static char oom_errmsg[] = "out of memory while formatting the error message";
+
+/* Messages are allocated at the length they need: a path of any length, and the reason
+ * after it, reach the caller whole. */
+static void free_message(char **slot) {
+  if (*slot != oom_errmsg) free(*slot);
+  *slot = NULL;
+}
+
+static void store_message(char **slot, char *msg) {
+  free_message(slot);
+  *slot = msg ? msg : oom_errmsg;
+}
+
+void bfb_set_create_error(bfbchem_t *chem) {
+  free_message(&create_errmsg);
+  create_errmsg = chem->errmsg;
+  chem->errmsg = NULL;
 }
 
 int bfb_fail(bfbchem_t *chem, int code, const char *fmt, ...) {
-  char buf[640];
   va_list ap;
   va_start(ap, fmt);
-  vsnprintf(buf, sizeof buf, fmt, ap);
+  const int n = vsnprintf(NULL, 0, fmt, ap);
   va_end(ap);
-  if (chem)
-    memcpy(chem->errmsg, buf, sizeof buf);
-  else
-    bfb_set_create_error(buf);
+  char *msg = n >= 0 ? malloc((size_t)n + 1) : NULL;
+  if (msg) {
+    va_start(ap, fmt);
+    vsnprintf(msg, (size_t)n + 1, fmt, ap);
+    va_end(ap);
+  }
+  store_message(chem ? &chem->errmsg : &create_errmsg, msg);
   return code;
 }
 
@@ -56,7 +75,8 @@ const char *bfbchem_strerror(int code) {
 }
 
 const char *bfbchem_last_error(const bfbchem_t *chem) {
-  return chem ? chem->errmsg : create_errmsg;
+  const char *msg = chem ? chem->errmsg : create_errmsg;
+  return msg ? msg : "";
 }
 
 const char *bfbchem_data_dir(void) {
@@ -75,20 +95,33 @@ int bfbchem_species_index(const char *name) {
   return BFBCHEM_ESPECIES;
 }
 
+/* An entry (or its value) quoted in a message: whole up to 48 characters, else its first 40
+ * and its length, so that any message of bfbchem_parse_composition fits BFBCHEM_MSG_LEN. */
+#define QUOTE_LEN 96 /* 40 characters, the marks and a 20-digit length */
+static void quote(const char *s, char q[QUOTE_LEN]) {
+  const size_t n = strlen(s);
+  if (n <= 48)
+    snprintf(q, QUOTE_LEN, "'%s'", s);
+  else
+    snprintf(q, QUOTE_LEN, "'%.40s...' (%zu characters)", s, n);
+}
+
 static int composition_entry(char *tok, double x[BFBCHEM_NSP], int seen[BFBCHEM_NSP], char *msg,
                              size_t msg_len) {
-  char known[64] = "";
+  char known[64] = "", q[QUOTE_LEN];
   for (int k = 0; k < BFBCHEM_NSP; ++k)
     snprintf(known + strlen(known), sizeof known - strlen(known), "%s%s", k ? " " : "", species_names[k]);
   char *eq = strchr(tok, '=');
   if (!eq || eq == tok) {
-    snprintf(msg, msg_len, "composition entry '%s' is not SPECIES=VALUE (species: %s)", tok, known);
+    quote(tok, q);
+    snprintf(msg, msg_len, "composition entry %s is not SPECIES=VALUE (species: %s)", q, known);
     return BFBCHEM_EARG;
   }
   *eq = '\0';
   const int k = bfbchem_species_index(tok);
   if (k < 0) {
-    snprintf(msg, msg_len, "unknown species '%s'; allowed (any case): %s", tok, known);
+    quote(tok, q);
+    snprintf(msg, msg_len, "unknown species %s; allowed (any case): %s", q, known);
     return BFBCHEM_EARG;
   }
   if (seen[k]) {
@@ -98,12 +131,13 @@ static int composition_entry(char *tok, double x[BFBCHEM_NSP], int seen[BFBCHEM_
   char *end;
   errno = 0;
   const double v = strtod(eq + 1, &end);
+  quote(eq + 1, q);
   if (end != eq + 1 && !*end && !errno && v < 0.0) {
-    snprintf(msg, msg_len, "fraction of %s is negative: %s", species_names[k], eq + 1);
+    snprintf(msg, msg_len, "fraction of %s is negative: %g; allowed: [0, 1]", species_names[k], v);
     return BFBCHEM_EARG;
   }
   if (end == eq + 1 || *end || errno || !isfinite(v) || v > 1.0) {
-    snprintf(msg, msg_len, "fraction of %s is '%s', not a number in [0, 1]", species_names[k], eq + 1);
+    snprintf(msg, msg_len, "fraction of %s is %s, not a number in [0, 1]", species_names[k], q);
     return BFBCHEM_EARG;
   }
   seen[k] = 1;
@@ -140,22 +174,40 @@ int bfbchem_parse_composition(const char *text, double x[BFBCHEM_NSP], char *msg
   return BFBCHEM_SUCCESS;
 }
 
+/* The data file the last failed bfbchem_create could not read (-1: none of them). */
+static int create_failed_file = -1;
+
+int bfbchem_create_failed_file(void) { return create_failed_file; }
+
 int bfbchem_create(bfbchem_t **out, const char *therm_path, const char *tran_path,
                    const char *mech_path) {
+  create_failed_file = -1;
   if (!out) return bfb_fail(NULL, BFBCHEM_EARG, "bfbchem_create: out is NULL");
   *out = NULL;
   bfbchem_t *c = calloc(1, sizeof *c);
   if (!c) return bfb_fail(NULL, BFBCHEM_ENOMEM, "bfbchem_create: out of memory");
-  char p1[1024], p2[1024], p3[1024];
+  /* The shipped files of the data folder for the paths not given, at any length. */
+  char *shipped[3] = {NULL, NULL, NULL};
+  const char **path[3] = {&therm_path, &tran_path, &mech_path};
+  static const char *const file_name[3] = {"therm.dat", "tran.dat", "methanation.mech"};
   const char *dir = bfbchem_data_dir();
-  if (!therm_path) { snprintf(p1, sizeof p1, "%s/therm.dat", dir); therm_path = p1; }
-  if (!tran_path) { snprintf(p2, sizeof p2, "%s/tran.dat", dir); tran_path = p2; }
-  if (!mech_path) { snprintf(p3, sizeof p3, "%s/methanation.mech", dir); mech_path = p3; }
-  int rc = bfb_read_therm(c, therm_path);
-  if (rc == BFBCHEM_SUCCESS) rc = bfb_read_tran(c, tran_path);
-  if (rc == BFBCHEM_SUCCESS) rc = bfb_read_mech(c, mech_path);
+  int rc = BFBCHEM_SUCCESS;
+  for (int i = 0; i < 3 && rc == BFBCHEM_SUCCESS; ++i) {
+    if (*path[i]) continue;
+    size_t n = strlen(dir) + strlen(file_name[i]) + 2;
+    if (!(shipped[i] = malloc(n))) {
+      rc = bfb_fail(c, BFBCHEM_ENOMEM, "bfbchem_create: out of memory");
+      break;
+    }
+    snprintf(shipped[i], n, "%s/%s", dir, file_name[i]);
+    *path[i] = shipped[i];
+  }
+  if (rc == BFBCHEM_SUCCESS && (rc = bfb_read_therm(c, therm_path)) != BFBCHEM_SUCCESS) create_failed_file = 0;
+  if (rc == BFBCHEM_SUCCESS && (rc = bfb_read_tran(c, tran_path)) != BFBCHEM_SUCCESS) create_failed_file = 1;
+  if (rc == BFBCHEM_SUCCESS && (rc = bfb_read_mech(c, mech_path)) != BFBCHEM_SUCCESS) create_failed_file = 2;
+  for (int i = 0; i < 3; ++i) free(shipped[i]);
   if (rc != BFBCHEM_SUCCESS) {
-    bfb_set_create_error(c->errmsg);
+    bfb_set_create_error(c);
     free(c);
     return rc;
   }
@@ -169,6 +221,7 @@ int bfbchem_create(bfbchem_t **out, const char *therm_path, const char *tran_pat
 
 void bfbchem_free(bfbchem_t *chem) {
   if (!chem) return;
+  free_message(&chem->errmsg);
   bfb_cvode_free(chem);
   free(chem);
 }

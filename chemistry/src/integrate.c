@@ -31,6 +31,7 @@
  */
 #include "integrate_ode.h"
 
+#include <float.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -218,19 +219,28 @@ static const ros_tab_t RODAS4 = {
     {1, 1, 1, 1, 1, 1},
     4.0};
 
-static int rosenbrock(bfbchem_t *c, ode_t *o, double *y, double tend, bfbchem_stats_t *st, double N0) {
-  const ros_tab_t *tb = c->ros_method == BFBCHEM_RODAS3 ? &RODAS3 : &RODAS4;
-  const int d = o->dim, ns = tb->s;
-  const double rtol = c->rtol, atol = c->atol, gam = tb->gamma, expo = -1.0 / tb->elo;
-  enum { D = BFB_ODE_MAXDIM };
-  double f0[D], J[D * D], Mx[D * D], K[6][D], Yt[D], Ft[D], yn[D], er[D];
-  int piv[D];
-  bfb_ode_eval(o, y, f0, J);
-  double t = 0.0;
-  /* Initial step: a fraction rtol^(1/(q+1)) of the shortest depletion time n_i/|dn_i/dt| of
-   * a consumed species (and of T/|dT/dt|), the time scale on which the smooth solution
-   * changes; stiff transients faster than that are absorbed by the L-stable method or cut
-   * by the error control. Not limited by atol: the extents start at 0. */
+/* A span so short that tend |J| is below round-off: one explicit Euler step is exact to
+ * machine precision there, while the implicit stages' 1/(gamma h) overflows (a W/F of
+ * 1e-320 kg_cat s/mol made the iteration matrix "singular"). 1: y advanced, 0: integrate. */
+static int negligible_span(const ode_t *o, double *y, double tend, const double *f0, const double *J) {
+  const int d = o->dim;
+  double Jmax = 0.0, yn[BFB_ODE_MAXDIM];
+  for (int i = 0; i < d * d; ++i)
+    if (!(fabs(J[i]) <= Jmax)) Jmax = fabs(J[i]); /* NaN too: then not negligible */
+  if (!(tend * Jmax * d <= DBL_EPSILON)) return 0;
+  for (int i = 0; i < d; ++i)
+    if (!isfinite(yn[i] = y[i] + tend * f0[i])) return 0;
+  if (bfb_ode_min_amount(o, yn) < -o->ptol) return 0;
+  memcpy(y, yn, sizeof(double) * (size_t)d);
+  return 1;
+}
+
+/* Initial step: a fraction rtol^(1/(q+1)) of the shortest depletion time n_i/|dn_i/dt| of
+ * a consumed species (and of T/|dT/dt|), the time scale on which the smooth solution
+ * changes; stiff transients faster than that are absorbed by the L-stable method or cut
+ * by the error control. Not limited by atol: the extents start at 0. */
+static double initial_step(const ode_t *o, const double *y, const double *f0, double tend, double rtol,
+                           double elo) {
   double tau = 1e300;
   for (int i = 0; i < BFBCHEM_NSP - 1; ++i) {
     double n = o->n0[i] + bfb_nu[i][0] * y[0] + bfb_nu[i][1] * y[1];
@@ -240,9 +250,25 @@ static int rosenbrock(bfbchem_t *c, ode_t *o, double *y, double tend, bfbchem_st
   if (o->adiabatic && f0[2] != 0.0 && y[2] / fabs(f0[2]) < tau) tau = y[2] / fabs(f0[2]);
   double h = tend;
   if (tau < 1e300) {
-    double h0 = 0.5 * tau * pow(rtol, 1.0 / (tb->elo + 1.0));
+    double h0 = 0.5 * tau * pow(rtol, 1.0 / (elo + 1.0));
     if (h0 < h) h = h0;
   }
+  return h;
+}
+
+static int rosenbrock(bfbchem_t *c, ode_t *o, double *y, double tend, bfbchem_stats_t *st, double N0) {
+  const ros_tab_t *tb = c->ros_method == BFBCHEM_RODAS3 ? &RODAS3 : &RODAS4;
+  const int d = o->dim, ns = tb->s;
+  const double rtol = c->rtol, atol = c->atol, gam = tb->gamma, expo = -1.0 / tb->elo;
+  enum { D = BFB_ODE_MAXDIM };
+  double f0[D], J[D * D], Mx[D * D], K[6][D], Yt[D], Ft[D], yn[D], er[D];
+  int piv[D];
+  bfb_ode_eval(o, y, f0, J);
+  if (negligible_span(o, y, tend, f0, J)) {
+    st->steps++;
+    return BFBCHEM_SUCCESS;
+  }
+  double t = 0.0, h = initial_step(o, y, f0, tend, rtol, tb->elo);
   int last_rejected = 0;
   while (t < tend) {
     if (st->steps + st->rejected >= c->max_steps)

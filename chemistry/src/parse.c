@@ -20,10 +20,11 @@ static void rstrip(char *s) {
 }
 
 /* fgets that does not split a line longer than the buffer silently into two (which made
- * the rest of the line parse as a new one, with wrong line numbers in later errors).
- * 1: a line was read, 0: end of file, -1: the line is too long. */
+ * the rest of the line parse as a new one, with wrong line numbers in later errors), and
+ * that tells a read error (a folder given as a file) from the end of the file.
+ * 1: a line was read, 0: end of file, -1: the line is too long, -2: read error. */
 static int get_line(char *buf, int size, FILE *f) {
-  if (!fgets(buf, size, f)) return 0;
+  if (!fgets(buf, size, f)) return ferror(f) ? -2 : 0;
   size_t n = strlen(buf);
   if (n + 1 == (size_t)size && buf[n - 1] != '\n') {
     int ch = getc(f);
@@ -33,7 +34,12 @@ static int get_line(char *buf, int size, FILE *f) {
   }
   return 1;
 }
-#define TOO_LONG_MSG "%s:%d: line longer than %d characters"
+
+/* The failure of get_line's -1 or -2 at line lineno. */
+static int line_failure(bfbchem_t *c, const char *path, int lineno, int gl) {
+  if (gl == -2) return bfb_fail(c, BFBCHEM_EIO, "%s:%d: cannot read: %s", path, lineno, strerror(errno));
+  return bfb_fail(c, BFBCHEM_EPARSE, "%s:%d: line longer than %d characters", path, lineno, LINE_MAX_CHARS - 2);
+}
 
 /* Copy columns [a, b) (0-based) of a fixed-format line, blank-padded when short. */
 static void cols(const char *line, size_t a, size_t b, char *out) {
@@ -74,7 +80,7 @@ int bfb_read_therm(bfbchem_t *c, const char *path) {
   for (int gl; (gl = get_line(line, (int)sizeof line, f)) != 0;) {
     ++lineno;
     if (gl < 0) {
-      rc = bfb_fail(c, BFBCHEM_EPARSE, TOO_LONG_MSG, path, lineno, LINE_MAX_CHARS - 2);
+      rc = line_failure(c, path, lineno, gl);
       goto done;
     }
     rstrip(line);
@@ -147,7 +153,7 @@ int bfb_read_therm(bfbchem_t *c, const char *path) {
       }
       ++lineno;
       if (glr < 0) {
-        rc = bfb_fail(c, BFBCHEM_EPARSE, TOO_LONG_MSG, path, lineno, LINE_MAX_CHARS - 2);
+        rc = line_failure(c, path, lineno, glr);
         goto done;
       }
       rstrip(line);
@@ -213,7 +219,7 @@ int bfb_read_tran(bfbchem_t *c, const char *path) {
   for (int gl; (gl = get_line(line, (int)sizeof line, f)) != 0;) {
     ++lineno;
     if (gl < 0) {
-      rc = bfb_fail(c, BFBCHEM_EPARSE, TOO_LONG_MSG, path, lineno, LINE_MAX_CHARS - 2);
+      rc = line_failure(c, path, lineno, gl);
       goto done;
     }
     char *bang = strchr(line, '!');
@@ -223,9 +229,10 @@ int bfb_read_tran(bfbchem_t *c, const char *path) {
     while (isspace((unsigned char)*p)) ++p;
     if (*p == '\0') continue;
     if (strncasecmp(p, "END", 3) == 0 && (p[3] == '\0' || isspace((unsigned char)p[3]))) break;
-    char name[32];
-    int nch = 0;
-    if (sscanf(p, "%31s%n", name, &nch) != 1) continue;
+    /* The name at any length: longer than any species of ours, it is one to skip. */
+    const int nch = (int)strcspn(p, " \t\v\f");
+    char name[32] = "";
+    if ((size_t)nch < sizeof name) memcpy(name, p, (size_t)nch);
     double v[6];
     char *q = p + nch;
     for (int i = 0; i < 6; ++i) {
@@ -233,7 +240,7 @@ int bfb_read_tran(bfbchem_t *c, const char *path) {
       errno = 0;
       v[i] = strtod(q, &end);
       if (end == q || errno != 0 || !isfinite(v[i])) {
-        rc = bfb_fail(c, BFBCHEM_EPARSE, "%s:%d: species %s: expected 6 numbers (geometry, eps/k, sigma, dipole, polarizability, Zrot), field %d is bad", path, lineno, name, i + 1);
+        rc = bfb_fail(c, BFBCHEM_EPARSE, "%s:%d: species %.*s: expected 6 numbers (geometry, eps/k, sigma, dipole, polarizability, Zrot), field %d is bad", path, lineno, nch, p, i + 1);
         goto done;
       }
       q = end;
@@ -298,7 +305,7 @@ int bfb_read_mech(bfbchem_t *c, const char *path) {
   for (int gl; (gl = get_line(line, (int)sizeof line, f)) != 0;) {
     ++lineno;
     if (gl < 0) {
-      rc = bfb_fail(c, BFBCHEM_EPARSE, TOO_LONG_MSG, path, lineno, LINE_MAX_CHARS - 2);
+      rc = line_failure(c, path, lineno, gl);
       goto done;
     }
     char *hash = strchr(line, '#');
@@ -307,9 +314,15 @@ int bfb_read_mech(bfbchem_t *c, const char *path) {
     char *p = line;
     while (isspace((unsigned char)*p)) ++p;
     if (*p == '\0') continue;
+    /* The keyword at any length: longer than any of ours, it is an unknown one. */
+    const size_t nch = strcspn(p, " \t\v\f");
+    if (nch >= 64) {
+      rc = bfb_fail(c, BFBCHEM_EPARSE, "%s:%d: unknown keyword '%.*s'", path, lineno, (int)nch, p);
+      goto done;
+    }
     char key[64];
-    int nch = 0;
-    if (sscanf(p, "%63s%n", key, &nch) != 1) continue;
+    memcpy(key, p, nch);
+    key[nch] = '\0';
     char *rest = p + nch;
     double v[2];
     int idx = -1;

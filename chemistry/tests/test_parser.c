@@ -2,6 +2,7 @@
  * the file, the line and (for the mechanism file) the keyword. */
 #include "check.h"
 
+#include <stdlib.h>
 #include <string.h>
 #include <unistd.h>
 
@@ -57,6 +58,72 @@ static void expect_mech_error(const char *what, const char *text, int code, cons
   if (must1) CHECK(strstr(msg, must1) != NULL, "%s: '%s' in: %s", what, must1, msg);
   if (must2) CHECK(strstr(msg, must2) != NULL, "%s: '%s' in: %s", what, must2, msg);
   bfbchem_free(c);
+}
+
+/* Messages of any length reach the caller whole (a path of thousands of characters, and
+ * the reason after it); a folder given as a file is a read error, not an empty file;
+ * bfbchem_create_failed_file names the file at fault. */
+static void long_names_and_read_errors(void) {
+  static char path[3100], name[160], line[400];
+  memset(path, 0, sizeof path);
+  snprintf(path, sizeof path, "%s/", dir);
+  for (size_t n = strlen(path); n < 3000; ++n) path[n] = n % 100 == 99 ? '/' : 'd';
+  bfbchem_t *c = NULL;
+  int rc = bfbchem_create(&c, path, NULL, NULL);
+  const char *msg = bfbchem_last_error(NULL);
+  CHECK(rc == BFBCHEM_EIO && strncmp(msg, path, strlen(path)) == 0 && strstr(msg, ": cannot open thermo file: "),
+        "long therm path named whole: %.80s...", msg);
+  CHECK(bfbchem_create_failed_file() == 0, "failed file: therm");
+  const char *old = getenv("BFBCHEM_DATA_DIR");
+  char *saved = old ? strdup(old) : NULL;
+  setenv("BFBCHEM_DATA_DIR", path, 1);
+  rc = bfbchem_create(&c, BFBCHEM_TEST_DATA_DIR "/therm.dat", NULL, BFBCHEM_TEST_DATA_DIR "/methanation.mech");
+  msg = bfbchem_last_error(NULL);
+  CHECK(rc == BFBCHEM_EIO && strncmp(msg, path, strlen(path)) == 0 && strstr(msg, "/tran.dat: cannot open transport file"),
+        "long data folder named whole: ...%s", msg + strlen(path) - 20);
+  CHECK(bfbchem_create_failed_file() == 1, "failed file: tran");
+  if (saved) setenv("BFBCHEM_DATA_DIR", saved, 1); else unsetenv("BFBCHEM_DATA_DIR");
+  free(saved);
+  rc = bfbchem_create(&c, BFBCHEM_TEST_DATA_DIR "/therm.dat", BFBCHEM_TEST_DATA_DIR "/tran.dat", dir);
+  msg = bfbchem_last_error(NULL);
+  printf("%-28s -> %s\n", "folder as mechanism", msg);
+  CHECK(rc == BFBCHEM_EIO && strstr(msg, ":1: cannot read: Is a directory") && bfbchem_create_failed_file() == 2,
+        "folder as mechanism: %s", msg);
+  /* a keyword or species name longer than the reader's buffers is named whole */
+  memset(name, 'k', 150);
+  name[150] = '\0';
+  snprintf(line, sizeof line, "%s 1 2", name);
+  expect_mech_error("150-character keyword", mech_variant(find_line("T_ref"), line), BFBCHEM_EPARSE, name, "unknown keyword");
+  memset(name, 'N', 150);
+  snprintf(line, sizeof line, "AR 0 136.5 3.33 0 0 0\n%s 2 141.4 x 0 2.6 13\n", name);
+  rc = bfbchem_create(&c, BFBCHEM_TEST_DATA_DIR "/therm.dat", write_file("long_tran.dat", line), NULL);
+  msg = bfbchem_last_error(NULL);
+  CHECK(rc == BFBCHEM_EPARSE && strstr(msg, "long_tran.dat:2: species ") && strstr(msg, name), "long species name: %s", msg);
+  CHECK_RC(bfbchem_create(&c, NULL, NULL, NULL));
+  CHECK(bfbchem_create_failed_file() == -1, "no failed file after a success");
+  bfbchem_free(c);
+}
+
+/* Entries longer than 48 characters are quoted by their first 40 and their length, so that
+ * every reason fits BFBCHEM_MSG_LEN whole. */
+static void long_composition_entries(void) {
+  static char text[20000];
+  char msg[BFBCHEM_MSG_LEN];
+  double x[BFBCHEM_NSP];
+  snprintf(text, sizeof text, "CO=0.2,H2=0.6,Ar=0.2,");
+  size_t n = strlen(text);
+  memset(text + n, 'Q', 10000);
+  strcpy(text + n + 10000, "=0");
+  CHECK(bfbchem_parse_composition(text, x, msg, sizeof msg) == BFBCHEM_EARG &&
+            strstr(msg, "unknown species 'QQQQQQQQQQQQQQQQQQQQQQQQQQQQQQQQQQQQQQQQ...' (10000 characters); allowed (any case): "
+                        "CO H2 CH4 H2O CO2 Ar"),
+        "long species: %s", msg);
+  snprintf(text, sizeof text, "H2=1,CO=");
+  memset(text + 8, '7', 5000);
+  text[5008] = '\0';
+  CHECK(bfbchem_parse_composition(text, x, msg, sizeof msg) == BFBCHEM_EARG &&
+            strstr(msg, "fraction of CO is '7777777777777777777777777777777777777777...' (5000 characters), not a number in [0, 1]"),
+        "long value: %s", msg);
 }
 
 int main(void) {
@@ -153,7 +220,7 @@ int main(void) {
       {"CO=0.2,co=0.8", "species 'CO' given twice"},
       {"Xe=1", "unknown species 'Xe'; allowed (any case): CO H2 CH4 H2O CO2 Ar"},
       {"CO=abc,H2=1", "fraction of CO is 'abc', not a number in [0, 1]"},
-      {"CO=-0.1,H2=1.1", "fraction of CO is negative: -0.1"},
+      {"CO=-0.1,H2=1.1", "fraction of CO is negative: -0.1; allowed: [0, 1]"},
       {"CO=nan,H2=1", "fraction of CO is 'nan'"},
       {"CO=0.5,H2=0.4", "fractions sum to 0.9, not 1 (tolerance 1e-6)"},
       {" , ", "no species given"},
@@ -164,6 +231,8 @@ int main(void) {
     rc = bfbchem_parse_composition(bad_comp[i].text, x, msg, sizeof msg);
     CHECK(rc == BFBCHEM_EARG && strstr(msg, bad_comp[i].msg), "'%s' -> '%s'", bad_comp[i].text, msg);
   }
+  long_names_and_read_errors();
+  long_composition_entries();
   snprintf(cmd, sizeof cmd, "rm -rf %s", dir);
   if (system(cmd) != 0) return 2;
   return test_finish("test_parser");
