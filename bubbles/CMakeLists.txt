@@ -77,9 +77,9 @@ if(BFB_CLANG)
   add_custom_target(bubbles_fuzz_parser ALL DEPENDS ${FUZZ_BIN})
   # Short regression run over the seed corpus (unit) and a real fuzzing campaign (long).
   bfb_add_test(NAME bubbles_fuzz_seeds LABEL unit
-    COMMAND ${BFB_PYTHON} ${BT}/run_fuzz.py ${FUZZ_BIN} ${BT}/fuzz_corpus ${CMAKE_CURRENT_BINARY_DIR}/fuzz_seeds 0)
+    COMMAND ${BFB_PYTHON} ${PROJECT_SOURCE_DIR}/tests/python/run_fuzz.py ${FUZZ_BIN} ${BT}/fuzz_corpus ${CMAKE_CURRENT_BINARY_DIR}/fuzz_seeds 0)
   bfb_add_test(NAME bubbles_fuzz LABEL long TIMEOUT 1800
-    COMMAND ${BFB_PYTHON} ${BT}/run_fuzz.py ${FUZZ_BIN} ${BT}/fuzz_corpus ${CMAKE_CURRENT_BINARY_DIR}/fuzz_long 1200)
+    COMMAND ${BFB_PYTHON} ${PROJECT_SOURCE_DIR}/tests/python/run_fuzz.py ${FUZZ_BIN} ${BT}/fuzz_corpus ${CMAKE_CURRENT_BINARY_DIR}/fuzz_long 1200)
 else()
   message(STATUS "bubbles: clang not found; fuzz tests not registered (apt-get install clang)")
 endif()

@@ -42,7 +42,8 @@ bfbchem_setup_target(bfbchem)
 set_target_properties(bfbchem PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION 0
                       PUBLIC_HEADER include/bfbchem.h)
 
-add_executable(bfbChem tools/bfbChem.c)
+set(BFBCHEM_CLI_SOURCES tools/bfbChem.c tools/bfbchem_cli_options.c tools/bfbchem_cli_run.c)
+add_executable(bfbChem ${BFBCHEM_CLI_SOURCES})
 target_link_libraries(bfbChem PRIVATE bfbchem)
 
 # ---- sanitizer build: the same sources and tests under ASan + UBSan ------------------
@@ -53,7 +54,7 @@ if(BFB_CHEM_SANITIZE)
   bfbchem_setup_target(bfbchem_san)
   target_compile_options(bfbchem_san PRIVATE ${BFBCHEM_SAN_FLAGS})
   target_link_options(bfbchem_san PUBLIC -fsanitize=address,undefined)
-  add_executable(bfbChem_san tools/bfbChem.c)
+  add_executable(bfbChem_san ${BFBCHEM_CLI_SOURCES})
   target_compile_options(bfbChem_san PRIVATE ${BFBCHEM_SAN_FLAGS})
   target_link_libraries(bfbChem_san PRIVATE bfbchem_san)
 endif()
@@ -100,6 +101,38 @@ if(BFB_CHEM_SANITIZE)
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_cli.sh $<TARGET_FILE:bfbChem_san> ${BFB_PYTHON}
             $<TARGET_FILE:bfbchem>
     ENVIRONMENT ${BFBCHEM_SAN_ENV})
+endif()
+
+# bfbChem's command line run on bad input: every case must end in a named error.
+bfb_add_test(NAME chem_cli_badinput LABEL unit
+  COMMAND ${BFB_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_cli_badinput.py $<TARGET_FILE:bfbChem>
+          ${BFBCHEM_DATA_DIR})
+
+# libFuzzer target of bfbChem's command line, built with Debian's clang (the project
+# compiler may be gcc) from the same sources, without the CVODE backend (bfbChem does not
+# use it). A short replay of the seeds (unit) and a fuzzing campaign (long).
+find_program(BFB_CLANG NAMES clang clang-14)
+if(BFB_CLANG)
+  set(CHEM_FUZZ_SRC tests/fuzz_cli.c tools/bfbchem_cli_options.c tools/bfbchem_cli_run.c ${BFBCHEM_SOURCES})
+  set(CHEM_FUZZ_BIN ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}/chem_fuzz_cli)
+  add_custom_command(OUTPUT ${CHEM_FUZZ_BIN}
+    COMMAND ${BFB_CLANG} -std=c11 -g -O1 -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined
+            -D_POSIX_C_SOURCE=200809L "-DBFBCHEM_DEFAULT_DATA_DIR=\"${BFBCHEM_DATA_DIR}\""
+            "-DBFBCHEM_FUZZ_DATA_DIR=\"${BFBCHEM_DATA_DIR}\"" -Iinclude -Isrc -Itools ${CHEM_FUZZ_SRC} -lm
+            -o ${CHEM_FUZZ_BIN}
+    DEPENDS ${CHEM_FUZZ_SRC} include/bfbchem.h src/bfbchem_internal.h src/integrate_ode.h tools/bfbchem_cli.h
+    WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}
+    COMMENT "libFuzzer target chem_fuzz_cli (clang)" VERBATIM)
+  add_custom_target(chem_fuzz_cli ALL DEPENDS ${CHEM_FUZZ_BIN})
+  set(CHEM_FUZZ_OPTIONS -dict=${CMAKE_CURRENT_SOURCE_DIR}/tests/fuzz_cli.dict -max_len=4096)
+  bfb_add_test(NAME chem_fuzz_cli_seeds LABEL unit
+    COMMAND ${BFB_PYTHON} ${PROJECT_SOURCE_DIR}/tests/python/run_fuzz.py ${CHEM_FUZZ_BIN}
+            ${CMAKE_CURRENT_SOURCE_DIR}/tests/fuzz_corpus ${CMAKE_CURRENT_BINARY_DIR}/fuzz_seeds 0 ${CHEM_FUZZ_OPTIONS})
+  bfb_add_test(NAME chem_fuzz_cli LABEL long TIMEOUT 1800
+    COMMAND ${BFB_PYTHON} ${PROJECT_SOURCE_DIR}/tests/python/run_fuzz.py ${CHEM_FUZZ_BIN}
+            ${CMAKE_CURRENT_SOURCE_DIR}/tests/fuzz_corpus ${CMAKE_CURRENT_BINARY_DIR}/fuzz_long 1200 ${CHEM_FUZZ_OPTIONS})
+else()
+  message(STATUS "chemistry: clang not found; chem_fuzz_cli not registered (apt-get install clang)")
 endif()
 
 # OpenFOAM's chemkinToFoam reads the shipped chem.inp + therm.dat (when OpenFOAM is installed).

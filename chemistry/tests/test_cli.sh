@@ -165,5 +165,26 @@ bad "missing -T" "$BIN" rates -p 101325 -X $FEED
 bad "not a number" "$BIN" rates -T hot -p 101325 -X $FEED
 bad "exactly one of -X and -Y" "$BIN" rates -T 673 -p 101325 -X $FEED -Y $FEED
 bad "cannot open" "$BIN" rates -T 673 -p 101325 -X $FEED --mech /nonexistent.mech
+# a W/F so small that nothing reacts (subnormal, found by the fuzz target): the feed, not a
+# "singular iteration matrix"
+for wf in 5e-324 1e-310 1e-300; do
+  ok "$BIN" pfr -T 675 -p 115 -X $FEED --W-over-F $wf && [ "$(val CO)" = 0.2 ] && [ "$(val H2)" = 0.6 ] && [ "$(val Ar)" = 0.2 ] \
+    || { echo "FAIL: pfr --W-over-F $wf"; cat "$tmp/out"; fail=1; }
+done
+# sutherland takes the data options of the other modes (and --output): the same fit from
+# the shipped files named by --data or one by one
+DATA="$(cd "$(dirname "$0")/../data" && pwd)"
+fit() { grep -v '^//   bfbChem' "$1"; }  # without the comment line echoing the command
+ok "$BIN" sutherland && cp "$tmp/out" "$tmp/suth.txt"
+ok "$BIN" sutherland --data "$DATA" && { cmp -s <(fit "$tmp/out") <(fit "$tmp/suth.txt") || { echo "FAIL: sutherland --data"; fail=1; }; }
+ok "$BIN" sutherland --therm "$DATA/therm.dat" --tran "$DATA/tran.dat" --mech "$DATA/methanation.mech" --output "$tmp/case/transportProperties" && {
+  cmp -s <(fit "$tmp/case/transportProperties") <(fit "$tmp/suth.txt") && [ ! -s "$tmp/out" ] || { echo "FAIL: sutherland --therm/--tran/--mech/--output"; fail=1; }
+}
+ok "$BIN" sutherland --Tmin 400 --Tmax 900 && grep -q '^// over 400-900 K' "$tmp/out" || { echo "FAIL: sutherland range"; fail=1; }
+bad "^bfbChem: error: --tran: /nonexistent/tran.dat: cannot open transport file" "$BIN" sutherland --tran /nonexistent/tran.dat
+bad "^bfbChem: error: --Tmin 300 K and --Tmax 300.000000000001 K: the fit range must be at least 10 K wide" \
+    "$BIN" sutherland --Tmin 300 --Tmax 300.000000000001
+bad "^bfbChem: error: -T is for equilibrium, rates, pfr and transport only" "$BIN" sutherland -T 673
+bad "^bfbChem: error: -T given twice" "$BIN" rates -T 673 -p 101325 -X $FEED -T 700
 [ $fail -eq 0 ] && echo "test_cli: all passed" || echo "test_cli: FAILED"
 exit $fail
