@@ -11,17 +11,23 @@ endif()
 # C kernels: no LIGGGHTS dependency, unit-tested on their own.
 # The LSD contact's parameters and phi of the exact steps come from libbfbphysics.
 add_library(bfbliggghtskernels STATIC
+  kernels/args/bfbFixArgs.c
+  kernels/args/bfbExchangeArgs.c
+  kernels/args/bfbContactLsdArgs.c
+  kernels/args/bfbHeatGranArgs.c
+  kernels/exchange/bfbExchangeInputs.c
   kernels/exchange/bfbRelaxation.c
   kernels/heat/bfbHeat.c
   kernels/heat/bfbHeatPairs.c
   kernels/heat/bfbPairList.c)
-target_include_directories(bfbliggghtskernels PUBLIC kernels/exchange kernels/heat)
+target_include_directories(bfbliggghtskernels PUBLIC kernels/args kernels/exchange kernels/heat)
 target_link_libraries(bfbliggghtskernels PUBLIC bfbphysics m)
 
 # The styles and their registration: one shared library, used by liggghtsBFB and by
 # the coupled solver (which calls bfbRegisterStyles on its in-process instance).
 add_library(bfbliggghts SHARED
   launcher/bfbRegisterStyles.cpp
+  styles/bfbStyleError.cpp
   styles/fix_contact_lsd.cpp
   styles/fix_bfb_exchange.cpp
   styles/fix_heat_gran_bfb.cpp)

@@ -1,16 +1,24 @@
 #include "fix_bfb_exchange.h"
 
+#include "bfbStyleError.h"
+
 #include "atom.h"
 #include "comm.h"
 #include "error.h"
 #include "fix_property_atom.h"
 #include "fix_property_global.h"
+#include "input.h"
 #include "modify.h"
 #include "random_park.h"
 #include "update.h"
 
+extern "C" {
+#include "bfbExchangeInputs.h"
+#include "bfbFixArgs.h"
+}
 
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <mpi.h>
@@ -41,27 +49,6 @@ const char *const FixBfbExchange::impulseName = "bfbExchangeImpulse";
 const char *const FixBfbExchange::heatName = "bfbExchangeHeat";
 
 namespace {
-
-double number(Error *error, const char *value, const char *key, bool nonNegative)
-{
-    char *end = nullptr;
-    const double x = std::strtod(value, &end);
-    if (end == value || *end != '\0' || !std::isfinite(x) || (nonNegative && x < 0.0)) {
-        std::string msg = std::string("fix bfb/exchange: keyword '") + key + "' needs a "
-                          + (nonNegative ? "non-negative " : "") + "number, got '" + value + "'";
-        error->all(FLERR, msg.c_str());
-    }
-    return x;
-}
-
-bool yesNo(Error *error, const char *value, const char *key)
-{
-    if (!std::strcmp(value, "yes")) return true;
-    if (!std::strcmp(value, "no")) return false;
-    std::string msg = std::string("fix bfb/exchange: keyword '") + key + "' takes yes or no, got '" + value + "'";
-    error->all(FLERR, msg.c_str());
-    return false;
-}
 
 // The (K, m, r) of the atom before in a loop, with its factor row and coefficients: where
 // consecutive atoms share them (constant K and one particle size, as in stand-alone runs)
@@ -98,72 +85,41 @@ FixBfbExchange::FixBfbExchange(LAMMPS *lmp, int narg, char **arg)
     : Fix(lmp, narg, arg), momentum_(true), heat_(false), explicit_(false), fixedParticles_(false),
       selfIntegrate_(true),
       dragCoefficient_(0.0),
-      gasTemperature_(0.0), hA_(0.0), noiseVariance_(0.0), random_(nullptr), seed_(nullptr),
+      gasTemperature_(0.0), hA_(0.0), noiseVariance_(0.0), random_(nullptr), checkInInitialIntegrate_(false),
       fixK_(nullptr), fixU_(nullptr), fixFp_(nullptr), fixTg_(nullptr), fixHA_(nullptr),
       fixImpulse_(nullptr), fixHeat_(nullptr), fixVStart_(nullptr), fixFStart_(nullptr),
       fixMomentumCache_(nullptr), fixHeatCache_(nullptr), fixTemp_(nullptr), fixHeatFlux_(nullptr), fixCapacity_(nullptr), totalsValid_(false)
 {
-    for (int k = 0; k < 3; ++k) gasVelocity_[k] = pressureForce_[k] = 0.0;
     cacheDt_ = -1.0;
-    if (!atom->rmass_flag) error->all(FLERR, "fix bfb/exchange needs per-atom mass (atom_style granular/sphere)");
-    int i = 3;
-    auto need = [&](int n, const char *key) {
-        if (i + n >= narg) {
-            std::string msg = std::string("fix bfb/exchange: keyword '") + key + "' needs "
-                              + std::to_string(n) + " value(s)";
-            error->all(FLERR, msg.c_str());
-        }
-    };
-    while (i < narg) {
-        const char *key = arg[i];
-        if (!std::strcmp(key, "momentum")) {
-            need(1, key); momentum_ = yesNo(error, arg[i + 1], key); i += 2;
-        } else if (!std::strcmp(key, "heat")) {
-            need(1, key); heat_ = yesNo(error, arg[i + 1], key); i += 2;
-        } else if (!std::strcmp(key, "integrator")) {
-            need(1, key);
-            if (!std::strcmp(arg[i + 1], "exact")) explicit_ = false;
-            else if (!std::strcmp(arg[i + 1], "explicit")) explicit_ = true;
-            else error->all(FLERR, "fix bfb/exchange: keyword 'integrator' takes exact or explicit");
-            i += 2;
-        } else if (!std::strcmp(key, "particles")) {
-            need(1, key);
-            if (!std::strcmp(arg[i + 1], "moving")) fixedParticles_ = false;
-            else if (!std::strcmp(arg[i + 1], "fixed")) fixedParticles_ = true;
-            else error->all(FLERR, "fix bfb/exchange: keyword 'particles' takes moving or fixed");
-            i += 2;
-        } else if (!std::strcmp(key, "drag_coefficient")) {
-            need(1, key); dragCoefficient_ = number(error, arg[i + 1], key, true); i += 2;
-        } else if (!std::strcmp(key, "gas_velocity") || !std::strcmp(key, "pressure_force")) {
-            need(3, key);
-            double *target = !std::strcmp(key, "gas_velocity") ? gasVelocity_ : pressureForce_;
-            for (int k = 0; k < 3; ++k) target[k] = number(error, arg[i + 1 + k], key, false);
-            i += 4;
-        } else if (!std::strcmp(key, "gas_temperature")) {
-            need(1, key); gasTemperature_ = number(error, arg[i + 1], key, true); i += 2;
-        } else if (!std::strcmp(key, "hA")) {
-            need(1, key); hA_ = number(error, arg[i + 1], key, true); i += 2;
-        } else if (!std::strcmp(key, "noise")) {
-            need(2, key);
-            noiseVariance_ = number(error, arg[i + 1], key, true);
-            const int seed = std::atoi(arg[i + 2]);
-            if (seed <= 0) error->all(FLERR, "fix bfb/exchange: keyword 'noise' needs a positive integer seed");
-            seed_ = new char[std::strlen(arg[i + 2]) + 1];
-            std::strcpy(seed_, arg[i + 2]);
-            i += 3;
-        } else {
-            std::string msg = std::string("fix bfb/exchange: unknown keyword '") + key
-                              + "'; allowed: momentum heat integrator drag_coefficient gas_velocity "
-                                "pressure_force gas_temperature hA noise particles";
-            error->all(FLERR, msg.c_str());
-        }
+    if (!atom->rmass_flag) bfbFailAll(lmp, FLERR, "fix bfb/exchange needs per-atom mass (atom_style granular/sphere)");
+    // One exchange fix: it integrates its group and owns the per-atom properties
+    // (bfbDragCoefficient, ...) by their names; the coupling finds it by its style.
+    bfbRefuseSecondInstance(lmp, this, "it owns the per-atom exchange properties bfbDragCoefficient etc. and "
+                                       "integrates its group; the coupling feeds one");
+    bfb_exchange_args a;
+    char message[BFB_ARGS_MESSAGE_SIZE];
+    if (bfb_exchange_args_parse(narg - 3, arg + 3, comm->nprocs, !input->seed_check_throw_error(), &a, message,
+                                sizeof message))
+        bfbFailAll(lmp, FLERR, message);
+    momentum_ = a.momentum;
+    heat_ = a.heat;
+    explicit_ = a.explicit_integrator;
+    fixedParticles_ = a.fixed_particles;
+    dragCoefficient_ = a.drag_coefficient;
+    for (int k = 0; k < 3; ++k) {
+        gasVelocity_[k] = a.gas_velocity[k];
+        pressureForce_[k] = a.pressure_force[k];
     }
-    if (!momentum_ && !heat_) error->all(FLERR, "fix bfb/exchange: both momentum and heat are off");
-    if (noiseVariance_ > 0.0 && !momentum_) error->all(FLERR, "fix bfb/exchange: 'noise' needs momentum yes");
-    if (noiseVariance_ > 0.0 && explicit_) error->all(FLERR, "fix bfb/exchange: 'noise' needs integrator exact");
-    if (fixedParticles_ && (explicit_ || noiseVariance_ > 0.0))
-        error->all(FLERR, "fix bfb/exchange: 'particles fixed' takes neither 'integrator explicit' nor 'noise'");
-    if (noiseVariance_ > 0.0) random_ = new RanPark(lmp, seed_, true);
+    gasTemperature_ = a.gas_temperature;
+    hA_ = a.heat_transfer_coefficient;
+    noiseVariance_ = a.noise_variance;
+    if (noiseVariance_ > 0.0) {
+        // the parser has checked the seed against RanPark's rule: it cannot stop here
+        char seed[16];
+        std::snprintf(seed, sizeof seed, "%d", a.seed);
+        random_ = new RanPark(lmp, seed, true);
+    }
+    checkInInitialIntegrate_ = momentum_ && !explicit_ && !fixedParticles_;
     // Until init() has seen the other fixes: it may integrate the particles itself.
     if (momentum_ && !explicit_ && !fixedParticles_) time_integrate = 1;
 
@@ -174,11 +130,7 @@ FixBfbExchange::FixBfbExchange(LAMMPS *lmp, int narg, char **arg)
     for (double &t : totals_) t = 0.0;
 }
 
-FixBfbExchange::~FixBfbExchange()
-{
-    delete random_;
-    delete[] seed_;
-}
+FixBfbExchange::~FixBfbExchange() { delete random_; }
 
 int FixBfbExchange::setmask()
 {
@@ -244,11 +196,11 @@ void FixBfbExchange::init()
         for (int f = 0; f < modify->nfix; ++f)
             if (!std::strncmp(modify->fix[f]->style, "nve", 3)) nve = f;
         if (nve > me)
-            error->all(FLERR, "fix bfb/exchange: define it after the integrator ('fix ... nve/sphere'), "
+            bfbFailAll(lmp, FLERR, "fix bfb/exchange: define it after the integrator ('fix ... nve/sphere'), "
                               "or leave the integrator out: bfb/exchange integrates the particles itself");
         selfIntegrate_ = nve < 0;
         if (selfIntegrate_ && (!atom->omega || !atom->torque || !atom->radius))
-            error->all(FLERR, "fix bfb/exchange: integrating the particles itself needs atom_style "
+            bfbFailAll(lmp, FLERR, "fix bfb/exchange: integrating the particles itself needs atom_style "
                               "granular/sphere (omega, torque, radius)");
     }
     if (momentum_ && explicit_) {
@@ -256,13 +208,13 @@ void FixBfbExchange::init()
         for (int f = 0; f < me; ++f)
             if (!std::strncmp(modify->fix[f]->style, "nve", 3)) nve = true;
         if (!nve)
-            error->all(FLERR, "fix bfb/exchange: 'integrator explicit' only adds a force: it needs "
+            bfbFailAll(lmp, FLERR, "fix bfb/exchange: 'integrator explicit' only adds a force: it needs "
                               "'fix ... nve/sphere' before it");
     }
     if (heat_) {
         for (int f = me + 1; f < modify->nfix; ++f)
             if (!std::strncmp(modify->fix[f]->style, "heat/gran", 9))
-                error->all(FLERR, "fix bfb/exchange: define it after the heat fixes (heat/gran/...)");
+                bfbFailAll(lmp, FLERR, "fix bfb/exchange: define it after the heat fixes (heat/gran/...)");
         fixTemp_ = static_cast<FixPropertyAtom *>(
             modify->find_fix_property("Temp", "property/atom", "scalar", 0, 0, style, false));
         fixHeatFlux_ = static_cast<FixPropertyAtom *>(
@@ -270,10 +222,10 @@ void FixBfbExchange::init()
         fixCapacity_ = static_cast<FixPropertyGlobal *>(
             modify->find_fix_property("thermalCapacity", "property/global", "peratomtype", 0, 0, style, false));
         if (!fixTemp_ || !fixHeatFlux_)
-            error->all(FLERR, "fix bfb/exchange: 'heat yes' needs a heat fix (e.g. heat/gran/bfb) "
+            bfbFailAll(lmp, FLERR, "fix bfb/exchange: 'heat yes' needs a heat fix (e.g. heat/gran/bfb) "
                               "that defines the per-atom Temp and heatFlux");
         if (!fixCapacity_)
-            error->all(FLERR, "fix bfb/exchange: 'heat yes' needs 'fix ... property/global thermalCapacity peratomtype ...'");
+            bfbFailAll(lmp, FLERR, "fix bfb/exchange: 'heat yes' needs 'fix ... property/global thermalCapacity peratomtype ...'");
     }
 }
 
@@ -313,12 +265,70 @@ double FixBfbExchange::heatPhi(int i, double hA, double capacity, double dt)
     return cache[2];
 }
 
+bool FixBfbExchange::firstStepOfRun() const { return update->ntimestep == update->firststep + 1; }
+
+std::string FixBfbExchange::inputMessage(int i, int what, int component, const double *value, double inertia) const
+{
+    const bfb_exchange_input q = static_cast<bfb_exchange_input>(what);
+    const char *property = q == BFB_EXCHANGE_INPUT_DRAG_COEFFICIENT ? dragCoefficientName
+                           : q == BFB_EXCHANGE_INPUT_GAS_VELOCITY ? gasVelocityName
+                           : q == BFB_EXCHANGE_INPUT_PRESSURE_FORCE ? pressureForceName
+                           : q == BFB_EXCHANGE_INPUT_HEAT_TRANSFER_COEFFICIENT ? heatTransferCoefficientName
+                                                                               : gasTemperatureName;
+    const bool heat = q == BFB_EXCHANGE_INPUT_HEAT_TRANSFER_COEFFICIENT || q == BFB_EXCHANGE_INPUT_GAS_TEMPERATURE;
+    char text[768];
+    std::snprintf(text, sizeof text,
+                  "fix bfb/exchange: atom %d: %s%s (per-atom property %s) = %.10g %s is out of range: it must be "
+                  "%s (dt = %g s, %s = %g %s); the value comes from the coupling or from "
+                  "'set ... property/atom %s'",
+                  atom->tag[i], bfb_exchange_input_symbol(q),
+                  component < 0 ? "" : component == 0 ? "_x" : component == 1 ? "_y" : "_z", property,
+                  value[component < 0 ? 0 : component], bfb_exchange_input_unit(q), bfb_exchange_input_rule(q),
+                  update->dt, heat ? "m c_p" : "m", inertia, heat ? "J/K" : "kg", property);
+    return text;
+}
+
+void FixBfbExchange::checkInputs()
+{
+    // One pass over the group's atoms; the first atom out of range on the lowest rank
+    // that has one stops every rank with its message.
+    const int nlocal = atom->nlocal, *mask = atom->mask, *type = atom->type;
+    const double dt = update->dt, *rmass = atom->rmass;
+    const double zero[3] = {0.0, 0.0, 0.0};
+    const bool force = momentum_ && !fixedParticles_; // a held bed takes no pressure force
+    std::string message;
+    for (int i = 0; i < nlocal && message.empty(); ++i) {
+        if (!(mask[i] & groupbit)) continue;
+        int component = -1;
+        if (momentum_) {
+            const double K = scalarProperty(fixK_)[i], *u = vectorProperty(fixU_)[i];
+            const double *fp = force ? vectorProperty(fixFp_)[i] : zero;
+            const bfb_exchange_input q = bfb_exchange_check_momentum(K, u, fp, dt, rmass[i], &component);
+            if (q != BFB_EXCHANGE_INPUT_OK)
+                message = inputMessage(i, q, component,
+                                       q == BFB_EXCHANGE_INPUT_DRAG_COEFFICIENT ? &K
+                                       : q == BFB_EXCHANGE_INPUT_GAS_VELOCITY   ? u
+                                                                                : fp,
+                                       rmass[i]);
+        }
+        if (heat_ && message.empty()) {
+            const double hA = scalarProperty(fixHA_)[i], Tg = scalarProperty(fixTg_)[i];
+            const double capacity = rmass[i] * fixCapacity_->compute_vector(type[i] - 1); // J/K
+            const bfb_exchange_input q = bfb_exchange_check_heat(hA, Tg, dt, capacity);
+            if (q != BFB_EXCHANGE_INPUT_OK)
+                message = inputMessage(i, q, -1, q == BFB_EXCHANGE_INPUT_GAS_TEMPERATURE ? &Tg : &hA, capacity);
+        }
+    }
+    bfbFailAllIfAny(lmp, FLERR, message);
+}
+
 void FixBfbExchange::initial_integrate(int)
 {
     // Own integration: the exact drift from the step-start state, and nve/sphere's
     // rotation (omega += dt/2 torque/I, I = 0.4 m r^2).  After nve: nve has advanced
     // v by dt/2 f/m and x by dt v; recover the step-start state, then drift.
     // Per-atom arrays are contiguous (n x 3, n x CACHE_SIZE): one pass over flat storage.
+    if (firstStepOfRun()) checkInputs();
     const int nlocal = atom->nlocal;
     checkCacheStep();
     if (nlocal == 0) return;
@@ -367,6 +377,7 @@ void FixBfbExchange::initial_integrate(int)
 
 void FixBfbExchange::post_force(int)
 {
+    if (!checkInInitialIntegrate_ && firstStepOfRun()) checkInputs();
     totalsValid_ = false;
     const int *mask = atom->mask;
     const int nlocal = atom->nlocal;

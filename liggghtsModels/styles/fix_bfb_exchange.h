@@ -1,16 +1,27 @@
 /* fix bfb/exchange: Langevin-style gas-particle coupling, integrated exactly per DEM step
- * (kernels/exchange/bfbExchange.h), stable for any relaxation time against dt.
+ * (kernels/exchange/bfbRelaxation.h), stable for any relaxation time against dt.
  *
  *   fix ID group bfb/exchange [momentum yes|no] [heat yes|no] [integrator exact|explicit]
  *       [drag_coefficient K] [gas_velocity ux uy uz] [pressure_force fx fy fz]
  *       [gas_temperature T] [hA value] [noise <velocity variance, m2/s2> <seed>]
  *       [particles moving|fixed]
  *
+ * 'noise': the seed goes to LIGGGHTS's Park-Miller generator, rank r drawing from seed + r;
+ * it must be a prime in 10007..2147483646 - (ranks - 1) (LIGGGHTS's own rule, checked
+ * here before LIGGGHTS would stop or hang on it; with -seedtolerant any whole number in
+ * 1..2147483646 - (ranks - 1)).  See bfb_park_seed_valid in kernels/args/bfbFixArgs.h.
+ * One fix bfb/exchange per script (a second is an error).
+ *
  * Per-atom inputs are fix property/atom values that the coupling overwrites every
  * coupling step (stand-alone runs start them from the constants above, default 0):
  *   bfbDragCoefficient (K = beta V_p/(1-eps_g), kg/s), bfbGasVelocity (m/s),
  *   bfbPressureForce (-grad(p) V_p, N; Eq. (9)), bfbGasTemperature (K),
  *   bfbHeatTransferCoefficient (hA = Nu kappa_g/d A_p, W/K).
+ * At the first step of every run each atom's inputs are checked against the ranges of
+ * kernels/exchange/bfbExchangeInputs.h (finite; K dt/m, hA dt/(m c_p) <= 1e100;
+ * |u|, |F_p| dt/m <= 299792458 m/s; 0 <= T_g <= 1e6 K): a value outside stops the run
+ * with an error naming the atom, the quantity and the value.  The check is one pass per
+ * run; the steps after the first pay one comparison.
  * Per-atom outputs, accumulated since the last reset (fix_modify ID reset, or
  * resetAccumulators() from the coupling at each coupling interval):
  *   bfbExchangeImpulse (N s): what the gas gave the particle; the gas takes back minus it.
@@ -32,6 +43,8 @@
 #define BFB_FIX_BFB_EXCHANGE_H
 
 #include "fix.h"
+
+#include <string>
 
 extern "C" {
 #include "bfbRelaxation.h"
@@ -84,7 +97,13 @@ private:
     double dragCoefficient_, gasVelocity_[3], pressureForce_[3], gasTemperature_, hA_;
     double noiseVariance_; // m2/s2 per component; 0: no stochastic forcing
     class RanPark *random_;
-    char *seed_;
+    // The per-atom inputs change only between runs (the coupling writes them before its
+    // 'run N pre no post no', scripts with 'set ... property/atom'): they are checked once,
+    // in the first callback of each run's first step, before anything integrates them.
+    bool checkInInitialIntegrate_; // that callback is initial_integrate (else post_force)
+    bool firstStepOfRun() const;
+    void checkInputs();
+    std::string inputMessage(int i, int what, int component, const double *value, double inertia) const;
 
     class FixPropertyAtom *fixK_, *fixU_, *fixFp_, *fixTg_, *fixHA_, *fixImpulse_, *fixHeat_;
     class FixPropertyAtom *fixVStart_, *fixFStart_; // per-atom step-start state (internal)

@@ -1,5 +1,7 @@
 #include "fix_contact_lsd.h"
 
+#include "bfbStyleError.h"
+
 #include "atom.h"
 #include "comm.h"
 #include "error.h"
@@ -8,6 +10,7 @@
 #include "update.h"
 
 extern "C" {
+#include "bfbFixArgs.h"
 #include "bfbLsd.h"
 }
 
@@ -21,98 +24,32 @@ extern "C" {
 
 using namespace LAMMPS_NS;
 
-namespace {
-
-// Parses a positive number for keyword 'key', or stops with an error naming both.
-double positiveNumber(Error *error, const char *value, const char *key, bool allowZero = false)
-{
-    char *end = nullptr;
-    const double x = std::strtod(value, &end);
-    if (end == value || *end != '\0' || !std::isfinite(x) || x < 0.0 || (!allowZero && x == 0.0)) {
-        std::string msg = std::string("fix contact/lsd: keyword '") + key + "' needs a "
-                          + (allowZero ? "non-negative" : "positive") + " number, got '" + value + "'";
-        error->all(FLERR, msg.c_str());
-    }
-    return x;
-}
-
-int typeNumber(Error *error, const char *value, const char *key, int ntypes)
-{
-    char *end = nullptr;
-    const long t = std::strtol(value, &end, 10);
-    if (end == value || *end != '\0' || t < 1 || t > ntypes) {
-        std::ostringstream msg;
-        msg << "fix contact/lsd: keyword '" << key << "' needs an atom type 1.." << ntypes
-            << ", got '" << value << "'";
-        error->all(FLERR, msg.str().c_str());
-    }
-    return static_cast<int>(t);
-}
-
-} // namespace
-
 FixContactLsd::FixContactLsd(LAMMPS *lmp, int narg, char **arg)
     : Fix(lmp, narg, arg),
-      ntypes_(atom->ntypes), kn_(-1.0), kt_(-1.0), ktRatio_(2.0 / 7.0), en_(-1.0), et_(-1.0),
-      mu_(-1.0), ktGiven_(false), etGiven_(false), dtFraction_(50.0),
+      ntypes_(atom->ntypes), kn_(-1.0), kt_(-1.0), en_(-1.0), et_(-1.0), mu_(-1.0), dtFraction_(50.0),
       minCollisionTime_(std::numeric_limits<double>::infinity())
 {
-    if (ntypes_ < 1) error->all(FLERR, "fix contact/lsd: define it after create_box");
-    radius_.assign(ntypes_ + 1, 0.0);
-    density_.assign(ntypes_ + 1, 0.0);
-    isWall_.assign(ntypes_ + 1, false);
-    sizeGiven_.assign(ntypes_ + 1, false);
-
-    bool ktRatioGiven = false;
-    int i = 3;
-    auto need = [&](int n, const char *key) {
-        if (i + n >= narg) {
-            std::string msg = std::string("fix contact/lsd: keyword '") + key + "' needs "
-                              + std::to_string(n) + " value(s)";
-            error->all(FLERR, msg.c_str());
-        }
-    };
-    while (i < narg) {
-        const char *key = arg[i];
-        if (!std::strcmp(key, "kn")) {
-            need(1, key); kn_ = positiveNumber(error, arg[i + 1], key); i += 2;
-        } else if (!std::strcmp(key, "kt")) {
-            need(1, key); kt_ = positiveNumber(error, arg[i + 1], key); ktGiven_ = true; i += 2;
-        } else if (!std::strcmp(key, "kt_ratio")) {
-            need(1, key); ktRatio_ = positiveNumber(error, arg[i + 1], key); ktRatioGiven = true; i += 2;
-        } else if (!std::strcmp(key, "en")) {
-            need(1, key); en_ = positiveNumber(error, arg[i + 1], key); i += 2;
-        } else if (!std::strcmp(key, "et")) {
-            need(1, key); et_ = positiveNumber(error, arg[i + 1], key); etGiven_ = true; i += 2;
-        } else if (!std::strcmp(key, "mu")) {
-            need(1, key); mu_ = positiveNumber(error, arg[i + 1], key, true); i += 2;
-        } else if (!std::strcmp(key, "dt_fraction")) {
-            need(1, key); dtFraction_ = positiveNumber(error, arg[i + 1], key); i += 2;
-        } else if (!std::strcmp(key, "type")) {
-            need(5, key);
-            const int t = typeNumber(error, arg[i + 1], key, ntypes_);
-            if (std::strcmp(arg[i + 2], "radius") || std::strcmp(arg[i + 4], "density"))
-                error->all(FLERR, "fix contact/lsd: use 'type <t> radius <m> density <kg/m3>'");
-            radius_[t] = positiveNumber(error, arg[i + 3], "radius");
-            density_[t] = positiveNumber(error, arg[i + 5], "density");
-            sizeGiven_[t] = true;
-            i += 6;
-        } else if (!std::strcmp(key, "wall_type")) {
-            need(1, key); isWall_[typeNumber(error, arg[i + 1], key, ntypes_)] = true; i += 2;
-        } else {
-            std::string msg = std::string("fix contact/lsd: unknown keyword '") + key
-                              + "'; allowed: kn kt kt_ratio en et mu dt_fraction type wall_type";
-            error->all(FLERR, msg.c_str());
-        }
+    // One contact/lsd: a second would set the same property/global kn, kt, ... again.
+    bfbRefuseSecondInstance(lmp, this, "it sets the property/global kn, kt, gamman_abs, gammat_abs, gamman, "
+                                       "gammat and coefficientFriction of every type pair");
+    bfb_contact_lsd_args a;
+    char message[BFB_ARGS_MESSAGE_SIZE];
+    const int status = bfb_contact_lsd_args_parse(narg - 3, arg + 3, ntypes_, &a, message, sizeof message);
+    if (status != BFB_ARGS_OK) {
+        bfb_contact_lsd_args_free(&a);
+        bfbFailAll(lmp, FLERR, message);
     }
-    if (kn_ < 0.0) error->all(FLERR, "fix contact/lsd: keyword 'kn' (N/m) is required");
-    if (en_ < 0.0) error->all(FLERR, "fix contact/lsd: keyword 'en' is required");
-    if (mu_ < 0.0) error->all(FLERR, "fix contact/lsd: keyword 'mu' is required");
-    if (ktGiven_ && ktRatioGiven) error->all(FLERR, "fix contact/lsd: give 'kt' or 'kt_ratio', not both");
-    if (en_ > 1.0) error->all(FLERR, "fix contact/lsd: keyword 'en' must be in (0, 1]");
-    if (!ktGiven_) kt_ = ktRatio_ * kn_;
-    if (!etGiven_) et_ = en_;
-    if (et_ > 1.0) error->all(FLERR, "fix contact/lsd: keyword 'et' must be in (0, 1]");
+    kn_ = a.kn;
+    kt_ = a.kt;
+    en_ = a.en;
+    et_ = a.et;
+    mu_ = a.mu;
+    dtFraction_ = a.dt_fraction;
+    radius_.assign(a.radius, a.radius + ntypes_ + 1);
+    density_.assign(a.density, a.density + ntypes_ + 1);
+    sizeGiven_.assign(a.size_given, a.size_given + ntypes_ + 1);
+    isWall_.assign(a.is_wall, a.is_wall + ntypes_ + 1);
+    bfb_contact_lsd_args_free(&a);
 
     readTypeSizesFromAtoms();
     computePairs();
@@ -146,12 +83,12 @@ void FixContactLsd::readTypeSizesFromAtoms()
             std::ostringstream msg;
             msg << "fix contact/lsd: atom type " << t << " is polydisperse (radius " << rLo << ".." << rHi
                 << " m, density " << dLo << ".." << dHi << " kg/m3); use one atom type per size class";
-            error->all(FLERR, msg.str().c_str());
+            bfbFailAll(lmp, FLERR, msg.str().c_str());
         }
         if (!(rHi > 0.0) || !(dHi > 0.0)) {
             std::ostringstream msg;
             msg << "fix contact/lsd: atom type " << t << " has no radius/density (atom_style sphere?)";
-            error->all(FLERR, msg.str().c_str());
+            bfbFailAll(lmp, FLERR, msg.str().c_str());
         }
         radius_[t] = rHi;
         density_[t] = dHi;
@@ -175,7 +112,7 @@ void FixContactLsd::computePairs()
             msg << "fix contact/lsd: no radius/density for atom type " << a
                 << ": give 'type " << a << " radius <m> density <kg/m3>', mark it 'wall_type " << a
                 << "', or create the particles before this fix";
-            error->all(FLERR, msg.str().c_str());
+            bfbFailAll(lmp, FLERR, msg.str().c_str());
         }
     }
     for (int a = 1; a <= n; ++a) {
@@ -191,7 +128,7 @@ void FixContactLsd::computePairs()
             const int status = bfb_lsd_pair_compute(&p, ma, mb, &pair);
             if (status != BFB_LSD_OK) {
                 std::string msg = std::string("fix contact/lsd: ") + bfb_lsd_strerror(status);
-                error->all(FLERR, msg.c_str());
+                bfbFailAll(lmp, FLERR, msg.c_str());
             }
             pairEtaN_[k] = pair.normal_damping;
             pairEtaT_[k] = pair.tangential_damping;
@@ -206,13 +143,17 @@ void FixContactLsd::computePairs()
 
 void FixContactLsd::addPropertyGlobal(const char *name, const std::vector<double> &perTypePair)
 {
-    if (modify->find_fix_property(name, "property/global", "peratomtypepair", ntypes_, ntypes_, style, false)) {
+    // Its own from an earlier definition under the same ID is replaced (add_fix does that
+    // for a fix ID that exists); anyone else's is an error.
+    const std::string fixId = std::string(id) + "_" + name;
+    const Fix *existing = modify->find_fix_property(name, "property/global", "peratomtypepair", ntypes_, ntypes_, style, false);
+    if (existing && fixId != existing->id) {
         std::string msg = std::string("fix contact/lsd sets property/global '") + name
-                          + "' itself; remove your own 'fix ... property/global " + name + "'";
-        error->all(FLERR, msg.c_str());
+                          + "' itself; remove your own 'fix " + existing->id + " ... property/global " + name + "'";
+        bfbFailAll(lmp, FLERR, msg.c_str());
     }
     std::vector<std::string> words;
-    words.push_back(std::string(id) + "_" + name);
+    words.push_back(fixId);
     words.push_back("all");
     words.push_back("property/global");
     words.push_back(name);
@@ -273,6 +214,6 @@ void FixContactLsd::init()
                       "fix contact/lsd: time step %.6e s exceeds t_col/dt_fraction = %.6e/%g = %.6e s; "
                       "reduce 'timestep' or change 'dt_fraction'",
                       update->dt, minCollisionTime_, dtFraction_, limit);
-        error->all(FLERR, msg);
+        bfbFailAll(lmp, FLERR, msg);
     }
 }

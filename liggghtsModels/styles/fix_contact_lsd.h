@@ -12,7 +12,8 @@
  * coefficientFriction, so that hooke/stiffness works with or without
  * 'absolute_damping on'.  It prints t_col per type pair and for the walls, and at
  * every run stops with an error if the time step exceeds min t_col / dt_fraction.
- * Define it after create_box and before pair_style gran / fix wall/gran. */
+ * Define it after create_box and before pair_style gran / fix wall/gran; one per script.
+ * The arguments are parsed by bfb_contact_lsd_args_parse (kernels/args/bfbFixArgs.h). */
 #ifndef BFB_FIX_CONTACT_LSD_H
 #define BFB_FIX_CONTACT_LSD_H
 
@@ -40,11 +41,10 @@ private:
     void report() const;
 
     int ntypes_;
-    double kn_, kt_, ktRatio_, en_, et_, mu_; // N/m, N/m, -, -, -, -
-    bool ktGiven_, etGiven_;
+    double kn_, kt_, en_, et_, mu_; // N/m, N/m, -, -, -
     double dtFraction_;
     std::vector<double> radius_, density_;   // per type (index 1..ntypes), m, kg/m3
-    std::vector<bool> isWall_, sizeGiven_;
+    std::vector<unsigned char> isWall_, sizeGiven_;
     // Per type pair (row-major, ntypes x ntypes, types 1..ntypes).
     std::vector<double> pairKn_, pairKt_, pairEtaN_, pairEtaT_, pairRateN_, pairRateT_,
         pairMu_, pairTcol_, pairMeff_;

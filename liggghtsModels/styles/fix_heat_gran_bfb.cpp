@@ -1,5 +1,7 @@
 #include "fix_heat_gran_bfb.h"
 
+#include "bfbStyleError.h"
+
 #include "atom.h"
 #include "comm.h"
 #include "error.h"
@@ -24,35 +26,13 @@ using namespace FixConst;
 
 namespace {
 
-const char *const kAllowed =
-    "initial_temperature conduction contact_radius pgp gas_conductivity lens min_gap "
-    "radiation emissivity tenv every integration q_gp pgp_table simd";
+// Every rank stops with the same message (arguments and settings).
+[[noreturn]] void fail(LAMMPS *lmp, const std::string &what) { bfbFailAll(lmp, FLERR, "fix heat/gran/bfb: " + what); }
 
-[[noreturn]] void fail(Error *error, const std::string &what)
+// This rank alone found the problem (its own atoms and ghosts, its memory).
+[[noreturn]] void failHere(LAMMPS *lmp, const std::string &what)
 {
-    error->all(FLERR, ("fix heat/gran/bfb: " + what).c_str());
-    std::abort(); // error->all does not return
-}
-
-double number(Error *error, const char *value, const char *key, double lo, double hi, bool loOpen)
-{
-    char *end = nullptr;
-    const double x = std::strtod(value, &end);
-    const bool bad = end == value || *end != '\0' || !std::isfinite(x) || x < lo || x > hi || (loOpen && x == lo);
-    if (bad) {
-        std::ostringstream msg;
-        msg << "keyword '" << key << "' needs a number in " << (loOpen ? "(" : "[") << lo << ", " << hi
-            << "], got '" << value << "'";
-        fail(error, msg.str());
-    }
-    return x;
-}
-
-bool yesNo(Error *error, const char *value, const char *key)
-{
-    if (!std::strcmp(value, "yes")) return true;
-    if (!std::strcmp(value, "no")) return false;
-    fail(error, std::string("keyword '") + key + "' needs 'yes' or 'no', got '" + value + "'");
+    bfbFailOne(lmp, FLERR, "fix heat/gran/bfb: " + what);
 }
 
 } // namespace
@@ -74,93 +54,33 @@ FixHeatGranBfb::FixHeatGranBfb(LAMMPS *lmp, int narg, char **arg)
 {
     bfb_pair_list_init(&pairList_);
     if (!atom->radius_flag || !atom->rmass_flag)
-        fail(error, "needs per-particle radius and mass (atom_style granular/sphere)");
-    model_.conduction = 0;
-    model_.contact_mode = BFB_HEAT_CONTACT_PAPER;
-    model_.pgp = 0;
-    model_.lens.lens = 0.2;     // paper: gas layer of 0.2 d_p (its ref. [35])
-    model_.lens.min_gap = 1e-4; // minimum conduction distance / d_p
-    model_.exact_pair = 1;
-
-    // Mode parameters given while the mode is off are errors: they would silently do nothing.
-    bool contactRadiusGiven = false, gasGiven = false, lensGiven = false, emissivityGiven = false,
-         tenvGiven = false;
-    int i = 3;
-    auto need = [&](int n, const char *key) {
-        if (i + n >= narg)
-            fail(error, std::string("keyword '") + key + "' needs " + std::to_string(n) + " value(s)");
-    };
-    while (i < narg) {
-        const char *key = arg[i];
-        if (!std::strcmp(key, "initial_temperature")) {
-            need(1, key); initialTemperature_ = number(error, arg[i + 1], key, 0.0, HUGE_VAL, true); i += 2;
-        } else if (!std::strcmp(key, "conduction")) {
-            need(1, key); conduction_ = yesNo(error, arg[i + 1], key); i += 2;
-        } else if (!std::strcmp(key, "contact_radius")) {
-            need(1, key);
-            if (!std::strcmp(arg[i + 1], "paper")) model_.contact_mode = BFB_HEAT_CONTACT_PAPER;
-            else if (!std::strcmp(arg[i + 1], "liggghts")) model_.contact_mode = BFB_HEAT_CONTACT_LIGGGHTS;
-            else fail(error, std::string("keyword 'contact_radius' needs 'paper' or 'liggghts', got '") + arg[i + 1] + "'");
-            contactRadiusGiven = true; i += 2;
-        } else if (!std::strcmp(key, "pgp")) {
-            need(1, key); pgp_ = yesNo(error, arg[i + 1], key); i += 2;
-        } else if (!std::strcmp(key, "gas_conductivity")) {
-            need(1, key);
-            if (!std::strcmp(arg[i + 1], "atom")) {
-                need(2, key); gasConductivityName_ = arg[i + 2]; i += 3;
-            } else {
-                gasConductivity_ = number(error, arg[i + 1], key, 0.0, HUGE_VAL, false); i += 2;
-            }
-            gasGiven = true;
-        } else if (!std::strcmp(key, "lens")) {
-            need(1, key); model_.lens.lens = number(error, arg[i + 1], key, 0.0, 10.0, true); lensGiven = true; i += 2;
-        } else if (!std::strcmp(key, "min_gap")) {
-            need(1, key); model_.lens.min_gap = number(error, arg[i + 1], key, 0.0, 1.0, true); lensGiven = true; i += 2;
-        } else if (!std::strcmp(key, "radiation")) {
-            need(1, key); radiation_ = yesNo(error, arg[i + 1], key); i += 2;
-        } else if (!std::strcmp(key, "emissivity")) {
-            need(1, key); emissivity_ = number(error, arg[i + 1], key, 0.0, 1.0, false); emissivityGiven = true; i += 2;
-        } else if (!std::strcmp(key, "tenv")) {
-            need(1, key);
-            if (!std::strcmp(arg[i + 1], "atom")) {
-                need(2, key); tenvMode_ = TENV_ATOM; tenvName_ = arg[i + 2]; i += 3;
-            } else if (!std::strcmp(arg[i + 1], "mean")) {
-                tenvMode_ = TENV_MEAN; i += 2;
-            } else {
-                tenvMode_ = TENV_CONSTANT; tenv_ = number(error, arg[i + 1], key, 0.0, HUGE_VAL, false); i += 2;
-            }
-            tenvGiven = true;
-        } else if (!std::strcmp(key, "every")) {
-            need(1, key);
-            char *end = nullptr;
-            const long n = std::strtol(arg[i + 1], &end, 10);
-            if (end == arg[i + 1] || *end != '\0' || n < 1 || n > 1000000000L)
-                fail(error, std::string("keyword 'every' needs a whole number >= 1, got '") + arg[i + 1] + "'");
-            every_ = static_cast<int>(n); i += 2;
-        } else if (!std::strcmp(key, "integration")) {
-            need(1, key);
-            if (!std::strcmp(arg[i + 1], "exact")) model_.exact_pair = 1;
-            else if (!std::strcmp(arg[i + 1], "euler")) model_.exact_pair = 0;
-            else fail(error, std::string("keyword 'integration' needs 'exact' or 'euler', got '") + arg[i + 1] + "'");
-            i += 2;
-        } else if (!std::strcmp(key, "pgp_table")) {
-            need(1, key); usePgpTable_ = yesNo(error, arg[i + 1], key); i += 2;
-        } else if (!std::strcmp(key, "simd")) {
-            need(1, key); simd_ = yesNo(error, arg[i + 1], key); i += 2;
-        } else if (!std::strcmp(key, "q_gp")) {
-            need(1, key); recordOther_ = yesNo(error, arg[i + 1], key); i += 2;
-        } else {
-            fail(error, std::string("unknown keyword '") + key + "'; allowed: " + kAllowed);
-        }
-    }
-    if (initialTemperature_ < 0.0) fail(error, "keyword 'initial_temperature' (K) is required");
-    if (contactRadiusGiven && !conduction_) fail(error, "keyword 'contact_radius' needs 'conduction yes'");
-    if ((gasGiven || lensGiven) && !pgp_) fail(error, "keywords 'gas_conductivity', 'lens', 'min_gap' need 'pgp yes'");
-    if (pgp_ && !gasGiven) fail(error, "'pgp yes' needs keyword 'gas_conductivity' (W/(m K), or 'atom <property/atom>')");
-    if ((emissivityGiven || tenvGiven) && !radiation_) fail(error, "keywords 'emissivity', 'tenv' need 'radiation yes'");
-    if (radiation_ && !tenvGiven) fail(error, "'radiation yes' needs keyword 'tenv' (K, 'atom <property/atom>' or 'mean')");
+        fail(lmp, "needs per-particle radius and mass (atom_style granular/sphere)");
+    // Two would both integrate Temp and both add their fluxes to heatFlux.
+    bfbRefuseSecondInstance(lmp, this, "it integrates the per-atom Temp; give one fix all the heat modes");
+    bfb_heat_gran_args a;
+    char message[BFB_ARGS_MESSAGE_SIZE];
+    if (bfb_heat_gran_args_parse(narg - 3, arg + 3, &a, message, sizeof message)) bfbFailAll(lmp, FLERR, message);
+    initialTemperature_ = a.initial_temperature;
+    conduction_ = a.conduction;
+    pgp_ = a.pgp;
+    radiation_ = a.radiation;
+    recordOther_ = a.record_gas_flux;
+    usePgpTable_ = a.pgp_table;
+    simd_ = a.simd;
+    gasConductivity_ = a.gas_conductivity;
+    gasConductivityName_ = a.gas_conductivity_atom;
+    emissivity_ = a.emissivity;
+    tenvMode_ = a.tenv_mode == BFB_ARGS_TENV_ATOM ? TENV_ATOM : a.tenv_mode == BFB_ARGS_TENV_MEAN ? TENV_MEAN : TENV_CONSTANT;
+    tenv_ = a.tenv;
+    tenvName_ = a.tenv_atom;
+    every_ = a.every;
     model_.conduction = conduction_;
+    model_.contact_mode =
+        a.contact_radius == BFB_ARGS_CONTACT_RADIUS_LIGGGHTS ? BFB_HEAT_CONTACT_LIGGGHTS : BFB_HEAT_CONTACT_PAPER;
     model_.pgp = pgp_;
+    model_.lens.lens = a.lens;
+    model_.lens.min_gap = a.min_gap;
+    model_.exact_pair = a.exact_pair;
 
     vector_flag = 1;
     size_vector = 4;
@@ -191,7 +111,7 @@ bool FixHeatGranBfb::reservePairBuffers(int n)
     void *a = nullptr, *b = nullptr, *c = nullptr;
     if (posix_memalign(&a, 64, sizeof(bfb_heat_atom) * size) || posix_memalign(&b, 64, sizeof(bfb_heat_sums) * size)
         || posix_memalign(&c, 64, sizeof(bfb_heat_state) * size))
-        fail(error, "out of memory for the pair loop's buffers");
+        failHere(lmp, "out of memory for the pair loop's buffers");
     packed_ = static_cast<bfb_heat_atom *>(a);
     accumulators_ = static_cast<bfb_heat_sums *>(b);
     packedState_ = static_cast<bfb_heat_state *>(c);
@@ -264,39 +184,38 @@ FixPropertyAtom *FixHeatGranBfb::requireProperty(const std::string &name, const 
     FixPropertyAtom *fix = static_cast<FixPropertyAtom *>(
         modify->find_fix_property(name.c_str(), "property/atom", "scalar", 0, 0, style, false));
     if (!fix)
-        fail(error, std::string("keyword '") + keyword + " atom " + name + "': no 'fix " + name + " all property/atom "
+        fail(lmp, std::string("keyword '") + keyword + " atom " + name + "': no 'fix " + name + " all property/atom "
                         + name + " scalar ...' is defined (the coupling defines and fills it)");
     if (fix->comm_forward <= 0)
-        fail(error, std::string("keyword '") + keyword + " atom " + name + "': the property/atom must be "
+        fail(lmp, std::string("keyword '") + keyword + " atom " + name + "': the property/atom must be "
                         + "communicated to ghost atoms (its 7th argument 'yes')");
     return fix;
 }
 
 void FixHeatGranBfb::init()
 {
-    if (modify->n_fixes_style(style) > 1) fail(error, "define at most one fix heat/gran/bfb");
     if (modify->find_fix_scalar_transport_equation("heattransfer"))
-        fail(error, "cannot run with fix heat/gran or heat/gran/conduction (their transportequation/scalar "
+        fail(lmp, "cannot run with fix heat/gran or heat/gran/conduction (their transportequation/scalar "
                     "integrates Temp too); use 'conduction yes contact_radius liggghts' instead");
     fixTemp_ = requireProperty("Temp", "initial_temperature");
     fixHeatFlux_ = static_cast<FixPropertyAtom *>(
         modify->find_fix_property("heatFlux", "property/atom", "scalar", 0, 0, style, false));
     fixHeatSource_ = static_cast<FixPropertyAtom *>(
         modify->find_fix_property("heatSource", "property/atom", "scalar", 0, 0, style, false));
-    if (!fixHeatFlux_ || !fixHeatSource_) fail(error, "the property/atom heatFlux or heatSource was deleted");
+    if (!fixHeatFlux_ || !fixHeatSource_) fail(lmp, "the property/atom heatFlux or heatSource was deleted");
 
     const int ntypes = atom->ntypes;
     fixCapacity_ = static_cast<FixPropertyGlobal *>(
         modify->find_fix_property("thermalCapacity", "property/global", "peratomtype", ntypes, 0, style, false));
     if (!fixCapacity_)
-        fail(error, "needs 'fix ID all property/global thermalCapacity peratomtype <c_p, J/(kg K), per type>'");
+        fail(lmp, "needs 'fix ID all property/global thermalCapacity peratomtype <c_p, J/(kg K), per type>'");
     capacity_.assign(ntypes + 1, 0.0);
     for (int t = 1; t <= ntypes; ++t) {
         capacity_[t] = fixCapacity_->compute_vector(t - 1);
         if (!(capacity_[t] > 0.0) || !std::isfinite(capacity_[t])) {
             std::ostringstream msg;
             msg << "property/global 'thermalCapacity' must be > 0 for every atom type; type " << t << " has " << capacity_[t];
-            fail(error, msg.str());
+            fail(lmp, msg.str());
         }
     }
     conductivity_.assign(ntypes + 1, 0.0);
@@ -305,7 +224,7 @@ void FixHeatGranBfb::init()
         fixConductivity_ = static_cast<FixPropertyGlobal *>(modify->find_fix_property(
             "thermalConductivity", "property/global", "peratomtype", ntypes, 0, style, false));
         if (!fixConductivity_)
-            fail(error, "keyword 'conduction yes' needs 'fix ID all property/global thermalConductivity peratomtype "
+            fail(lmp, "keyword 'conduction yes' needs 'fix ID all property/global thermalConductivity peratomtype "
                         "<k_p, W/(m K), per type>'");
         for (int t = 1; t <= ntypes; ++t) {
             conductivity_[t] = fixConductivity_->compute_vector(t - 1);
@@ -313,7 +232,7 @@ void FixHeatGranBfb::init()
                 std::ostringstream msg;
                 msg << "property/global 'thermalConductivity' (keyword 'conduction') must be >= 0; type " << t
                     << " has " << conductivity_[t];
-                fail(error, msg.str());
+                fail(lmp, msg.str());
             }
         }
         for (int a = 1; a <= ntypes; ++a)
@@ -326,7 +245,7 @@ void FixHeatGranBfb::init()
     pair_ = nullptr;
     if (conduction_ || pgp_) {
         pair_ = force->pair_match("gran", 0);
-        if (!pair_) fail(error, "keywords 'conduction'/'pgp' need a granular pair style (pair_style gran ...)");
+        if (!pair_) fail(lmp, "keywords 'conduction'/'pgp' need a granular pair style (pair_style gran ...)");
     }
     if (pair_) {
         // Ghost atoms out to the longest pair plus the skin, as for LIGGGHTS's own lists
@@ -449,11 +368,11 @@ void FixHeatGranBfb::evaluate()
                 msg << "particles of radius " << radiusHi_ << " m need ghost atoms out to "
                     << pairReach(radiusHi_) + neighbor->skin << " m, more than the " << comm->cutghostuser
                     << " m set at the start of the run (set 'communicate single cutoff' to at least that)";
-                fail(error, msg.str());
+                failHere(lmp, msg.str());
             }
             if (bfb_pair_list_build(&pairList_, &xT[0].x, 4, &a[0].r, 4, nlocal, nall,
                                     pgp_ ? 2.0 * model_.lens.lens : 0.0, neighbor->skin))
-                fail(error, "out of memory for the list of pairs");
+                failHere(lmp, "out of memory for the list of pairs");
             pairListBuilds_ = neighbor->ncalls;
             packedLocal_ = nlocal;
             packedAll_ = nall;

@@ -15,7 +15,9 @@
  * peratomtype.  Each step: heatFlux is zeroed in initial_integrate; this fix adds its
  * fluxes in pre_force; other fixes (fix bfb/exchange: q_gp) add theirs in post_force;
  * final_integrate advances Temp += dt (heatFlux + heatSource)/(m c_p) once.  So Temp is
- * integrated exactly once per step, by this fix; do not combine it with fix heat/gran.
+ * integrated exactly once per step, by this fix; do not combine it with fix heat/gran, and
+ * define one fix heat/gran/bfb (a second is an error).  The arguments are parsed by
+ * bfb_heat_gran_args_parse (kernels/args/bfbFixArgs.h).
  *
  * 'every N': the fluxes are evaluated at the first step of a run and every N steps after
  * it, and held for the N steps that follow (their heat is integrated over N dt).
@@ -51,6 +53,7 @@
 #include "fix.h"
 
 extern "C" {
+#include "bfbFixArgs.h"
 #include "bfbHeat.h"
 #include "bfbHeatPairs.h"
 #include "bfbPairList.h"

@@ -160,7 +160,7 @@ def errors(a):
     cases = [
         (base.replace(line, line + " pressure 1"), "unknown keyword 'pressure'"),
         (base.replace(line, line.replace("${K}", "-1")), "keyword 'drag_coefficient' needs a non-negative number"),
-        (base.replace(line, line.replace("${integrator}", "euler")), "keyword 'integrator' takes exact or explicit"),
+        (base.replace(line, line.replace("${integrator}", "euler")), "keyword 'integrator' takes 'exact' or 'explicit'"),
         (base.replace("fix             integrate all nve/sphere\n", "").replace(line, line + "\nfix integrate all nve/sphere"),
          "define it after the integrator"),
         (base.replace(line, line + " heat yes"), "'heat yes' needs a heat fix"),
