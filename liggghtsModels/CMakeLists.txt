@@ -11,12 +11,17 @@ endif()
 # C kernels: no LIGGGHTS dependency, unit-tested on their own.
 # The LSD contact's parameters and phi of the exact steps come from libbfbphysics.
 add_library(bfbliggghtskernels STATIC
+  kernels/args/bfbFixArgs.c
+  kernels/args/bfbExchangeArgs.c
+  kernels/args/bfbContactLsdArgs.c
+  kernels/args/bfbHeatGranArgs.c
+  kernels/exchange/bfbExchangeInputs.c
   kernels/exchange/bfbRelaxation.c
   kernels/heat/bfbHeat.c
   kernels/heat/bfbHeatPairs.c
   kernels/heat/bfbPairList.c
   kernels/restart/bfbRestartFile.c)
-target_include_directories(bfbliggghtskernels PUBLIC kernels/exchange kernels/heat kernels/restart)
+target_include_directories(bfbliggghtskernels PUBLIC kernels/args kernels/exchange kernels/heat kernels/restart)
 # Also linked into the coupling kernels (shared): the restart check serves both sides.
 set_target_properties(bfbliggghtskernels PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_link_libraries(bfbliggghtskernels PUBLIC bfbphysics m)
@@ -27,6 +32,7 @@ add_library(bfbliggghts SHARED
   launcher/bfbRegisterStyles.cpp
   launcher/bfbMessages.cpp
   launcher/bfbRestartCommands.cpp
+  styles/bfbStyleError.cpp
   styles/fix_contact_lsd.cpp
   styles/fix_bfb_exchange.cpp
   styles/fix_heat_gran_bfb.cpp)
