@@ -21,7 +21,8 @@ Description
     Dictionary constant/couplingProperties:
     \verbatim
     demInputScript      "DEM/in.liggghts";  // LIGGGHTS input; defines fix bfb/exchange
-    demInitialRestart   "DEM/restart.settled"; // the bed at the first start (default)
+    demInitialRestart   "DEM/restart.settled"; // the bed at the first start (default);
+                                            // none: the script builds its particles
     demLogFile          "log.liggghts";
     demVariables        { kn 1000; dtDem 5e-8; } // more LIGGGHTS -var variables (optional)
     voidage             centre;             // centre | divided

@@ -83,7 +83,9 @@ void Foam::bfb::demCoupling::startDem()
     {
         restart = dict_.lookupOrDefault<fileName>("demInitialRestart", "DEM/restart.settled");
     }
-    if (!isFile(restart))
+    // 'none': the script builds its particles itself (and reads no ${demRestart})
+    const bool noRestart = restart == "none";
+    if (!noRestart && !isFile(restart))
     {
         FatalIOErrorInFunction(dict_)
             << "no LIGGGHTS restart " << restart << " to start from at time "
@@ -92,6 +94,7 @@ void Foam::bfb::demCoupling::startDem()
     }
     // LIGGGHTS reads a cut restart as garbage or hangs on it: check it first, here,
     // where the message can name the dictionary entry that chose it
+    if (!noRestart)
     {
         char message[1024];
         if (bfb_restart_check(restart.c_str(), nullptr, message, sizeof message) != BFB_RESTART_OK)

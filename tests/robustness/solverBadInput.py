@@ -87,6 +87,11 @@ def variants():
         ("initial restart replaced by a text file", "hang",
          lambda c: open(restart(c), "w").write("read_restart x\n"),
          ["restart.settled", "not a restart file"]),
+        ("the start time's DEM restart cut (DEM/restart.0)", "hang",
+         lambda c: open(os.path.join(c, "DEM", "restart.0"), "wb").write(
+             open(restart(c), "rb").read()[:300]),
+         ["DEM/restart.0", "ends inside its header", "the DEM restart of start time 0",
+          "bfbLatestTime"]),
         ("missing initial restart", "lost",
          lambda c: os.remove(restart(c)), ["no LIGGGHTS restart", "restart.settled"]),
         ("missing demInputScript", "lost",

@@ -84,6 +84,7 @@ Usage
 
 SourceFiles
     catalyticMethanation.C
+    catalyticMethanationCoeffs.C
     bfbCellChemistry.c  (per-cell work, in C)
 \*---------------------------------------------------------------------------*/
 
@@ -172,6 +173,9 @@ private:
 
         //- Parse the coefficients and (re)create the chemistry
         void readCoeffs();
+
+        //- libbfbchem and the cell integrator from the coefficients read
+        void createChemistry();
 
         //- Word keyword with its allowed values; FatalIOError otherwise
         label readChoice
