@@ -43,7 +43,8 @@ int main(void)
 {
     char msg[4096], time[64], report[8192];
     int initial = -1;
-    snprintf(root, sizeof root, "/tmp/bfb_writeTimes_%ld", (long)getpid());
+    /* in the test's working directory (ctest: the build tree) */
+    snprintf(root, sizeof root, "bfb_writeTimes_%ld", (long)getpid());
     mkdir(root, 0777);
     make_dir("0");
     make_dir("DEM");

@@ -40,7 +40,6 @@ Description
 #include "feedFlux.H"
 #include "IOmanip.H"
 #include "IFstream.H"
-#include "IStringStream.H"
 
 extern "C"
 {
@@ -48,6 +47,7 @@ extern "C"
 #include "bfbWriteTimes.h"
 }
 
+#include <sstream>
 #include <vector>
 
 int main(int argc, char *argv[])

@@ -27,12 +27,10 @@
         );
         Info<< "bfbCoupling: startFrom latestTime: the latest complete write time is "
             << chosen << nl;
-        IStringStream lines(string(report.data()));
-        string line;
-        while (lines.getLine(line), lines.good() || !line.empty())
+        std::istringstream lines(report.data());
+        for (std::string line; std::getline(lines, line);)
         {
-            if (!line.empty()) Info<< "    " << line.c_str() << nl;
-            line.clear();
+            Info<< "    " << line.c_str() << nl;
         }
         Info<< endl;
         failed = status == BFB_EIO;
