@@ -29,6 +29,9 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(HERE, "..", "..", "tests", "python"))
 from bfbtest import CATALYST, drag_K, gas_properties  # noqa: E402
 RESULTS = os.path.join(HERE, "..", "results")
+# LIGGGHTS's own timer: its end-of-run lines ("Pair  time (%) = ...") for the run alone,
+# the coupled solver's sum over its runs ("Pair  : ... s") in its timing report
+TIMER_PARTS = ["Pair", "Neigh", "Comm", "Outpt", "Other"]
 PHASES = ["DEM (LIGGGHTS)", "CFD solve and rest", "particle gather (MPI)", "locate", "voidage",
           "drag and hand-over", "exchange assembly"]
 
@@ -74,6 +77,7 @@ def main():
         subprocess.run("decomposePar -force > log.decomposePar 2>&1", cwd=case, shell=True, check=True)
     dem_steps = a.steps * 200
     coupled, alone, chunked, plain, breakdowns = [], [], [], [], []
+    timers_coupled, timers_alone = [], []
     for r in range(a.repeats):
         # The time loop only (setup excluded), as the coupling reports it; LIGGGHTS's
         # own 'Loop time' likewise.
@@ -84,16 +88,26 @@ def main():
         coupled.append(float(re.search(r"coupling steps, of ([0-9.e+-]+) s in all", log).group(1)))
         breakdowns.append({p: float(re.search(re.escape(p) + r"\s*: ([0-9.e+-]+) s", log).group(1))
                            for p in PHASES})
+        parts = {k: float(re.search(r"^\s+%s\s*: ([0-9.e+-]+) s" % k, log, re.M).group(1))
+                 for k in ("Pair", "Neigh", "Comm", "Output", "Other", "Modify")}
+        parts["Outpt"] = parts.pop("Output")
+        parts["Other"] += parts.pop("Modify")   # LIGGGHTS's own 'Other' holds the fixes
+        timers_coupled.append(parts)
         subprocess.run(mpi + "liggghtsBFB -in DEM/in.plain -var demRestart DEM/restart.settled -var steps %d "
                        "-log log.plain.%d > /dev/null" % (dem_steps, r), cwd=case, shell=True, check=True)
         log = open(os.path.join(case, "log.plain.%d" % r)).read()
         plain.append(float(re.findall(r"Loop time of ([0-9.e+-]+) on", log)[-1]))
         for chunk, store in ((dem_steps, alone), (200, chunked)):
             subprocess.run(mpi + "liggghtsBFB -in DEM/in.alone -var demRestart DEM/restart.settled -var steps %d "
-                           "-var chunk %d %s -log log.alone.%d > /dev/null" % (dem_steps, chunk, exchange, r),
+                           "-var chunk %d -var post %s %s -log log.alone.%d > /dev/null"
+                           % (dem_steps, chunk, "yes" if chunk == dem_steps else "no", exchange, r),
                            cwd=case, shell=True, check=True)
             log = open(os.path.join(case, "log.alone.%d" % r)).read()
             store.append(sum(float(x) for x in re.findall(r"Loop time of ([0-9.e+-]+) on", log)))
+            if chunk == dem_steps:
+                # the last breakdown: the first is the script's 'run 0'
+                timers_alone.append({k: float(re.findall(r"^%s\s+time \(%%\) = ([0-9.e+-]+)" % k, log,
+                                                         re.M)[-1]) for k in TIMER_PARTS})
     n = int(re.search(r"LIGGGHTS with (\d+) particles", open(os.path.join(case, "log.coupled.0")).read()).group(1))
     c, l, lc = statistics.median(coupled), statistics.median(alone), statistics.median(chunked)
     lp = statistics.median(plain)
@@ -123,6 +137,20 @@ def main():
     ]
     for p in PHASES:
         lines.append("| %s | %.3f | %.1f%% |" % (p, med[p], 100 * med[p] / c))
+    tc = {k: statistics.median(t[k] for t in timers_coupled) for k in TIMER_PARTS}
+    ta = {k: statistics.median(t[k] for t in timers_alone) for k in TIMER_PARTS}
+    lines += [
+        "",
+        "Inside the DEM: LIGGGHTS's timer (rank 0, median per part; 'Other' holds the fixes: "
+        "bfb/exchange's integration, walls, gravity):",
+        "",
+        "| part | alone, one run (s) | coupled, sum over its runs (s) | coupled / alone |",
+        "|---|---|---|---|",
+    ]
+    for k in TIMER_PARTS:
+        lines.append("| %s | %.3f | %.3f | %.2f |" % (k, ta[k], tc[k], tc[k] / max(ta[k], 1e-12)))
+    lines.append("| loop | %.3f | %.3f | %.2f |" % (sum(ta.values()), sum(tc.values()),
+                                                   sum(tc.values()) / sum(ta.values())))
     sim_seconds = a.steps * 1e-5
     per_sim_second = c / sim_seconds
     lines += [

@@ -73,6 +73,20 @@ void Foam::bfb::demCoupling::reportTiming() const
     line("voidage              ", run_.voidage);
     line("drag and hand-over   ", run_.drag);
     line("exchange assembly    ", run_.exchange);
+    // Inside the DEM: LIGGGHTS's own timer (rank 0), as its end-of-run breakdown
+    const liggghtsInstance::timerBreakdown& t = dem_->timers();
+    const auto part = [&](const char* what, double s)
+    {
+        Info<< "        " << what << ": " << s << " s (" << 100*s/max(t.loop, VSMALL)
+            << "% of LIGGGHTS's loop)" << nl;
+    };
+    Info<< "    LIGGGHTS's loop time " << t.loop << " s, of which" << nl;
+    part("Pair  ", t.pair);
+    part("Neigh ", t.neighbour);
+    part("Comm  ", t.comm);
+    part("Modify", t.modify);
+    part("Output", t.output);
+    part("Other ", t.other());
     Info<< endl;
 }
 

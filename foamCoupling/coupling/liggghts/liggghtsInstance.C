@@ -9,6 +9,7 @@
 #include "input.h"
 #include "lammps.h"
 #include "modify.h"
+#include "timer.h"
 #include "update.h"
 #include "bfbMessages.h"
 #include "bfbRegisterStyles.h"
@@ -122,6 +123,14 @@ void Foam::bfb::liggghtsInstance::run(long nSteps)
     static_cast<LAMMPS_NS::FixBfbExchange*>(exchange_)->resetAccumulators();
     const std::string cmd = "run " + std::to_string(nSteps) + " pre no post no";
     L(lmp_)->input->one(cmd.c_str());
+    // LIGGGHTS resets its timer at every run: sum the parts here
+    const double* t = L(lmp_)->timer->array;
+    timers_.loop += t[TIME_LOOP];
+    timers_.pair += t[TIME_PAIR];
+    timers_.neighbour += t[TIME_NEIGHBOR];
+    timers_.comm += t[TIME_COMM];
+    timers_.modify += t[TIME_MODIFY];
+    timers_.output += t[TIME_OUTPUT];
 }
 
 

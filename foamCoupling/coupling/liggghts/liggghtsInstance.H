@@ -26,9 +26,22 @@ namespace bfb
 
 class liggghtsInstance
 {
+public:
+
+    //- LIGGGHTS's own timer breakdown, summed over the runs of the coupling, s
+    //  (rank 0's; 'other' is the loop time not in the five parts)
+    struct timerBreakdown
+    {
+        double loop = 0, pair = 0, neighbour = 0, comm = 0, modify = 0, output = 0;
+        double other() const { return loop - pair - neighbour - comm - modify - output; }
+    };
+
+private:
+
     void* lmp_;            // LAMMPS_NS::LAMMPS*
     void* exchange_;       // LAMMPS_NS::FixBfbExchange*
     bool initialisedMpi_;  // we called MPI_Init, so we finalise
+    timerBreakdown timers_;
 
 public:
 
@@ -52,6 +65,9 @@ public:
 
     //- DEM time step, s
     double timeStep() const;
+
+    //- Where the DEM steps of all run() calls went (LIGGGHTS's timer)
+    const timerBreakdown& timers() const { return timers_; }
 
     // Whether the script set 'timestep' (else LIGGGHTS runs at its default of 1e-8 s)
     bool timeStepSet() const;
