@@ -34,12 +34,20 @@ def check(ok, what):
 
 def copy_tutorial(name, dest):
     """Copies tutorials/<name> to dest without anything a run wrote (time and processor
-    folders, postProcessing, logs, DEM restarts, the case's 0), so that a test starts
+    folders, postProcessing, logs, DEM restarts, the mesh, a 0 written from 0.orig), so that a test starts
     from the committed case whatever was run in the source tree.  Links are copied as
     the files they point to (DEM/in.settle is shared between tutorials).  Returns dest."""
     src = os.path.join(os.environ["BFB_PROJECT_DIR"], "tutorials", name)
-    shutil.copytree(src, dest, symlinks=False, ignore=shutil.ignore_patterns(
-        "processor*", "[1-9]*", "0.[0-9]*", "0", "postProcessing", "log.*", "time.*", "restart.*"))
+    written = shutil.ignore_patterns("processor*", "[1-9]*", "0.[0-9]*", "postProcessing", "log.*",
+                                     "time.*", "restart.*", "incompleteTimes", "polyMesh")
+
+    def ignore(folder, names):
+        # a 0/ beside 0.orig is written by the case's Allrun; without 0.orig it is the case's
+        dropped = set(written(folder, names))
+        if folder == src and "0.orig" in names:
+            dropped.add("0")
+        return dropped
+    shutil.copytree(src, dest, symlinks=False, ignore=ignore)
     return dest
 
 

@@ -70,10 +70,7 @@ def solver(case, log, background=False):
 
 def check_corrupt(work):
     case = os.path.join(work, "settling")
-    shutil.copytree(os.path.join(os.environ["BFB_PROJECT_DIR"], "tutorials", "verification",
-                                 "singleParticleSettling"), case,
-                    ignore=shutil.ignore_patterns("processor*", "0.[0-9]*", "[1-9]*", "log.*",
-                                                  "restart.*", "polyMesh"))
+    copy_tutorial("verification/singleParticleSettling", case)
     set_control(case, startFrom="latestTime", endTime="0.003", writeControl="timeStep",
                 writeInterval="10")
     open(os.path.join(case, "system", "decomposeParDict"), "w").write(DECOMPOSE)

@@ -24,7 +24,7 @@ import tempfile
 import time
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "python"))
-from bfbtest import check, finish  # noqa: E402
+from bfbtest import check, copy_tutorial, finish  # noqa: E402
 
 LOG_LIMIT = 1 << 20      # bytes of solver output and DEM log together
 TIME_LIMIT = 60.0        # s: a hang is a run still going after this
@@ -179,11 +179,7 @@ def main():
     base = os.path.join(work, "base")
     if os.path.isdir(base):
         shutil.rmtree(base)
-    # the tutorial's committed 0/ holds its initial fields (copy_tutorial drops a 0/)
-    shutil.copytree(os.path.join(os.environ["BFB_PROJECT_DIR"], "tutorials", "verification",
-                                 "singleParticleSettling"), base,
-                    ignore=shutil.ignore_patterns("processor*", "0.[0-9]*", "[1-9]*", "log.*",
-                                                  "restart.*", "postProcessing", "polyMesh"))
+    copy_tutorial("verification/singleParticleSettling", base)
     edit(os.path.join(base, "system", "controlDict"), "endTime         0.4;", "endTime         0.002;")
     p = subprocess.run(["./Allrun"], cwd=base)
     log = open(os.path.join(base, "log.bfbReactingDEMFoam")).read()
