@@ -15,13 +15,14 @@ add_library(bfbliggghtskernels STATIC
   kernels/args/bfbExchangeArgs.c
   kernels/args/bfbContactLsdArgs.c
   kernels/args/bfbHeatGranArgs.c
+  kernels/contact/bfbLsdContacts.c
   kernels/exchange/bfbExchangeInputs.c
   kernels/exchange/bfbRelaxation.c
   kernels/heat/bfbHeat.c
   kernels/heat/bfbHeatPairs.c
   kernels/heat/bfbPairList.c
   kernels/restart/bfbRestartFile.c)
-target_include_directories(bfbliggghtskernels PUBLIC kernels/args kernels/exchange kernels/heat kernels/restart)
+target_include_directories(bfbliggghtskernels PUBLIC kernels/args kernels/contact kernels/exchange kernels/heat kernels/restart)
 # Also linked into the coupling kernels (shared): the restart check serves both sides.
 set_target_properties(bfbliggghtskernels PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_link_libraries(bfbliggghtskernels PUBLIC bfbphysics m)
@@ -35,7 +36,9 @@ add_library(bfbliggghts SHARED
   styles/bfbStyleError.cpp
   styles/fix_contact_lsd.cpp
   styles/fix_bfb_exchange.cpp
-  styles/fix_heat_gran_bfb.cpp)
+  styles/fix_heat_gran_bfb.cpp
+  styles/pair_gran_lsd.cpp
+  styles/fix_contact_history_bfb.cpp)
 target_include_directories(bfbliggghts PUBLIC launcher styles ${LIGGGHTS_INCLUDE_DIR})
 target_link_libraries(bfbliggghts PUBLIC bfbliggghtskernels ${LIGGGHTS_LIBRARY} MPI::MPI_CXX)
 # LIGGGHTS's headers are old-style C++; keep our warnings for our code only.
@@ -47,5 +50,8 @@ target_link_libraries(liggghtsBFB PRIVATE bfbliggghts)
 # benchmarks/liggghts_heat_cost: the pair sums alone, scalar against four at a time
 add_executable(bfbHeatPairsBench ${PROJECT_SOURCE_DIR}/benchmarks/liggghts_heat_cost/pairs_kernel.c)
 target_link_libraries(bfbHeatPairsBench PRIVATE bfbliggghtskernels)
+# benchmarks/dem_contact: the contact kernel alone, scalar against four at a time
+add_executable(bfbLsdContactsBench ${PROJECT_SOURCE_DIR}/benchmarks/dem_contact/contacts_kernel.c)
+target_link_libraries(bfbLsdContactsBench PRIVATE bfbliggghtskernels)
 
 add_subdirectory(tests)

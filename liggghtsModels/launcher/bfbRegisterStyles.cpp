@@ -17,8 +17,10 @@
 #include "bfbRestartCommands.h"
 
 #include "fix_bfb_exchange.h"
+#include "fix_contact_history_bfb.h"
 #include "fix_contact_lsd.h"
 #include "fix_heat_gran_bfb.h"
+#include "pair_gran_lsd.h"
 
 #include <map>
 #include <string>
@@ -53,12 +55,17 @@ template struct ExposeMember<ModifyFixMap, &Modify::fix_map>;
 template struct ExposeMember<InputCommandMap, &Input::command_map>;
 
 template <typename T>
+Pair *createPair(LAMMPS *lmp) { return new T(lmp); }
+
+template <typename T>
 Fix *createFix(LAMMPS *lmp, int narg, char **arg) { return new T(lmp, narg, arg); }
 
 const char *const styleNames[] = {
     "fix contact/lsd",
     "fix bfb/exchange",
     "fix heat/gran/bfb",
+    "pair gran/lsd",
+    "fix contacthistory (also for gran/lsd)",
     "command read_restart (checked)",
     "command write_restart (atomic)",
     nullptr
@@ -68,11 +75,13 @@ const char *const styleNames[] = {
 
 void bfbRegisterStyles(LAMMPS *lmp)
 {
-    // A pair style would go into *lmp->force->pair_map the same way.
     FixMap &fixes = *(lmp->modify->*member(ModifyFixMap()));
     fixes["contact/lsd"] = &createFix<FixContactLsd>;
     fixes["bfb/exchange"] = &createFix<FixBfbExchange>;
     fixes["heat/gran/bfb"] = &createFix<FixHeatGranBfb>;
+    (*lmp->force->pair_map)["gran/lsd"] = &createPair<PairGranLsd>;
+    // LIGGGHTS's contact history knows only pair styles named "gran" (fix_contact_history_bfb.h)
+    fixes["contacthistory"] = &createFix<FixContactHistoryBfb>;
     // A cut restart file must stop the run with its name, not hang it (bfbRestartCommands.h)
     CommandMap &commands = *(lmp->input->*member(InputCommandMap()));
     commands["read_restart"] = &bfbReadRestartCommand;

@@ -141,6 +141,20 @@ void FixContactLsd::computePairs()
     }
 }
 
+void FixContactLsd::fillContactTable(int ntypes1, double *kn, double *kt, double *etaN, double *etaT,
+                                     double *mu) const
+{
+    for (int a = 1; a <= ntypes_ && a < ntypes1; ++a)
+        for (int b = 1; b <= ntypes_ && b < ntypes1; ++b) {
+            const int k = (a - 1) * ntypes_ + (b - 1), t = a * ntypes1 + b;
+            kn[t] = pairKn_[k];
+            kt[t] = pairKt_[k];
+            etaN[t] = pairEtaN_[k];
+            etaT[t] = pairEtaT_[k];
+            mu[t] = pairMu_[k];
+        }
+}
+
 void FixContactLsd::addPropertyGlobal(const char *name, const std::vector<double> &perTypePair)
 {
     // Its own from an earlier definition under the same ID is replaced (add_fix does that

@@ -34,6 +34,10 @@ public:
     // Smallest normal collision time over all pairs that can meet, s.
     double minimumCollisionTime() const { return minCollisionTime_; }
 
+    // k_n, k_t (N/m), eta_n, eta_t (kg/s) and mu of every pair of atom types a, b
+    // (1..ntypes) at [a * ntypes1 + b], for pair_style gran/lsd; ntypes1 = ntypes + 1.
+    void fillContactTable(int ntypes1, double *kn, double *kt, double *etaN, double *etaT, double *mu) const;
+
 private:
     void readTypeSizesFromAtoms();
     void computePairs();

@@ -11,11 +11,12 @@ bfb_kernel_test(testPairList heat/testPairList.c liggghts_heat_pair_list)
 bfb_kernel_test(testHeatPairs heat/testHeatPairs.c liggghts_heat_pairs)
 bfb_kernel_test(testRestartFile restart/testRestartFile.c liggghts_restart_file)
 bfb_kernel_test(testFixArgs args/testFixArgs.c liggghts_fix_args)
+bfb_kernel_test(testLsdContacts contact/testLsdContacts.c liggghts_lsd_contacts)
 bfb_kernel_test(testExchangeInputs exchange/testExchangeInputs.c liggghts_exchange_inputs)
 
 # Real LIGGGHTS runs through liggghtsBFB (Debian's python3 with numpy reads the output).
 set(BFB_LIGGGHTS_EXE /usr/bin/liggghts CACHE FILEPATH "Debian's LIGGGHTS, the reference for liggghtsBFB")
-foreach(check headon wall oblique guard plain mpi)
+foreach(check headon wall oblique guard plain mpi equivalent history)
   bfb_add_test(NAME liggghts_lsd_${check} LABEL integration
     COMMAND ${BFB_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/collisions.py ${check}
             --launcher $<TARGET_FILE:liggghtsBFB> --liggghts ${BFB_LIGGGHTS_EXE}

@@ -2,7 +2,11 @@
 """Integration tests of fix contact/lsd and the liggghtsBFB launcher: real LIGGGHTS runs.
 
 usage: collisions.py <check> --launcher PATH [--liggghts PATH] [--workdir DIR]
-checks: headon wall oblique guard plain mpi
+checks: headon wall oblique guard plain mpi equivalent
+
+headon, oblique and mpi run each case with both contact styles under fix contact/lsd:
+LIGGGHTS's 'pair_style gran model hooke/stiffness' (contact=hooke) and our 'pair_style
+gran/lsd' (contact=lsd); equivalent compares the two trajectories step by step.
 
 Every expected value is computed here from the damped linear oscillator (not from the
 code under test): t_col = pi / sqrt(k/m - (eta/2m)^2), eta = 2 sqrt(k m)|ln e|/sqrt(pi^2+ln^2 e).
@@ -31,6 +35,9 @@ def collision_time(k, m_eff, e):
 
 
 def run(args, launcher, workdir, variables, infile, np_ranks=1, expect_ok=True):
+    variables = dict(variables)
+    if "contact" in variables:  # the inputs' switch: lsd 1 selects pair_style gran/lsd
+        variables["lsd"] = int(variables.pop("contact") == "lsd")
     path = infile if os.path.isabs(infile) else os.path.join(INPUTS, infile)
     return run_liggghts(launcher, path, workdir, variables, np_ranks, expect_ok, timeout=600)
 
@@ -46,31 +53,38 @@ def crossing_times(t, gap):
 # contact begins: at t_col/50 it is 0.04% for e = 0.9 but 1.45% for e = 0.5 (t_col/100:
 # 0.67%, t_col/200: 0.36%).  Strongly damped contacts therefore need dt <= t_col/100.
 STEPS_PER_TCOL = {0.5: 100, 0.9: 50, 0.99: 50}
+CONTACTS = ("hooke", "lsd")
 
 
 def headon(a):
+    for contact in CONTACTS:
+        headon_with(a, contact)
+
+
+def headon_with(a, contact):
     m_eff = MASS / 2.0
     for e in (0.5, 0.9, 0.99):
         t_col = collision_time(KN, m_eff, e)
         dt = collision_time(KN, m_eff, e) / STEPS_PER_TCOL[e]
-        wd = tempfile.mkdtemp(dir=a.workdir, prefix="headon_%g_" % e)
-        run(a, a.launcher, wd, dict(e=e, mu=0.3, dt=dt, vn=0.1, vt=0, x0=7e-5, y0=0, steps=int(3 * 7e-5 / 0.1 / dt)),
+        wd = tempfile.mkdtemp(dir=a.workdir, prefix="headon_%s_%g_" % (contact, e))
+        run(a, a.launcher, wd, dict(e=e, mu=0.3, dt=dt, vn=0.1, vt=0, x0=7e-5, y0=0, steps=int(3 * 7e-5 / 0.1 / dt),
+                                    contact=contact),
             "in.binaryCollision")
         d = np.loadtxt(os.path.join(wd, "trajectory.txt"))
         t, x1, x2, vx1, vx2 = d[:, 0], d[:, 1], d[:, 2], d[:, 3], d[:, 4]
         gap = (x2 - x1) - 2 * RADIUS
         e_meas = -(vx2[-1] - vx1[-1]) / (vx2[0] - vx1[0])
         cross = crossing_times(t, gap)
-        check(len(cross) == 2, "head-on e=%g: one contact" % e)
+        check(len(cross) == 2, "head-on %s e=%g: one contact" % (contact, e))
         dur = cross[1] - cross[0]
-        check(abs(e_meas / e - 1) < 0.01, "head-on e=%g, dt=t_col/%d: measured restitution %.5f, error %.3f%% (< 1%%)"
-              % (e, STEPS_PER_TCOL[e], e_meas, 100 * (e_meas / e - 1)))
-        check(abs(dur / t_col - 1) < 0.02, "head-on e=%g: contact %.4e s vs t_col %.4e s, error %.3f%% (< 2%%)"
-              % (e, dur, t_col, 100 * (dur / t_col - 1)))
+        check(abs(e_meas / e - 1) < 0.01, "head-on %s e=%g, dt=t_col/%d: measured restitution %.5f, error %.3f%% (< 1%%)"
+              % (contact, e, STEPS_PER_TCOL[e], e_meas, 100 * (e_meas / e - 1)))
+        check(abs(dur / t_col - 1) < 0.02, "head-on %s e=%g: contact %.4e s vs t_col %.4e s, error %.3f%% (< 2%%)"
+              % (contact, e, dur, t_col, 100 * (dur / t_col - 1)))
         log = open(os.path.join(wd, "log.liggghts")).read()
         m = re.search(r"particle\s+1\s+1\s+\S+\s+\S+\s+(\S+)", log)
         check(m is not None and abs(float(m.group(1)) / t_col - 1) < 1e-5,
-              "head-on e=%g: reported t_col matches" % e)
+              "head-on %s e=%g: reported t_col matches" % (contact, e))
 
 
 def wall(a):
@@ -107,16 +121,17 @@ def oblique(a):
     t_col = collision_time(KN, MASS / 2, e)
     dt = t_col / 50.0
     t_mid = gap / (2 * vn) + t_col / 2
-    wd = tempfile.mkdtemp(dir=a.workdir, prefix="oblique_")
-    run(a, a.launcher, wd, dict(e=e, mu=mu, dt=dt, vn=vn, vt=vt, x0=RADIUS + gap / 2, y0=vt * t_mid,
-                                steps=int(3 * t_mid / dt)), "in.binaryCollision")
-    d = np.loadtxt(os.path.join(wd, "trajectory.txt"))
-    vx1, vy1 = d[:, 3], d[:, 5]
-    j_n = MASS * abs(vx1[-1] - vx1[0])
-    j_t = MASS * abs(vy1[-1] - vy1[0])
-    check(abs(j_n / (MASS * (1 + e) * vn) - 1) < 0.01, "oblique: normal impulse is (1+e) m v_n within 1%")
-    check(abs(j_t / (mu * j_n) - 1) < 0.02, "oblique mu=%g: J_t/(mu J_n) = %.5f, error %.3f%% (< 2%%)"
-          % (mu, j_t / (mu * j_n), 100 * (j_t / (mu * j_n) - 1)))
+    for contact in CONTACTS:
+        wd = tempfile.mkdtemp(dir=a.workdir, prefix="oblique_%s_" % contact)
+        run(a, a.launcher, wd, dict(e=e, mu=mu, dt=dt, vn=vn, vt=vt, x0=RADIUS + gap / 2, y0=vt * t_mid,
+                                    steps=int(3 * t_mid / dt), contact=contact), "in.binaryCollision")
+        d = np.loadtxt(os.path.join(wd, "trajectory.txt"))
+        vx1, vy1 = d[:, 3], d[:, 5]
+        j_n = MASS * abs(vx1[-1] - vx1[0])
+        j_t = MASS * abs(vy1[-1] - vy1[0])
+        check(abs(j_n / (MASS * (1 + e) * vn) - 1) < 0.01, "oblique %s: normal impulse is (1+e) m v_n within 1%%" % contact)
+        check(abs(j_t / (mu * j_n) - 1) < 0.02, "oblique %s mu=%g: J_t/(mu J_n) = %.5f, error %.3f%% (< 2%%)"
+              % (contact, mu, j_t / (mu * j_n), 100 * (j_t / (mu * j_n) - 1)))
 
 
 def guard(a):
@@ -164,18 +179,103 @@ def mpi(a):
     """The LSD collision gives the same result on 2 ranks (the pair straddles them)."""
     e = 0.9
     dt = collision_time(KN, MASS / 2, e) / 50.0
-    res = []
-    for ranks in (1, 2):
-        wd = tempfile.mkdtemp(dir=a.workdir, prefix="mpi_%d_" % ranks)
-        run(a, a.launcher, wd, dict(e=e, mu=0.3, dt=dt, vn=0.1, vt=0.05, x0=7e-5, y0=0, steps=int(3 * 7e-5 / 0.1 / dt)),
-            "in.binaryCollision", np_ranks=ranks)
-        res.append(np.loadtxt(os.path.join(wd, "trajectory.txt"))[-1])
-    diff = np.max(np.abs(res[0] - res[1]) / np.maximum(np.abs(res[0]), 1e-30))
-    check(diff < 1e-10, "mpi: 2-rank final state equals serial, max relative difference %.2e" % diff)
+    for contact in CONTACTS:
+        res = []
+        for ranks in (1, 2):
+            wd = tempfile.mkdtemp(dir=a.workdir, prefix="mpi_%s_%d_" % (contact, ranks))
+            run(a, a.launcher, wd, dict(e=e, mu=0.3, dt=dt, vn=0.1, vt=0.05, x0=7e-5, y0=0,
+                                        steps=int(3 * 7e-5 / 0.1 / dt), contact=contact),
+                "in.binaryCollision", np_ranks=ranks)
+            res.append(np.loadtxt(os.path.join(wd, "trajectory.txt"))[-1])
+        diff = np.max(np.abs(res[0] - res[1]) / np.maximum(np.abs(res[0]), 1e-30))
+        check(diff < 1e-10, "mpi %s: 2-rank final state equals serial, max relative difference %.2e" % (contact, diff))
+
+
+def equivalent(a):
+    """pair_style gran/lsd against hooke/stiffness, same fix contact/lsd: every step of
+    head-on, sticking and sliding oblique collisions, serial and on 2 ranks (the pair
+    straddling them), to 1e-12 of each column's largest magnitude.  The contact durations
+    are the times where the gap changes sign, which then agree as well."""
+    cases = []
+    for e in (0.5, 0.9, 0.99):
+        dt = collision_time(KN, MASS / 2, e) / STEPS_PER_TCOL[e]
+        cases.append(("head-on e=%g" % e, dict(e=e, mu=0.3, dt=dt, vn=0.1, vt=0, x0=7e-5, y0=0,
+                                                steps=int(3 * 7e-5 / 0.1 / dt)), 1))
+    e = 0.9
+    dt = collision_time(KN, MASS / 2, e) / 50.0
+    for label, vt, y0, mu in (("sticking", 0.002, 2e-5, 0.3), ("sliding", 0.05, 0.0, 0.3),
+                              ("sliding mu=0.1", 0.04, 3e-5, 0.1), ("frictionless", 0.05, 1e-5, 0.0)):
+        cases.append(("oblique " + label, dict(e=e, mu=mu, dt=dt, vn=0.1, vt=vt, x0=7e-5, y0=y0,
+                                               steps=int(3 * 7e-5 / 0.1 / dt)), 1))
+    cases.append(("oblique sliding, 2 ranks", dict(cases[-2][1]), 2))
+    for label, variables, ranks in cases:
+        runs = []
+        for contact in CONTACTS:
+            wd = tempfile.mkdtemp(dir=a.workdir, prefix="equivalent_%s_" % contact)
+            run(a, a.launcher, wd, dict(variables, contact=contact), "in.binaryCollision", np_ranks=ranks)
+            runs.append(np.loadtxt(os.path.join(wd, "trajectory.txt")))
+        hooke, lsd = runs
+        scale = np.maximum(np.max(np.abs(hooke), axis=0), 1e-300)
+        diff = np.max(np.abs(lsd - hooke) / scale) if hooke.shape == lsd.shape else float("inf")
+        dur = [np.diff(crossing_times(r[:, 0], (r[:, 2] - r[:, 1]) - 2 * RADIUS)) for r in runs]
+        ddur = abs(dur[0][0] - dur[1][0]) / dur[0][0] if len(dur[0]) and len(dur[1]) else float("inf")
+        check(diff <= 1e-12 and ddur <= 1e-12,
+              "equivalent, %s: %d steps, max difference %.1e of each column's range, contact duration %.1e"
+              % (label, len(hooke), diff, ddur))
+
+
+def history(a):
+    """The tangential history of gran/lsd survives re-neighbouring, migration to another
+    rank and a restart file, all in the middle of a contact whose outcome depends on it
+    (in.historyTransport: the pair crosses the ranks' boundary at mid-contact, where the
+    restart file is written).  Each variant must reproduce the serial run's trajectory
+    to 1e-12 of each column's range; without friction (no history) the result differs."""
+    e = 0.9
+    t_col = collision_time(KN, MASS / 2, e)
+    dt = t_col / 50.0
+    t_contact = (2 * 6.26e-5 - 2 * RADIUS) / 0.02
+    steps1 = int((t_contact + t_col / 2) / dt)
+    steps2 = int(1.5 * t_col / dt) + 50
+    base = dict(dt=dt, steps1=steps1, steps2=steps2, check="yes", mu=0.3, lsd=1, inputs=INPUTS)
+
+    def trajectory(label, variables, infile="in.historyTransport", ranks=1, restart=None):
+        wd = tempfile.mkdtemp(dir=a.workdir, prefix="history_%s_" % label.replace(" ", "_").replace(",", ""))
+        v = dict(base, **variables)
+        v["restartfile"] = restart or os.path.join(wd, "restart.mid")
+        v["trajectory"] = os.path.join(wd, "trajectory.txt")
+        run(a, a.launcher, wd, v, infile, np_ranks=ranks)
+        return np.loadtxt(v["trajectory"]), v["restartfile"]
+
+    reference, restart_file = trajectory("serial", {})
+    x = reference[:, 1]
+    check(x[0] < 0 < x[-1], "history: the pair drifts across x = 0 (from %.2e to %.2e m)" % (x[0], x[-1]))
+    gap = np.hypot(reference[:, 5] - reference[:, 2], reference[:, 6] - reference[:, 3]) - 2 * RADIUS
+    touching = np.where(gap < 0)[0]
+    check(len(touching) and touching[0] < steps1 < touching[-1] and x[touching[0]] < 0 < x[touching[-1]],
+          "history: the contact (steps %d-%d) spans the restart step %d and the crossing"
+          % (touching[0] if len(touching) else -1, touching[-1] if len(touching) else -1, steps1))
+    variants = [("re-neighbouring every step", trajectory("reneighbour", dict(check="no"))[0]),
+                ("2 ranks, migrating at mid-contact", trajectory("mpi", dict(check="no"), ranks=2)[0]),
+                ("restart at mid-contact", trajectory("restart", {}, "in.historyTransportRestart",
+                                                       restart=restart_file)[0]),
+                ("restart at mid-contact read on 2 ranks", trajectory("restart mpi", dict(check="no"),
+                                                                       "in.historyTransportRestart", ranks=2,
+                                                                       restart=restart_file)[0])]
+    scale = np.maximum(np.max(np.abs(reference), axis=0), 1e-300)
+    for label, t in variants:
+        ref = reference[-len(t):]
+        # LIGGGHTS 3.8 restarts 'time' from 0 after read_restart: compare the steps' times
+        same_times = t.shape == ref.shape and np.max(np.abs((t[:, 0] - t[0, 0]) - (ref[:, 0] - ref[0, 0]))) <= 1e-12 * scale[0]
+        diff = np.max(np.abs(t[:, 1:] - ref[:, 1:]) / scale[1:]) if same_times else float("inf")
+        check(diff <= 1e-12, "history, %s: %d steps, max difference %.1e of each column's range" % (label, len(t), diff))
+    frictionless = trajectory("frictionless", dict(mu=0.0))[0]
+    dvz = abs(frictionless[-1, 9] - reference[-1, 9]) / abs(reference[0, 9])
+    check(dvz > 1e-2, "history: the tangential spring matters (without friction vz1 ends %.1f%% apart)" % (100 * dvz))
 
 
 def main():
-    run_check_from_command_line({"headon": headon, "wall": wall, "oblique": oblique, "guard": guard, "plain": plain, "mpi": mpi}, "bfb_collisions_")
+    run_check_from_command_line({"headon": headon, "wall": wall, "oblique": oblique, "guard": guard, "plain": plain, "mpi": mpi,
+                                 "equivalent": equivalent, "history": history}, "bfb_collisions_")
 
 
 if __name__ == "__main__":
