@@ -52,9 +52,16 @@ void PairGranLsd::settings(int narg, char **arg)
 void PairGranLsd::init_granular()
 {
     const FixContactLsd *lsd = nullptr;
-    for (int f = 0; f < modify->nfix; ++f)
+    for (int f = 0; f < modify->nfix; ++f) {
         if (std::strcmp(modify->fix[f]->style, "contact/lsd") == 0)
             lsd = dynamic_cast<const FixContactLsd *>(modify->fix[f]);
+        // LIGGGHTS's check reads the models of 'pair_style gran' only
+        if (std::strcmp(modify->fix[f]->style, "check/timestep/gran") == 0)
+            bfbFailAll(lmp, FLERR,
+                       std::string("fix ") + modify->fix[f]->id
+                           + " check/timestep/gran works with LIGGGHTS's pair_style gran only; with pair_style "
+                             "gran/lsd, fix contact/lsd checks the time step against t_col (its 'dt_fraction')");
+    }
     if (!lsd)
         bfbFailAll(lmp, FLERR,
                    "pair_style gran/lsd needs fix contact/lsd (its k_n, e_n, mu per type pair): "

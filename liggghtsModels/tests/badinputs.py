@@ -4,6 +4,8 @@
 
 usage: badinputs.py tally --launcher PATH [--workdir DIR]
 
+The styles: fix bfb/exchange, fix contact/lsd, pair_style gran/lsd and fix heat/gran/bfb.
+
 Each case is a script that must stop with a non-zero exit and an ERROR line in the output
 file that holds the words expected (the fix's name, the keyword or property at fault).
 Tally: bad inputs tried, named errors, errors that do not name the keyword, aborts without
@@ -151,6 +153,29 @@ def contact_cases():
     return cases
 
 
+PAIR_LINE = ('if "${lsd} == 1" then "pair_style gran/lsd" else "pair_style gran model hooke/stiffness tangential '
+             'history absolute_damping on"')
+
+
+def pair_cases():
+    """pair_style gran/lsd: its own arguments, a script without fix contact/lsd, LIGGGHTS's
+    time-step check that knows only 'gran', and fix contact/lsd's bad parameters under it
+    (the same named errors as with hooke/stiffness)."""
+    def pair(line, words, old=PAIR_LINE):
+        return (line, replaced("in.binaryCollision", old, line), CONTACT_VARS, words)
+    cases = [pair("pair_style gran/lsd foo", ["gran/lsd", "unknown keyword 'foo'", "simd"]),
+             pair("pair_style gran/lsd simd maybe", ["gran/lsd", "'simd'", "yes or no"]),
+             pair("pair_style gran/lsd simd", ["gran/lsd", "'simd'", "yes or no"]),
+             ("gran/lsd without fix contact/lsd",
+              replaced("in.binaryCollision", CONTACT_LINE, "").replace(PAIR_LINE, "pair_style gran/lsd"),
+              CONTACT_VARS, ["gran/lsd", "needs fix contact/lsd"]),
+             pair("pair_style gran/lsd\nfix ts all check/timestep/gran 1 0.1 0.1",
+                  ["check/timestep/gran", "gran/lsd", "contact/lsd"])]
+    cases += [(label + " (gran/lsd)", script, dict(variables, lsd=1), words)
+              for label, script, variables, words in contact_cases()]
+    return cases
+
+
 def heat_cases():
     def fix(line, words):
         return (line, text("in.heatPair"), dict(HEAT_VARS, heatFix=line), ["heat/gran/bfb"] + words)
@@ -232,7 +257,7 @@ def run_case(a, label, script, variables, ranks):
 
 
 def tally(a):
-    cases = [c + (1,) if len(c) == 4 else c for c in exchange_cases() + contact_cases() + heat_cases()]
+    cases = [c + (1,) if len(c) == 4 else c for c in exchange_cases() + contact_cases() + pair_cases() + heat_cases()]
     cases += [c[:4] + (2,) for c in mpi_cases()]
     counts = collections.Counter()
     for label, script, variables, words, ranks in cases:
