@@ -101,7 +101,7 @@ void bfb_lsd_contact_force_one(const double delta[3], double radius_i, double ra
 
 /* Contacts are evaluated in batches of up to BATCH touching pairs, gathered across atoms
  * i in list order, so that the four-at-a-time path is rarely left with a remainder. */
-enum { BATCH = 128 };
+enum { BATCH = 128, SCAN = 64 };
 
 typedef struct {
     int n;
@@ -392,38 +392,46 @@ long bfb_lsd_contacts_compute(const bfb_lsd_contact_table *table, const bfb_lsd_
         const int jnum = neighbors->numneigh[i], stride = neighbors->history_stride;
         const double xi = A->x[3 * i], yi = A->x[3 * i + 1], zi = A->x[3 * i + 2], radi = A->radius[i];
         const int row = A->type[i] * n1;
-        for (int jj = 0; jj < jnum; ++jj) {
-            if (b.n == BATCH) flush(&c, &b);
+        for (int start = 0; start < jnum; start += SCAN) {
+            const int end = jnum - start > SCAN ? start + SCAN : jnum;
             /* Pass 1, without data-dependent branches (about half of a dense bed's listed
-             * neighbours touch): the touching pairs go into the batch, the others lose
-             * their history (a new contact starts with no tangential displacement). */
-            const int j = jlist[jj] & NEIGHBOR_INDEX_MASK;
-            const double dx = xi - A->x[3 * j], dy = yi - A->x[3 * j + 1], dz = zi - A->x[3 * j + 2];
-            const double rsq = dx * dx + dy * dy + dz * dz;
-            const double radj = A->radius[j], radsum = radi + radj;
-            const int t = rsq < radsum * radsum;
-            touch[jj] = t;
-            double *s = history + (size_t)stride * jj;
-            const int k = b.n;
-            b.i[k] = i;
-            b.j[k] = j;
-            b.p[k] = row + A->type[j];
-            b.shear[k] = s;
-            b.dx[k] = dx;
-            b.dy[k] = dy;
-            b.dz[k] = dz;
-            b.rsq[k] = rsq;
-            b.radi[k] = radi;
-            b.radj[k] = radj;
-            b.n += t;
-            touching += t;
-            /* the not touching: their history zeroed through a pointer that is the history
-             * or a dummy, so that no branch decides */
+             * neighbours touch, a fluidized bed's fewer): the touch flags, the touching
+             * neighbours' positions in the list, and the others' history cleared (a new
+             * contact starts with no tangential displacement) through a pointer that is the
+             * history or a dummy, so that no branch decides. */
+            int touching_index[SCAN], n = 0;
             double dummy[3];
-            double *clear = t ? dummy : s;
-            clear[0] = 0.0;
-            clear[1] = 0.0;
-            clear[2] = 0.0;
+            for (int jj = start; jj < end; ++jj) {
+                const int j = jlist[jj] & NEIGHBOR_INDEX_MASK;
+                const double dx = xi - A->x[3 * j], dy = yi - A->x[3 * j + 1], dz = zi - A->x[3 * j + 2];
+                const double radsum = radi + A->radius[j];
+                const int t = dx * dx + dy * dy + dz * dz < radsum * radsum;
+                touch[jj] = t;
+                double *clear = t ? dummy : history + (size_t)stride * jj;
+                clear[0] = 0.0;
+                clear[1] = 0.0;
+                clear[2] = 0.0;
+                touching_index[n] = jj;
+                n += t;
+            }
+            touching += n;
+            /* the touching ones into the batch (their atoms' data now in the L1 cache) */
+            for (int q = 0; q < n; ++q) {
+                if (b.n == BATCH) flush(&c, &b);
+                const int jj = touching_index[q];
+                const int j = jlist[jj] & NEIGHBOR_INDEX_MASK;
+                const int k = b.n++;
+                b.i[k] = i;
+                b.j[k] = j;
+                b.p[k] = row + A->type[j];
+                b.shear[k] = history + (size_t)stride * jj;
+                b.dx[k] = xi - A->x[3 * j];
+                b.dy[k] = yi - A->x[3 * j + 1];
+                b.dz[k] = zi - A->x[3 * j + 2];
+                b.rsq[k] = b.dx[k] * b.dx[k] + b.dy[k] * b.dy[k] + b.dz[k] * b.dz[k];
+                b.radi[k] = radi;
+                b.radj[k] = A->radius[j];
+            }
         }
     }
     flush(&c, &b);
