@@ -80,6 +80,12 @@ if(BFB_BUILD_FOAM_TESTS)
     COMMAND bash -c "${BFB_FOAM_ENV} exec ${BFB_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/tutorials/methanationCases.py")
   bfb_add_test(NAME tutorial_coldBFB_bubbles LABEL integration TIMEOUT 900
     COMMAND bash -c "${BFB_FOAM_ENV} exec ${BFB_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/tutorials/coldBubbles.py")
+  # The tutorials' contact switch (hooke/stiffness -> gran/lsd) within the beds' spread: settled
+  # beds of three seeds per style (about 7 minutes) and the fluidized quick coldBFB (about 6)
+  foreach(check settled soft fluidized)
+    bfb_add_test(NAME tutorial_contact_switch_${check} LABEL long TIMEOUT 3600
+      COMMAND bash -c "${BFB_FOAM_ENV} exec ${BFB_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/tutorials/contactSwitch.py ${check} --workdir ${CMAKE_CURRENT_BINARY_DIR}/work_contact_switch_${check}")
+  endforeach()
   # The quick tutorial's thermal steady state at T0 = 623, 673, 723 K, 0.8 s each on 2 ranks
   # (about 40 minutes of 2 cores): long, not in the default labels
   bfb_add_test(NAME tutorial_methanation_steady_state LABEL long TIMEOUT 10800

@@ -14,7 +14,10 @@ With --np N the coupled run is decomposed (decomposePar, split across x as LIGGG
 'processors * 1 1') and both runs use N MPI ranks: the gather-based particle exchange's
 cost at this particle count is the 'particle gather (MPI)' phase of the breakdown.
 Writes benchmarks/results/coupling_overhead_np<N>.md then.
-usage: run.py [--repeats N] [--steps N] [--np N]"""
+--contact lsd (the default) runs both with pair_style gran/lsd, hooke with LIGGGHTS's
+hooke/stiffness (the case as it was before gran/lsd); the results file then has the
+suffix _hooke.
+usage: run.py [--repeats N] [--steps N] [--np N] [--contact lsd|hooke]"""
 import argparse
 import os
 import re
@@ -47,6 +50,7 @@ def main():
     ap.add_argument("--repeats", type=int, default=3)
     ap.add_argument("--steps", type=int, default=10, help="CFD steps")
     ap.add_argument("--np", type=int, default=1, help="MPI ranks")
+    ap.add_argument("--contact", choices=["lsd", "hooke"], default="lsd")
     a = ap.parse_args()
     mpi = "mpirun --oversubscribe -np %d " % a.np if a.np > 1 else ""
     if os.getuid() == 0:
@@ -54,6 +58,12 @@ def main():
     work = tempfile.mkdtemp(prefix="bfb_overhead_")
     case = os.path.join(work, "case")
     shutil.copytree(os.path.join(HERE, "case"), case)
+    if a.contact == "hooke":
+        common = os.path.join(case, "DEM", "in.common")
+        text = open(common).read()
+        assert "pair_style      gran/lsd\n" in text
+        open(common, "w").write(text.replace("pair_style      gran/lsd\n", "pair_style      gran model hooke/stiffness "
+                                             "tangential history absolute_damping on\n"))
     cd = os.path.join(case, "system", "controlDict")
     text = open(cd).read().replace("endTime         1e-4;", "endTime         %g;" % (a.steps * 1e-5))
     open(cd, "w").write(text)
@@ -167,7 +177,8 @@ def main():
     report = "\n".join(lines) + "\n"
     print(report)
     os.makedirs(RESULTS, exist_ok=True)
-    out = os.path.join(RESULTS, "coupling_overhead.md" if a.np == 1 else "coupling_overhead_np%d.md" % a.np)
+    out = os.path.join(RESULTS, ("coupling_overhead" if a.np == 1 else "coupling_overhead_np%d" % a.np)
+                       + ("_hooke" if a.contact == "hooke" else "") + ".md")
     with open(out + ".tmp", "w") as f:
         f.write(report)
     os.replace(out + ".tmp", out)

@@ -95,14 +95,14 @@ int main(int argc, char **argv)
         et[p] = 2.13e-5;
         mu[p] = 0.3;
     }
-    bfb_lsd_atoms atoms = {x, v, w, r, type, f, tq, n};
+    bfb_lsd_atoms atoms = {x, v, w, r, type, f, tq, n, R};
     bfb_lsd_neighbors list = {n, ilist, numneigh, firstneigh, firsttouch, firsthist, 3};
     double *t[2];
     long touching = 0;
     for (int s = 0; s < 2; ++s) t[s] = malloc(sizeof(double) * repeat);
     for (int k = 0; k < repeat; ++k)
         for (int s = 0; s < 2; ++s) {
-            bfb_lsd_contact_table table = {2, kn, kt, en, et, mu, s};
+            bfb_lsd_contact_table table = {2, kn, kt, en, et, mu, s, 0};
             memset(f, 0, sizeof *f * 3 * n);
             memset(tq, 0, sizeof *tq * 3 * n);
             const double t0 = now_s();

@@ -9,6 +9,7 @@
 #include "force.h"
 #include "modify.h"
 #include "neigh_list.h"
+#include "neighbor.h"
 #include "update.h"
 
 #include <cstring>
@@ -22,7 +23,9 @@ namespace {
 const int64_t kHashcode = 0x6266624C534431LL;
 } // namespace
 
-PairGranLsd::PairGranLsd(LAMMPS *lmp) : PairGran(lmp), ntypes1_(0), simd_(1), contacts_(0)
+PairGranLsd::PairGranLsd(LAMMPS *lmp)
+    : PairGran(lmp), ntypes1_(0), simd_(1), keepHistory_(0), contacts_(0), radiusCheckedAtBuild_(-1), radiusCheckedAtoms_(-1),
+      uniformRadius_(0.0)
 {
     // The shear displacement: 3 doubles per contact in LIGGGHTS's contact history,
     // antisymmetric (newton flag 1: the partner's copy is the negative).
@@ -35,16 +38,23 @@ PairGranLsd::PairGranLsd(LAMMPS *lmp) : PairGran(lmp), ntypes1_(0), simd_(1), co
 void PairGranLsd::settings(int narg, char **arg)
 {
     simd_ = 1;
+    keepHistory_ = 0;
     for (int k = 0; k < narg; k += 2) {
         const std::string key = arg[k];
-        if (key == "simd" && k + 1 < narg && (!std::strcmp(arg[k + 1], "yes") || !std::strcmp(arg[k + 1], "no"))) {
-            simd_ = !std::strcmp(arg[k + 1], "yes");
+        const char *value = k + 1 < narg ? arg[k + 1] : "";
+        if (key == "simd" && (!std::strcmp(value, "yes") || !std::strcmp(value, "no"))) {
+            simd_ = !std::strcmp(value, "yes");
             continue;
         }
-        std::string msg = key == "simd" ? "pair_style gran/lsd: 'simd' takes yes or no"
-                                        : "pair_style gran/lsd: unknown keyword '" + key
-                                              + "' (allowed: simd yes|no); k_n, k_t, e_n, e_t and mu are fix "
-                                                "contact/lsd's keywords";
+        if (key == "history_reset" && (!std::strcmp(value, "contact") || !std::strcmp(value, "neighbor"))) {
+            keepHistory_ = !std::strcmp(value, "neighbor");
+            continue;
+        }
+        std::string msg = key == "simd"            ? "pair_style gran/lsd: 'simd' takes yes or no"
+                          : key == "history_reset" ? "pair_style gran/lsd: 'history_reset' takes contact or neighbor"
+                                                   : "pair_style gran/lsd: unknown keyword '" + key
+                                                         + "' (allowed: simd yes|no, history_reset contact|neighbor); "
+                                                           "k_n, k_t, e_n, e_t and mu are fix contact/lsd's keywords";
         bfbFailAll(lmp, FLERR, msg);
     }
 }
@@ -105,12 +115,22 @@ void PairGranLsd::compute_force(int eflag, int vflag, int addflag)
     (void)addflag; // no compute pair/gran/local (cpl_enable = 0)
     if (!listgranhistory) bfbFailAll(lmp, FLERR, "pair_style gran/lsd: no contact-history neighbour list");
 
-    const bfb_lsd_contact_table table = {ntypes1_, kn_.data(), kt_.data(), etaN_.data(), etaT_.data(), mu_.data(), simd_};
+    const bfb_lsd_contact_table table = {ntypes1_, kn_.data(), kt_.data(), etaN_.data(), etaT_.data(), mu_.data(), simd_, keepHistory_};
     const int nlocal = atom->nlocal;
     const int nall = nlocal + atom->nghost;
+    // One radius for all (one size class): the kernel then reads none.  Radii change only
+    // where atoms are inserted or set, after which LIGGGHTS re-neighbours: checked then.
+    if (neighbor->ncalls != radiusCheckedAtBuild_ || nall != radiusCheckedAtoms_) {
+        radiusCheckedAtBuild_ = neighbor->ncalls;
+        radiusCheckedAtoms_ = nall;
+        uniformRadius_ = nall > 0 ? atom->radius[0] : 0.0;
+        for (int k = 1; k < nall && uniformRadius_ > 0.0; ++k)
+            if (atom->radius[k] != uniformRadius_) uniformRadius_ = 0.0;
+        if (!(uniformRadius_ > 0.0)) uniformRadius_ = 0.0;
+    }
     bfb_lsd_atoms atoms = {nall ? atom->x[0] : nullptr, nall ? atom->v[0] : nullptr,
                            nall ? atom->omega[0] : nullptr, atom->radius, atom->type,
-                           nall ? atom->f[0] : nullptr, nall ? atom->torque[0] : nullptr, nlocal};
+                           nall ? atom->f[0] : nullptr, nall ? atom->torque[0] : nullptr, nlocal, uniformRadius_};
     const bfb_lsd_neighbors neighbors = {list->inum, list->ilist, list->numneigh, list->firstneigh,
                                          listgranhistory->firstneigh, listgranhistory->firstdouble, dnum()};
 

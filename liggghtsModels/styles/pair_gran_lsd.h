@@ -2,7 +2,7 @@
  * (Eqs. (10)-(15)), its force loop a C kernel (kernels/contact/bfbLsdContacts.h).
  *
  *   fix         lsd all contact/lsd kn 1000 en 0.9 mu 0.3 ...
- *   pair_style  gran/lsd [simd yes|no]
+ *   pair_style  gran/lsd [simd yes|no] [history_reset contact|neighbor]
  *   pair_coeff  * *
  *
  * The same physics as 'pair_style gran model hooke/stiffness tangential history
@@ -14,7 +14,9 @@
  * ranks and is written to and read from restart files.  No energy tracking, no compute
  * pair/gran/local, no fix rigid or freeze masses: the damping is absolute, per type pair.
  * 'simd yes' (the default) evaluates four contacts at a time on CPUs with AVX2, with
- * results bit-identical to 'simd no'. */
+ * results bit-identical to 'simd no'.  'history_reset contact' (the default): a pair that
+ * stops touching loses its tangential spring; 'neighbor': it keeps it until LIGGGHTS
+ * re-neighbours, as hooke/stiffness does, so that runs can be compared bit for bit. */
 #ifdef PAIR_CLASS
 PairStyle(gran/lsd, PairGranLsd)
 #else
@@ -51,9 +53,13 @@ protected:
 private:
     int ntypes1_;
     int simd_;
+    int keepHistory_; // history_reset neighbor
     std::vector<double> kn_, kt_, etaN_, etaT_, mu_; // per type pair, [a * ntypes1 + b]
     std::vector<bfb_lsd_contact_force> records_;     // per contact forces, for the virial only
     long contacts_;
+    bigint radiusCheckedAtBuild_; // neighbor->ncalls when the radii were last compared
+    int radiusCheckedAtoms_;
+    double uniformRadius_;        // m, > 0: every local and ghost atom has it
 };
 
 } // namespace LAMMPS_NS

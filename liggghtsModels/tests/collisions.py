@@ -195,7 +195,8 @@ def equivalent(a):
     """pair_style gran/lsd against hooke/stiffness, same fix contact/lsd: every step of
     head-on, sticking and sliding oblique collisions, serial and on 2 ranks (the pair
     straddling them), to 1e-12 of each column's largest magnitude.  The contact durations
-    are the times where the gap changes sign, which then agree as well."""
+    are the times where the gap changes sign, which then agree as well.  Then a dense bed
+    (in.denseBed), whole states compared."""
     cases = []
     for e in (0.5, 0.9, 0.99):
         dt = collision_time(KN, MASS / 2, e) / STEPS_PER_TCOL[e]
@@ -208,6 +209,7 @@ def equivalent(a):
         cases.append(("oblique " + label, dict(e=e, mu=mu, dt=dt, vn=0.1, vt=vt, x0=7e-5, y0=y0,
                                                steps=int(3 * 7e-5 / 0.1 / dt)), 1))
     cases.append(("oblique sliding, 2 ranks", dict(cases[-2][1]), 2))
+    dense = dict(steps=3000, lsdArgs="history_reset neighbor")
     for label, variables, ranks in cases:
         runs = []
         for contact in CONTACTS:
@@ -222,6 +224,30 @@ def equivalent(a):
         check(diff <= 1e-12 and ddur <= 1e-12,
               "equivalent, %s: %d steps, max difference %.1e of each column's range, contact duration %.1e"
               % (label, len(hooke), diff, ddur))
+    # A dense, rattling bed (306 spheres, 12 contacts each, contacts opening and closing):
+    # with LIGGGHTS's rule for the history of a pair that parts (kept until re-neighbouring)
+    # every particle's state is identical to hooke/stiffness's to the last bit; with ours
+    # (history_reset contact, the default) the runs part where a contact reopens.
+    for label, variables, ranks in (("dense bed", dense, 1), ("dense bed, re-neighbouring every step",
+                                                                dict(dense, check="no"), 1),
+                                    ("dense bed, 2 ranks, re-neighbouring every step", dict(dense, check="no"), 2),
+                                    ("dense bed, history_reset contact", dict(dense, lsdArgs="history_reset contact"),
+                                     1)):
+        states = []
+        for contact in CONTACTS:
+            wd = tempfile.mkdtemp(dir=a.workdir, prefix="dense_%s_" % contact)
+            run(a, a.launcher, wd, dict(variables, contact=contact), "in.denseBed", np_ranks=ranks)
+            states.append(np.loadtxt(os.path.join(wd, "bed.dump"), skiprows=9))
+        moving = np.max(np.abs(states[0][:, 4:7]))
+        differing = int(np.sum(np.max(np.abs(states[0] - states[1]), axis=1) > 0))
+        worst = np.max(np.abs(states[0][:, 4:7] - states[1][:, 4:7])) / moving
+        if variables["lsdArgs"] == "history_reset neighbor":
+            check(differing == 0 and moving > 1e-5, "equivalent, %s: %d particles, %d steps, speeds up to %.1e m/s: "
+                  "%d particles differ" % (label, len(states[0]), variables["steps"], moving, differing))
+        else:
+            check(np.all(np.isfinite(states[1])), "%s: %d of %d particles differ from hooke/stiffness, velocities "
+                  "by up to %.1e of the largest (contacts that reopen start without a spring)"
+                  % (label, differing, len(states[0]), worst))
 
 
 def history(a):

@@ -358,6 +358,66 @@ static void flush(call_state *c, batch *b)
     b->n = 0;
 }
 
+/* One atom i's neighbours: pass 1 (the scan) and the batch's filling.  'uniform': every atom
+ * has radius R (a constant of the call: no radius is read). */
+BFB_INLINE long scan_atom(call_state *c, batch *b, const bfb_lsd_neighbors *N, int ii, int uniform, double R)
+{
+    const bfb_lsd_atoms *A = c->atoms;
+    long touching = 0;
+    const int i = N->ilist[ii];
+    const int *jlist = N->firstneigh[i];
+    int *touch = N->first_touch[i];
+    double *history = N->first_history[i];
+    const int jnum = N->numneigh[i], stride = N->history_stride;
+    const double xi = A->x[3 * i], yi = A->x[3 * i + 1], zi = A->x[3 * i + 2], radi = uniform ? R : A->radius[i];
+    const int row = A->type[i] * c->table->ntypes1;
+    const int reset = !c->table->keep_history_until_reneighbour;
+    for (int start = 0; start < jnum; start += SCAN) {
+        const int end = jnum - start > SCAN ? start + SCAN : jnum;
+        /* Pass 1, without data-dependent branches (about half of a dense bed's listed
+         * neighbours touch, a fluidized bed's fewer): the touch flags, the touching
+         * neighbours' positions in the list, and the history of those that stopped
+         * touching cleared (a new contact starts with no tangential displacement)
+         * through a pointer that is the history or a dummy, so that no branch decides. */
+        int touching_index[SCAN], n = 0;
+        double dummy[3];
+        for (int jj = start; jj < end; ++jj) {
+            const int j = jlist[jj] & NEIGHBOR_INDEX_MASK;
+            const double dx = xi - A->x[3 * j], dy = yi - A->x[3 * j + 1], dz = zi - A->x[3 * j + 2];
+            const double radsum = radi + (uniform ? R : A->radius[j]);
+            const int t = dx * dx + dy * dy + dz * dz < radsum * radsum;
+            /* only a pair that was touching has a history to clear: the others'
+             * stores go to the dummy, and the history pages stay clean */
+            double *clear = (reset && touch[jj] && !t) ? history + (size_t)stride * jj : dummy;
+            touch[jj] = reset ? t : (touch[jj] | t);
+            clear[0] = 0.0;
+            clear[1] = 0.0;
+            clear[2] = 0.0;
+            touching_index[n] = jj;
+            n += t;
+        }
+        touching += n;
+        /* the touching ones into the batch (their atoms' data now in the L1 cache) */
+        for (int q = 0; q < n; ++q) {
+            if (b->n == BATCH) flush(c, b);
+            const int jj = touching_index[q];
+            const int j = jlist[jj] & NEIGHBOR_INDEX_MASK;
+            const int k = b->n++;
+            b->i[k] = i;
+            b->j[k] = j;
+            b->p[k] = row + A->type[j];
+            b->shear[k] = history + (size_t)stride * jj;
+            b->dx[k] = xi - A->x[3 * j];
+            b->dy[k] = yi - A->x[3 * j + 1];
+            b->dz[k] = zi - A->x[3 * j + 2];
+            b->rsq[k] = b->dx[k] * b->dx[k] + b->dy[k] * b->dy[k] + b->dz[k] * b->dz[k];
+            b->radi[k] = radi;
+            b->radj[k] = uniform ? R : A->radius[j];
+        }
+    }
+    return touching;
+}
+
 long bfb_lsd_contacts_compute(const bfb_lsd_contact_table *table, const bfb_lsd_atoms *atoms,
                               const bfb_lsd_neighbors *neighbors, double dt, int update_history,
                               bfb_lsd_contact_force *records, long max_records)
@@ -383,57 +443,9 @@ long bfb_lsd_contacts_compute(const bfb_lsd_contact_table *table, const bfb_lsd_
               * shared library */
     b.n = 0;
     long touching = 0;
-    const bfb_lsd_atoms *A = atoms;
-    for (int ii = 0; ii < neighbors->inum; ++ii) {
-        const int i = neighbors->ilist[ii];
-        const int *jlist = neighbors->firstneigh[i];
-        int *touch = neighbors->first_touch[i];
-        double *history = neighbors->first_history[i];
-        const int jnum = neighbors->numneigh[i], stride = neighbors->history_stride;
-        const double xi = A->x[3 * i], yi = A->x[3 * i + 1], zi = A->x[3 * i + 2], radi = A->radius[i];
-        const int row = A->type[i] * n1;
-        for (int start = 0; start < jnum; start += SCAN) {
-            const int end = jnum - start > SCAN ? start + SCAN : jnum;
-            /* Pass 1, without data-dependent branches (about half of a dense bed's listed
-             * neighbours touch, a fluidized bed's fewer): the touch flags, the touching
-             * neighbours' positions in the list, and the others' history cleared (a new
-             * contact starts with no tangential displacement) through a pointer that is the
-             * history or a dummy, so that no branch decides. */
-            int touching_index[SCAN], n = 0;
-            double dummy[3];
-            for (int jj = start; jj < end; ++jj) {
-                const int j = jlist[jj] & NEIGHBOR_INDEX_MASK;
-                const double dx = xi - A->x[3 * j], dy = yi - A->x[3 * j + 1], dz = zi - A->x[3 * j + 2];
-                const double radsum = radi + A->radius[j];
-                const int t = dx * dx + dy * dy + dz * dz < radsum * radsum;
-                touch[jj] = t;
-                double *clear = t ? dummy : history + (size_t)stride * jj;
-                clear[0] = 0.0;
-                clear[1] = 0.0;
-                clear[2] = 0.0;
-                touching_index[n] = jj;
-                n += t;
-            }
-            touching += n;
-            /* the touching ones into the batch (their atoms' data now in the L1 cache) */
-            for (int q = 0; q < n; ++q) {
-                if (b.n == BATCH) flush(&c, &b);
-                const int jj = touching_index[q];
-                const int j = jlist[jj] & NEIGHBOR_INDEX_MASK;
-                const int k = b.n++;
-                b.i[k] = i;
-                b.j[k] = j;
-                b.p[k] = row + A->type[j];
-                b.shear[k] = history + (size_t)stride * jj;
-                b.dx[k] = xi - A->x[3 * j];
-                b.dy[k] = yi - A->x[3 * j + 1];
-                b.dz[k] = zi - A->x[3 * j + 2];
-                b.rsq[k] = b.dx[k] * b.dx[k] + b.dy[k] * b.dy[k] + b.dz[k] * b.dz[k];
-                b.radi[k] = radi;
-                b.radj[k] = A->radius[j];
-            }
-        }
-    }
+    const double R = atoms->uniform_radius;
+    for (int ii = 0; ii < neighbors->inum; ++ii)
+        touching += R > 0.0 ? scan_atom(&c, &b, neighbors, ii, 1, R) : scan_atom(&c, &b, neighbors, ii, 0, 0.0);
     flush(&c, &b);
     return touching;
 }

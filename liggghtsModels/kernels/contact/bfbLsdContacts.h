@@ -14,7 +14,8 @@
  * that binary collisions agree with it to round-off.  One difference, on purpose: a pair
  * that stops touching loses its tangential history at once (LIGGGHTS keeps it until the
  * next re-neighbouring, so that a pair touching again within that interval would start
- * with a stale spring; a new contact has no tangential displacement).
+ * with a stale spring; a new contact has no tangential displacement);
+ * keep_history_until_reneighbour restores LIGGGHTS's rule, for comparisons.
  *
  * The history (3 doubles per neighbour, LIGGGHTS's contact-history pages) and the touch
  * flags are what fix contact/history carries across re-neighbouring, MPI migration and
@@ -35,6 +36,9 @@ typedef struct {
     const double *eta_t; /* kg/s */
     const double *mu;    /* - */
     int simd;            /* 1: four contacts at a time where the CPU has AVX2 (bit-identical) */
+    /* 0: a pair that stops touching loses its history (the physics); 1: it keeps it until
+     * LIGGGHTS re-neighbours, as hooke/stiffness does (for comparisons with it) */
+    int keep_history_until_reneighbour;
 } bfb_lsd_contact_table;
 
 /* LIGGGHTS's per-atom arrays (x[i][k] is x[3 i + k]: memory->create's 2-D arrays are one
@@ -48,6 +52,8 @@ typedef struct {
     double *f;           /* N, added to */
     double *torque;      /* N m, added to */
     int nlocal;          /* j >= nlocal: a ghost; its force is left to its owner */
+    double uniform_radius; /* > 0: every atom given (local and ghost) has this radius, m,
+                            * and 'radius' is not read; 0: they differ */
 } bfb_lsd_atoms;
 
 /* A granular neighbour list with history: each pair once (LIGGGHTS's gran list). */

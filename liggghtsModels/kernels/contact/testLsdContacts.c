@@ -48,8 +48,8 @@ static void two_bodies_init(two_bodies *s, double e, int nlocal)
     s->firstneigh[0] = s->neighbor;
     s->first_touch[0] = s->touch;
     s->first_history[0] = s->history;
-    s->table = (bfb_lsd_contact_table){2, s->kn, s->kt, s->eta_n, s->eta_t, s->mu, 1};
-    s->atoms = (bfb_lsd_atoms){s->x, s->v, s->omega, s->radius, s->type, s->f, s->torque, nlocal};
+    s->table = (bfb_lsd_contact_table){2, s->kn, s->kt, s->eta_n, s->eta_t, s->mu, 1, 0};
+    s->atoms = (bfb_lsd_atoms){s->x, s->v, s->omega, s->radius, s->type, s->f, s->torque, nlocal, 0.0};
     s->list = (bfb_lsd_neighbors){1, s->ilist, s->numneigh, s->firstneigh, s->first_touch, s->first_history, 3};
 }
 
@@ -61,10 +61,11 @@ static void forces(two_bodies *s, double dt)
 }
 
 /* Head-on collision by velocity Verlet: restitution and contact duration. */
-static void test_head_on(double e)
+static double test_head_on(double e, int uniform)
 {
     two_bodies s;
     two_bodies_init(&s, e, 2);
+    s.atoms.uniform_radius = uniform ? RADIUS : 0.0;
     const double m = sphere_mass(), m_eff = m / 2.0, eta = s.eta_n[3];
     const double t_col = M_PI / sqrt(KN / m_eff - eta * eta / (4.0 * m_eff * m_eff));
     const double dt = t_col / 200.0, v0 = 0.1;
@@ -93,6 +94,7 @@ static void test_head_on(double e)
     BFB_CHECK(s.history[0] == 0.0 && s.history[1] == 0.0 && s.history[2] == 0.0); /* cleared on parting */
     /* momentum: equal and opposite forces at every step */
     BFB_CHECK(fabs(s.v[0] + s.v[3]) <= 1e-15 * v0);
+    return e_measured;
 }
 
 /* A pressed pair sheared fast slides: |F_t| = mu |F_n|, spring held at the limit;
@@ -140,6 +142,26 @@ static void test_history_tangent(void)
     const double r = sqrt(s.x[3] * s.x[3] + s.x[4] * s.x[4]);
     const double along = (s.history[0] * -s.x[3] + s.history[1] * -s.x[4]) / r;
     BFB_CHECK(fabs(along) <= 1e-14 * hypot(s.history[1], s.history[2]));
+}
+
+/* A pair that stops touching: its spring is cleared at once, or kept (with its touch
+ * flag, as LIGGGHTS's hooke/stiffness keeps both until it re-neighbours) on request. */
+static void test_history_reset(void)
+{
+    for (int keep = 0; keep <= 1; ++keep) {
+        two_bodies s;
+        two_bodies_init(&s, 0.9, 2);
+        s.table.keep_history_until_reneighbour = keep;
+        s.x[3] = 2.0 * RADIUS - 1e-7;
+        s.v[1] = 1e-3;
+        forces(&s, 1e-7);
+        const double spring = s.history[1];
+        BFB_CHECK(spring != 0.0 && s.touch[0] == 1);
+        s.x[3] = 2.0 * RADIUS + 1e-7; /* apart */
+        forces(&s, 1e-7);
+        BFB_CHECK(s.f[0] == 0.0 && s.f[1] == 0.0);
+        BFB_CHECK(keep ? (s.history[1] == spring && s.touch[0] == 1) : (s.history[1] == 0.0 && s.touch[0] == 0));
+    }
 }
 
 /* A ghost neighbour: i gets the force, the ghost's arrays are left alone. */
@@ -192,6 +214,7 @@ static void test_list_against_single(int simd)
     for (int k = 0; k < N - 1; ++k) {
         nb[k] = k + 1;
         for (int d = 0; d < 3; ++d) hist[3 * k + d] = hist0[3 * k + d] = 1e-7 * (uniform(&seed) - 0.5);
+        touch[k] = 1; /* all were touching: a history is kept only while touching */
     }
     double kn[TYPES1 * TYPES1], kt[TYPES1 * TYPES1], en[TYPES1 * TYPES1], et[TYPES1 * TYPES1],
         mu[TYPES1 * TYPES1];
@@ -205,8 +228,8 @@ static void test_list_against_single(int simd)
     int ilist[1] = {0}, numneigh[N] = {N - 1};
     int *firstneigh[N] = {nb}, *firsttouch[N] = {touch};
     double *firsthist[N] = {hist};
-    bfb_lsd_contact_table table = {TYPES1, kn, kt, en, et, mu, simd};
-    bfb_lsd_atoms atoms = {x, v, w, r, type, f, tq, N};
+    bfb_lsd_contact_table table = {TYPES1, kn, kt, en, et, mu, simd, 0};
+    bfb_lsd_atoms atoms = {x, v, w, r, type, f, tq, N, 0.0};
     bfb_lsd_neighbors list = {1, ilist, numneigh, firstneigh, firsttouch, firsthist, 3};
     bfb_lsd_contact_force *rec = calloc(N, sizeof *rec);
     const long touching = bfb_lsd_contacts_compute(&table, &atoms, &list, 1e-7, 1, rec, N);
@@ -252,11 +275,14 @@ static void test_list_against_single(int simd)
 
 int main(void)
 {
-    test_head_on(0.5);
-    test_head_on(0.9);
-    test_head_on(0.99);
+    for (int k = 0; k < 3; ++k) {
+        const double e = (double[]){0.5, 0.9, 0.99}[k];
+        /* one radius for all (no radius read): the same collision to the last bit */
+        BFB_CHECK(test_head_on(e, 0) == test_head_on(e, 1));
+    }
     test_coulomb();
     test_history_tangent();
+    test_history_reset();
     test_ghost();
     test_degenerate();
     test_list_against_single(0);
