@@ -47,6 +47,13 @@ bfb_mesh_and_bed()
             settle+=(-var "$v" "$(bfb_get $v)")
         done
         settle+=(-var settleTime "$( [ "$full" = 1 ] && echo 0.06 || echo 0.05 )")
+        # The full variant pours at k_n/10 (3.2 times the step) and relaxes for its last
+        # 5 ms at k_n: 3.9e5 steps instead of 1.0e6, the same bed within its spread
+        # (ctest tutorial_contact_switch_soft; a pour at k_n/100 packs denser).  The
+        # quick variant's k_n is soft already.
+        if [ "$full" = 1 ]; then
+            settle+=(-var settleKn "$(awk -v kn="$(bfb_get kn)" 'BEGIN { print kn / 10 }')" -var relaxTime 0.005)
+        fi
         [ "$np" -gt 1 ] && settle=(mpirun --oversubscribe -np "$np" "${settle[@]}")
         "${settle[@]}" > log.settle.screen
     fi

@@ -127,8 +127,9 @@ def main():
         "# Coupling overhead (benchmarks/coupling_overhead/run.py)",
         "",
         "%d particles, mesh 30 x 180 x 1, %d CFD steps = %d DEM steps; medians of %d runs each, "
-        "alternating; %d MPI rank(s) on %d cores; %s" % (n, a.steps, dem_steps, a.repeats, a.np, os.cpu_count(),
-                                                         time.strftime("%Y-%m-%d")),
+        "alternating; %d MPI rank(s) on %d cores; pair style %s; %s"
+        % (n, a.steps, dem_steps, a.repeats, a.np, os.cpu_count(),
+           "gran/lsd" if a.contact == "lsd" else "hooke/stiffness", time.strftime("%Y-%m-%d")),
         "",
         "| run | wall time of the time loop (s) |",
         "|---|---|",

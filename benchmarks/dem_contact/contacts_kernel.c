@@ -5,7 +5,9 @@
  * 0.2 d.  Times 'repeat' evaluations of the whole list, scalar and four at a time,
  * interleaved, and prints the median ns per contact of each.
  *
- *   bfbLsdContactsBench [atoms (default 52390)] [repeat (default 41)] */
+ *   bfbLsdContactsBench [atoms (default 52390)] [repeat (default 41)] [only: scalar|simd]
+ *
+ * 'only' runs one path (for instruction counts: valgrind --tool=callgrind). */
 #include "bfbLsdContacts.h"
 
 #include <math.h>
@@ -36,6 +38,7 @@ static int compare(const void *a, const void *b)
 int main(int argc, char **argv)
 {
     const int wanted = argc > 1 ? atoi(argv[1]) : 52390, repeat = argc > 2 ? atoi(argv[2]) : 41;
+    const char *only = argc > 3 ? argv[3] : "";
     const double R = 6.25e-5, d = 2 * R, skin = 2.5e-5, a = sqrt(2.0) * d;
     /* the bed's box: 15 mm wide, 0.5 mm deep, as high as needed; fcc in lattice order */
     const int nx = (int)(0.015 / a), nz = (int)(0.0005 / a);
@@ -102,6 +105,10 @@ int main(int argc, char **argv)
     for (int s = 0; s < 2; ++s) t[s] = malloc(sizeof(double) * repeat);
     for (int k = 0; k < repeat; ++k)
         for (int s = 0; s < 2; ++s) {
+            if ((!strcmp(only, "scalar") && s == 1) || (!strcmp(only, "simd") && s == 0)) {
+                t[s][k] = 1.0;
+                continue;
+            }
             bfb_lsd_contact_table table = {2, kn, kt, en, et, mu, s, 0};
             memset(f, 0, sizeof *f * 3 * n);
             memset(tq, 0, sizeof *tq * 3 * n);

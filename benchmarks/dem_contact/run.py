@@ -13,11 +13,15 @@ Each configuration runs in one process (in.paired): --rounds pairs of --steps st
 then B, after a warm-up; the ratio of each pair's loop times (A/B) and of LIGGGHTS's timer
 parts (Pair, Neigh, Comm, Other) are given as medians with their range.  1 and 2 ranks.
 --tune adds LIGGGHTS's own settings for gran/lsd (B against A = the tutorials' settings):
-neighbour skin, atom sorting interval and bin size.  Writes benchmarks/results/dem_contact.md
+neighbour skin, atom sorting interval and bin size, the rebuild check's interval.  Writes benchmarks/results/dem_contact.md
 and .json (temporary files, then renamed).
 
+--coupled T runs the quick methanation tutorial as a user does (./Allrun -np 2 -endTime T
+-noPost, in a copy, its settling included) with each pair style, one after the other, and
+reports the solver's wall time, its DEM phase and LIGGGHTS's timer parts.
+
 usage: run.py --launcher build/bin/liggghtsBFB [--rounds 7] [--steps N] [--ranks 1,2] [--tune]
-              [--beds packed,fluidized]"""
+              [--beds packed,fluidized] [--coupled T]"""
 import argparse
 import json
 import os
@@ -51,6 +55,8 @@ def tuning():
             ("skin 0.32 d (4e-5 m)", LSD, "neighbor 2.5e-5 bin", "neighbor 4e-5 bin"),
             ("sort every 100 steps", LSD, "atom_modify sort 1000 0.0", "atom_modify sort 100 0.0"),
             ("sort bins of 1 d (1.25e-4 m)", LSD, "atom_modify sort 1000 0.0", "atom_modify sort 1000 1.25e-4"),
+            ("rebuild check every 5 steps", LSD, "neigh_modify delay 0 every 1 check yes",
+             "neigh_modify delay 0 every 5 check yes"),
             ("four contacts at a time (AVX2) against scalar", "print scalar", LSD_SCALAR, LSD)]
 
 
@@ -119,6 +125,39 @@ def paired(launcher, bed, ranks, rounds, setup, a, b, steps=None):
     return res
 
 
+def coupled(end_time):
+    """The quick methanation tutorial with each style: {lsd: figures}."""
+    sys.path.insert(0, os.path.join(ROOT, "tests", "python"))
+    from bfbtest import copy_tutorial
+    out = {}
+    for lsd in (0, 1):
+        case = copy_tutorial("methanationBFB", os.path.join(tempfile.mkdtemp(prefix="bfb_dem_contact_coupled_"), "case"))
+        for script in ("in.settle", "in.liggghts"):
+            path = os.path.join(case, "DEM", script)
+            text = open(path).read()
+            open(path, "w").write(text.replace("variable        lsd index 1", "variable        lsd index %d" % lsd))
+        t0 = time.time()
+        subprocess.run(["./Allrun", "-np", "2", "-endTime", repr(end_time), "-noPost"], cwd=case, check=True,
+                       env=env(), stdout=subprocess.DEVNULL)
+        wall = time.time() - t0
+        log = open(os.path.join(case, "log.bfbReactingDEMFoam")).read()
+        settle = open(os.path.join(case, "log.settle")).read()
+
+        def seconds(pattern, text=log):
+            m = re.findall(pattern, text)
+            return float(m[-1]) if m else float("nan")
+        out[lsd] = dict(case=case, allrun_s=wall, clock_s=seconds(r"ClockTime = ([0-9.e+-]+) s"),
+                        dem_s=seconds(r"DEM \(LIGGGHTS\)\s*:\s*([0-9.e+-]+) s"),
+                        loop_s=seconds(r"LIGGGHTS's loop time ([0-9.e+-]+) s"),
+                        settle_loop_s=sum(float(x) for x in re.findall(r"^Loop time of ([0-9.e+-]+)", settle, re.M)))
+        for part in ("Pair", "Neigh", "Comm", "Other"):
+            out[lsd][part + "_s"] = seconds(r"%s\s*:\s*([0-9.e+-]+) s \(" % part)
+        print("coupled quick tutorial, %s: ./Allrun %.0f s, solver %.0f s, DEM %.1f s, Pair %.1f s" % (
+            "gran/lsd" if lsd else "hooke/stiffness", wall, out[lsd]["clock_s"], out[lsd]["dem_s"],
+            out[lsd]["Pair_s"]), flush=True)
+    return out
+
+
 def atomic_write(path, text):
     tmp = path + ".tmp.%d" % os.getpid()
     with open(path + ".tmp.%d" % os.getpid(), "w") as f:
@@ -132,7 +171,7 @@ def fmt_range(r):
     return "%.2f (%.2f-%.2f)" % (r["median"], r["min"], r["max"])
 
 
-def report(results, args):
+def report(results, args, coupled_runs=None, end_time=None):
     lines = ["# DEM contact: pair_style gran/lsd against hooke/stiffness", "",
              "`/usr/bin/python3 benchmarks/dem_contact/run.py %s` on %s; nothing else of ours running unless "
              "said below. Ratios are A/B of each round's two runs (A: Debian's `pair_style gran model hooke/stiffness "
@@ -166,6 +205,17 @@ def report(results, args):
                 fmt_range(r["Pair_ratio"]) if "Pair_ratio" in r else "-",
                 1e3 * r["Neigh_A_s_per_step"], 1e3 * r["Neigh_B_s_per_step"]))
         lines.append("")
+    if coupled_runs:
+        h, l = coupled_runs[0], coupled_runs[1]
+        lines += ["## The coupled quick methanation tutorial (./Allrun -np 2 -endTime %g -noPost, its settling "
+                  "included; one run each, one after the other)" % end_time, "",
+                  "| | hooke/stiffness | gran/lsd | ratio |", "|---|---|---|---|"]
+        for key, label in (("allrun_s", "./Allrun wall time (s)"), ("settle_loop_s", "settling, LIGGGHTS loop (s)"),
+                           ("clock_s", "coupled solver wall time (s)"), ("dem_s", "its DEM phase (s)"),
+                           ("loop_s", "LIGGGHTS's loop (s)"), ("Pair_s", "  Pair (s)"), ("Neigh_s", "  Neigh (s)"),
+                           ("Comm_s", "  Comm (s)"), ("Other_s", "  Other: the fixes (s)")):
+            lines.append("| %s | %.1f | %.1f | %.2f |" % (label, h[key], l[key], h[key] / l[key] if l[key] else 0))
+        lines.append("")
     return "\n".join(lines) + "\n"
 
 
@@ -178,9 +228,12 @@ def main():
     ap.add_argument("--beds", default="packed,fluidized")
     ap.add_argument("--tune", action="store_true")
     ap.add_argument("--output", default=os.path.join(RESULTS, "dem_contact"))
+    ap.add_argument("--coupled", type=float, default=0.0, help="simulated time of the coupled tutorial runs (0: none)")
     a = ap.parse_args()
     build_bed(a.launcher)
     beds = [b for b in a.beds.split(",") if b]
+    if "fluidized" in beds and not os.path.exists(BEDS["fluidized"]["restart"]):
+        raise SystemExit("fluidized: no %s; run tutorials/methanationBFB/Allrun first" % BEDS["fluidized"]["restart"])
     for bed in beds:
         if not os.path.exists(BEDS[bed]["restart"]):
             raise SystemExit("%s: no restart %s (the fluidized bed comes from ./Allrun's quick methanation run)"
@@ -199,9 +252,10 @@ def main():
                 r.update(kind="tune", label=label)
                 results.append(r)
                 print("%s, tune %s: whole step %s" % (bed, label, fmt_range(r["loop_ratio"])), flush=True)
+    coupled_runs = coupled(a.coupled) if a.coupled > 0 else None
     os.makedirs(RESULTS, exist_ok=True)
-    atomic_write(a.output + ".json", json.dumps(results, indent=1) + "\n")
-    atomic_write(a.output + ".md", report(results, sys.argv[1:]))
+    atomic_write(a.output + ".json", json.dumps(dict(paired=results, coupled=coupled_runs), indent=1) + "\n")
+    atomic_write(a.output + ".md", report(results, sys.argv[1:], coupled_runs, a.coupled))
     print("wrote %s.md" % a.output)
 
 

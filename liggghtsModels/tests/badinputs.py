@@ -166,6 +166,7 @@ def pair_cases():
     cases = [pair("pair_style gran/lsd foo", ["gran/lsd", "unknown keyword 'foo'", "simd"]),
              pair("pair_style gran/lsd simd maybe", ["gran/lsd", "'simd'", "yes or no"]),
              pair("pair_style gran/lsd simd", ["gran/lsd", "'simd'", "yes or no"]),
+             pair("pair_style gran/lsd history_reset always", ["gran/lsd", "'history_reset'", "contact or neighbor"]),
              ("gran/lsd without fix contact/lsd",
               replaced("in.binaryCollision", CONTACT_LINE, "").replace(PAIR_LINE, "pair_style gran/lsd"),
               CONTACT_VARS, ["gran/lsd", "needs fix contact/lsd"]),

@@ -13,9 +13,11 @@ settled    tutorials/settlingBed as a user runs it (4000 particles, 0.03 s, 1 ra
            degrees of freedom: 2.78).
 soft       the methanation tutorials' DEM/in.settle (which the full variant settles with) on
            the full variant's box and contact (k_n 1000 N/m, dt t_col/50) with 4000
-           particles, three seeds each: poured at k_n 1000 N/m for 0.03 s (as today)
-           against poured at 10 N/m for 0.025 s (ten times the step) and relaxed at
-           1000 N/m for 0.005 s; the same figures and the same test as 'settled'.
+           particles, three seeds each: poured at k_n 1000 N/m for 0.03 s (as before)
+           against poured at 100 N/m for 0.025 s (3.2 times the step) and relaxed at
+           1000 N/m for 0.005 s; the same figures and the same test as 'settled'.  (A pour
+           at 10 N/m packs denser: solid fraction 0.557 against 0.550, 2.8 contacts per
+           particle against 3.4, outside the spread.)
 fluidized  tutorials/coldBFB's quick variant as a user runs it (./Allrun -np 1, 0.4 s),
            once per style (the settling too): time averages over 0.2-0.4 s of the bed
            height (bedStatistics' surface rule) and of the pressure drop over the bed
@@ -117,11 +119,11 @@ FULL_BOX = dict(width=0.015, height=0.09, depth=0.0005, radius=6.25e-5, nParticl
                 dtDem=2.91338544e-06 / 50, settleTime=0.03)
 
 
-def settle_methanation(workdir, soft, seed):
+def settle_methanation(workdir, soft, seed, soft_kn=100.0):
     case = copy_tutorial("methanationBFB", os.path.join(tempfile.mkdtemp(dir=workdir, prefix="soft_%d_%d_" % (soft, seed)),
                                                         "case"))
     cmd = ["liggghtsBFB", "-in", "DEM/in.settle", "-log", "log.settle", "-screen", "none", "-var", "insertSeed", str(seed)]
-    variables = dict(FULL_BOX, settleKn=10, relaxTime=0.005) if soft else dict(FULL_BOX)
+    variables = dict(FULL_BOX, settleKn=soft_kn, relaxTime=0.005) if soft else dict(FULL_BOX)
     for k, v in variables.items():
         cmd += ["-var", k, repr(v)]
     subprocess.run(cmd, cwd=case, check=True, env=env())
@@ -148,7 +150,7 @@ def soft(a):
         futures = {(g, seed): pool.submit(settle_methanation, a.workdir, g, seed) for g in (0, 1) for seed in SEEDS}
         for key, fut in futures.items():
             runs[key] = fut.result()
-    labels = {0: "k_n 1000 N/m throughout", 1: "10 N/m, then 0.005 s at 1000 N/m"}
+    labels = {0: "k_n 1000 N/m throughout", 1: "100 N/m, then 0.005 s at 1000 N/m"}
     for key in sorted(runs):
         print("%-34s seed %d: %s" % (labels[key[0]], key[1], ", ".join("%s %.4g" % kv for kv in runs[key].items())))
     compare_groups("settling", runs, labels, ("height_mm", "solid_fraction", "contacts_per_particle",

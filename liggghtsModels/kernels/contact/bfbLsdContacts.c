@@ -374,25 +374,28 @@ BFB_INLINE long scan_atom(call_state *c, batch *b, const bfb_lsd_neighbors *N, i
     const int reset = !c->table->keep_history_until_reneighbour;
     for (int start = 0; start < jnum; start += SCAN) {
         const int end = jnum - start > SCAN ? start + SCAN : jnum;
-        /* Pass 1, without data-dependent branches (about half of a dense bed's listed
-         * neighbours touch, a fluidized bed's fewer): the touch flags, the touching
-         * neighbours' positions in the list, and the history of those that stopped
-         * touching cleared (a new contact starts with no tangential displacement)
-         * through a pointer that is the history or a dummy, so that no branch decides. */
+        /* Pass 1, without a branch on touching (about half of a dense bed's listed
+         * neighbours touch, a fluidized bed's fewer: it would mispredict at every other
+         * pair): the touch flags, the touching neighbours' positions in the list, and the
+         * history of those that stopped touching cleared (a new contact starts with no
+         * tangential displacement). */
         int touching_index[SCAN], n = 0;
-        double dummy[3];
         for (int jj = start; jj < end; ++jj) {
             const int j = jlist[jj] & NEIGHBOR_INDEX_MASK;
             const double dx = xi - A->x[3 * j], dy = yi - A->x[3 * j + 1], dz = zi - A->x[3 * j + 2];
             const double radsum = radi + (uniform ? R : A->radius[j]);
             const int t = dx * dx + dy * dy + dz * dz < radsum * radsum;
-            /* only a pair that was touching has a history to clear: the others'
-             * stores go to the dummy, and the history pages stay clean */
-            double *clear = (reset && touch[jj] && !t) ? history + (size_t)stride * jj : dummy;
+            /* only a pair that was touching and parts has a history to clear: a rare
+             * event (a few per thousand pairs and step), so a branch that is almost
+             * never taken, and the history pages of the others stay clean */
+            const int parted = reset & touch[jj] & !t;
             touch[jj] = reset ? t : (touch[jj] | t);
-            clear[0] = 0.0;
-            clear[1] = 0.0;
-            clear[2] = 0.0;
+            if (__builtin_expect(parted, 0)) {
+                double *s = history + (size_t)stride * jj;
+                s[0] = 0.0;
+                s[1] = 0.0;
+                s[2] = 0.0;
+            }
             touching_index[n] = jj;
             n += t;
         }
@@ -444,8 +447,10 @@ long bfb_lsd_contacts_compute(const bfb_lsd_contact_table *table, const bfb_lsd_
     b.n = 0;
     long touching = 0;
     const double R = atoms->uniform_radius;
-    for (int ii = 0; ii < neighbors->inum; ++ii)
-        touching += R > 0.0 ? scan_atom(&c, &b, neighbors, ii, 1, R) : scan_atom(&c, &b, neighbors, ii, 0, 0.0);
+    if (R > 0.0)
+        for (int ii = 0; ii < neighbors->inum; ++ii) touching += scan_atom(&c, &b, neighbors, ii, 1, R);
+    else
+        for (int ii = 0; ii < neighbors->inum; ++ii) touching += scan_atom(&c, &b, neighbors, ii, 0, 0.0);
     flush(&c, &b);
     return touching;
 }
