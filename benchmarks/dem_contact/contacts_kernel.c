@@ -109,7 +109,7 @@ int main(int argc, char **argv)
                 t[s][k] = 1.0;
                 continue;
             }
-            bfb_lsd_contact_table table = {2, kn, kt, en, et, mu, s, 0};
+            bfb_lsd_contact_table table = {2, kn, kt, en, et, mu, s, 0, NULL};
             memset(f, 0, sizeof *f * 3 * n);
             memset(tq, 0, sizeof *tq * 3 * n);
             const double t0 = now_s();

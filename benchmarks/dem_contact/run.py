@@ -176,8 +176,10 @@ def report(results, args, coupled_runs=None, end_time=None):
              "`/usr/bin/python3 benchmarks/dem_contact/run.py %s` on %s; nothing else of ours running unless "
              "said below. Ratios are A/B of each round's two runs (A: Debian's `pair_style gran model hooke/stiffness "
              "tangential history absolute_damping on`, B: `pair_style gran/lsd`; same fix contact/lsd, walls and "
-             "steps), medians over the rounds with their range. 'Pair share' is the pair style's fraction of "
-             "hooke/stiffness's step: the whole step's speed-up is bounded by 1/(1 - share)."
+             "steps), medians over the rounds with their range. p, the pair share, is the pair style's fraction of "
+             "hooke/stiffness's step: a pair speed-up s gives the whole step 1/(1 - p + p/s), so 1.5x needs "
+             "s >= p/(p - 1/3) and is out of reach for p < 1/3. 'Other' is LIGGGHTS's remainder: the fixes (walls, "
+             "integration, gravity) and, on 2 ranks, the wait for the slower rank."
              % (" ".join(args), time.strftime("%Y-%m-%d")), ""]
     for bed in BEDS:
         rows = [r for r in results if r["bed"] == bed and r["kind"] == "contact"]
@@ -185,14 +187,18 @@ def report(results, args, coupled_runs=None, end_time=None):
             continue
         lines += ["## %s" % BEDS[bed]["label"], "",
                   "| ranks | rounds x steps | whole step A/B | Pair A/B | Pair ms/step A, B | Other A/B | "
-                  "pair share (A) | particle-steps/s per core A, B |",
-                  "|---|---|---|---|---|---|---|---|"]
+                  "pair share p (A) | pair speed-up 1.5x needs | whole step at the measured pair speed-up | "
+                  "particle-steps/s per core A, B |",
+                  "|---|---|---|---|---|---|---|---|---|---|"]
         for r in rows:
             pps = [r["atoms"] / (r[k] * r["ranks"]) for k in ("loop_A_s_per_step", "loop_B_s_per_step")]
-            lines.append("| %d | %d x %d | %s | %s | %.3f, %.3f | %s | %.2f | %.2e, %.2e |" % (
+            p, sp = r["pair_share_A"], r["Pair_ratio"]["median"]
+            needs = "%.2f" % (p / (p - 1.0 / 3.0)) if p > 1.0 / 3.0 else "unreachable (p < 1/3)"
+            lines.append("| %d | %d x %d | %s | %s | %.3f, %.3f | %s | %.2f | %s | %.2f | %.2e, %.2e |" % (
                 r["ranks"], r["rounds"], r["steps"], fmt_range(r["loop_ratio"]), fmt_range(r["Pair_ratio"]),
                 1e3 * r["Pair_A_s_per_step"], 1e3 * r["Pair_B_s_per_step"],
-                fmt_range(r["Other_ratio"]) if "Other_ratio" in r else "-", r["pair_share_A"], pps[0], pps[1]))
+                fmt_range(r["Other_ratio"]) if "Other_ratio" in r else "-", p, needs, 1.0 / (1.0 - p + p / sp),
+                pps[0], pps[1]))
         lines.append("")
     tune = [r for r in results if r["kind"] == "tune"]
     if tune:

@@ -38,6 +38,9 @@ public:
     // (1..ntypes) at [a * ntypes1 + b], for pair_style gran/lsd; ntypes1 = ntypes + 1.
     void fillContactTable(int ntypes1, double *kn, double *kt, double *etaN, double *etaT, double *mu) const;
 
+    // true if atom type t (1..ntypes) is a 'wall_type': walls' (fix wall/gran), no particles'.
+    bool isWallType(int t) const { return t >= 1 && t <= ntypes_ && isWall_[t]; }
+
 private:
     void readTypeSizesFromAtoms();
     void computePairs();

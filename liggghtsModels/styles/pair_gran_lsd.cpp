@@ -81,6 +81,9 @@ void PairGranLsd::init_granular()
     kn_.assign(n, 0.0);
     kt_ = etaN_ = etaT_ = mu_ = kn_;
     lsd->fillContactTable(ntypes1_, kn_.data(), kt_.data(), etaN_.data(), etaT_.data(), mu_.data());
+    wallType_.assign(ntypes1_, 0);
+    for (int t = 1; t < ntypes1_; ++t) wallType_[t] = lsd->isWallType(t) ? 1 : 0;
+    radiusCheckedAtBuild_ = -1; // a new run: the atoms' radii and types are checked again
 }
 
 bool PairGranLsd::contact_match(const std::string mtype, const std::string model)
@@ -115,7 +118,7 @@ void PairGranLsd::compute_force(int eflag, int vflag, int addflag)
     (void)addflag; // no compute pair/gran/local (cpl_enable = 0)
     if (!listgranhistory) bfbFailAll(lmp, FLERR, "pair_style gran/lsd: no contact-history neighbour list");
 
-    const bfb_lsd_contact_table table = {ntypes1_, kn_.data(), kt_.data(), etaN_.data(), etaT_.data(), mu_.data(), simd_, keepHistory_};
+    const bfb_lsd_contact_table table = {ntypes1_, kn_.data(), kt_.data(), etaN_.data(), etaT_.data(), mu_.data(), simd_, keepHistory_, wallType_.data()};
     const int nlocal = atom->nlocal;
     const int nall = nlocal + atom->nghost;
     // One radius for all (one size class): the kernel then reads none.  Radii change only
@@ -127,6 +130,13 @@ void PairGranLsd::compute_force(int eflag, int vflag, int addflag)
         for (int k = 1; k < nall && uniformRadius_ > 0.0; ++k)
             if (atom->radius[k] != uniformRadius_) uniformRadius_ = 0.0;
         if (!(uniformRadius_ > 0.0)) uniformRadius_ = 0.0;
+        // the kernel skips the wall types' parameters: no particle may have one
+        std::string bad;
+        for (int k = 0; k < nlocal && bad.empty(); ++k)
+            if (wallType_[atom->type[k]])
+                bad = "pair_style gran/lsd: atom " + std::to_string(atom->tag[k]) + " has type "
+                      + std::to_string(atom->type[k]) + ", a wall_type of fix contact/lsd (walls' types hold no particles)";
+        bfbFailAllIfAny(lmp, FLERR, bad);
     }
     bfb_lsd_atoms atoms = {nall ? atom->x[0] : nullptr, nall ? atom->v[0] : nullptr,
                            nall ? atom->omega[0] : nullptr, atom->radius, atom->type,

@@ -55,6 +55,7 @@ private:
     int simd_;
     int keepHistory_; // history_reset neighbor
     std::vector<double> kn_, kt_, etaN_, etaT_, mu_; // per type pair, [a * ntypes1 + b]
+    std::vector<unsigned char> wallType_;            // per type: fix contact/lsd's wall_type
     std::vector<bfb_lsd_contact_force> records_;     // per contact forces, for the virial only
     long contacts_;
     bigint radiusCheckedAtBuild_; // neighbor->ncalls when the radii were last compared

@@ -170,6 +170,11 @@ def pair_cases():
              ("gran/lsd without fix contact/lsd",
               replaced("in.binaryCollision", CONTACT_LINE, "").replace(PAIR_LINE, "pair_style gran/lsd"),
               CONTACT_VARS, ["gran/lsd", "needs fix contact/lsd"]),
+             ("a particle of a wall_type under gran/lsd",
+              replaced("in.binaryCollision", "create_box      1 domain", "create_box      2 domain")
+              .replace("create_atoms    1 single  ${x0}", "create_atoms    2 single  ${x0}")
+              .replace(CONTACT_LINE, CONTACT_LINE + " type 1 radius 6.25e-5 density 1680 wall_type 2"),
+              dict(CONTACT_VARS, lsd=1), ["gran/lsd", "atom 2", "wall_type"]),
              pair("pair_style gran/lsd\nfix ts all check/timestep/gran 1 0.1 0.1",
                   ["check/timestep/gran", "gran/lsd", "contact/lsd"])]
     cases += [(label + " (gran/lsd)", script, dict(variables, lsd=1), words)

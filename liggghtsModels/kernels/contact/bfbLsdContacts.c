@@ -120,12 +120,19 @@ typedef struct {
 BFB_INLINE void parameters(const bfb_lsd_contact_table *T, const uniform_parameters *U, int p, double *kn, double *kt,
                            double *eta_n, double *eta_t, double *mu)
 {
-    const int q = U->uniform ? T->ntypes1 + 1 : p; /* types 1, 1 */
-    *kn = T->kn[q];
-    *kt = T->kt[q];
-    *eta_n = T->eta_n[q];
-    *eta_t = T->eta_t[q];
-    *mu = T->mu[q];
+    if (U->uniform) {
+        *kn = U->kn;
+        *kt = U->kt;
+        *eta_n = U->eta_n;
+        *eta_t = U->eta_t;
+        *mu = U->mu;
+        return;
+    }
+    *kn = T->kn[p];
+    *kt = T->kt[p];
+    *eta_n = T->eta_n[p];
+    *eta_t = T->eta_t[p];
+    *mu = T->mu[p];
 }
 
 BFB_INLINE void evaluate_scalar(const bfb_lsd_contact_table *T, const uniform_parameters *U, const bfb_lsd_atoms *A,
@@ -428,13 +435,21 @@ long bfb_lsd_contacts_compute(const bfb_lsd_contact_table *table, const bfb_lsd_
     call_state c = {table, {1, 0, 0, 0, 0, 0}, atoms, dt, update_history != 0,
                     table->simd && bfb_lsd_contacts_simd_available(), {0, 0, 0, 0, 0, 0}, records, max_records, 0};
     /* one size class (or every pair alike): the parameters are constants of the loop */
-    const int n1 = table->ntypes1, q = n1 + 1;
+    const int n1 = table->ntypes1;
+    int first = 0; /* the first particle type, whose parameters the others are compared with */
+    for (int a = 1; a < n1 && !first; ++a)
+        if (!(table->wall_type && table->wall_type[a])) first = a;
+    const int q = first * n1 + first;
     for (int a = 1; a < n1; ++a)
-        for (int t = a * n1 + 1; t < (a + 1) * n1; ++t)
+        for (int bt = 1; bt < n1; ++bt) {
+            const int t = a * n1 + bt;
+            if (table->wall_type && (table->wall_type[a] || table->wall_type[bt])) continue;
             if (table->kn[t] != table->kn[q] || table->kt[t] != table->kt[q] || table->eta_n[t] != table->eta_n[q]
                 || table->eta_t[t] != table->eta_t[q] || table->mu[t] != table->mu[q])
                 c.uniform.uniform = 0;
-    if (n1 > 1) {
+        }
+    if (!first) c.uniform.uniform = 0;
+    if (c.uniform.uniform) {
         c.uniform.kn = table->kn[q];
         c.uniform.kt = table->kt[q];
         c.uniform.eta_n = table->eta_n[q];

@@ -39,6 +39,10 @@ typedef struct {
     /* 0: a pair that stops touching loses its history (the physics); 1: it keeps it until
      * LIGGGHTS re-neighbours, as hooke/stiffness does (for comparisons with it) */
     int keep_history_until_reneighbour;
+    /* per atom type (0..ntypes), 1: a wall type (fix wall/gran's), which no listed atom
+     * has; NULL: none.  A table whose particle types all share one set of parameters is
+     * read once per call. */
+    const unsigned char *wall_type;
 } bfb_lsd_contact_table;
 
 /* LIGGGHTS's per-atom arrays (x[i][k] is x[3 i + k]: memory->create's 2-D arrays are one

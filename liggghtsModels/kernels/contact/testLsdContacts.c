@@ -48,7 +48,7 @@ static void two_bodies_init(two_bodies *s, double e, int nlocal)
     s->firstneigh[0] = s->neighbor;
     s->first_touch[0] = s->touch;
     s->first_history[0] = s->history;
-    s->table = (bfb_lsd_contact_table){2, s->kn, s->kt, s->eta_n, s->eta_t, s->mu, 1, 0};
+    s->table = (bfb_lsd_contact_table){2, s->kn, s->kt, s->eta_n, s->eta_t, s->mu, 1, 0, NULL};
     s->atoms = (bfb_lsd_atoms){s->x, s->v, s->omega, s->radius, s->type, s->f, s->torque, nlocal, 0.0};
     s->list = (bfb_lsd_neighbors){1, s->ilist, s->numneigh, s->firstneigh, s->first_touch, s->first_history, 3};
 }
@@ -164,6 +164,34 @@ static void test_history_reset(void)
     }
 }
 
+/* A wall type's parameters (fix wall/gran's pairs, which the list never holds) do not stop
+ * the table of one particle type from being read once: the same forces to the last bit. */
+static void test_wall_types_ignored(void)
+{
+    two_bodies a, b;
+    for (int k = 0; k < 2; ++k) {
+        two_bodies *s = k ? &b : &a;
+        two_bodies_init(s, 0.9, 2);
+        s->x[3] = 2.0 * RADIUS - 1e-7;
+        s->v[1] = 2.0;
+        s->omega[2] = 100.0;
+    }
+    double kn[9], kt[9], en[9], et[9], mu[9];
+    for (int t = 0; t < 9; ++t) { /* type 2 (a wall) meets type 1 with other numbers */
+        kn[t] = a.kn[3] * (t == 4 ? 1.0 : 1.5);
+        kt[t] = a.kt[3] * (t == 4 ? 1.0 : 0.5);
+        en[t] = a.eta_n[3] * (t == 4 ? 1.0 : 2.0);
+        et[t] = a.eta_t[3] * (t == 4 ? 1.0 : 3.0);
+        mu[t] = t == 4 ? MU : 0.9;
+    }
+    const unsigned char wall[3] = {0, 0, 1};
+    b.table = (bfb_lsd_contact_table){3, kn, kt, en, et, mu, 1, 0, wall};
+    forces(&a, 1e-7);
+    forces(&b, 1e-7);
+    for (int d = 0; d < 6; ++d) BFB_CHECK(a.f[d] == b.f[d] && a.torque[d] == b.torque[d]);
+    BFB_CHECK(a.f[1] != 0.0);
+}
+
 /* A ghost neighbour: i gets the force, the ghost's arrays are left alone. */
 static void test_ghost(void)
 {
@@ -228,7 +256,7 @@ static void test_list_against_single(int simd)
     int ilist[1] = {0}, numneigh[N] = {N - 1};
     int *firstneigh[N] = {nb}, *firsttouch[N] = {touch};
     double *firsthist[N] = {hist};
-    bfb_lsd_contact_table table = {TYPES1, kn, kt, en, et, mu, simd, 0};
+    bfb_lsd_contact_table table = {TYPES1, kn, kt, en, et, mu, simd, 0, NULL};
     bfb_lsd_atoms atoms = {x, v, w, r, type, f, tq, N, 0.0};
     bfb_lsd_neighbors list = {1, ilist, numneigh, firstneigh, firsttouch, firsthist, 3};
     bfb_lsd_contact_force *rec = calloc(N, sizeof *rec);
@@ -283,6 +311,7 @@ int main(void)
     test_coulomb();
     test_history_tangent();
     test_history_reset();
+    test_wall_types_ignored();
     test_ghost();
     test_degenerate();
     test_list_against_single(0);
