@@ -46,11 +46,14 @@ bfb_mesh_and_bed()
         for v in width height depth radius nParticles kn dtDem; do
             settle+=(-var "$v" "$(bfb_get $v)")
         done
-        settle+=(-var settleTime "$( [ "$full" = 1 ] && echo 0.06 || echo 0.05 )")
+        # The full bed's particles fall from up to 36 mm (the pour region is three bed
+        # heights): 0.086 s in free fall, so 0.06 s left 29% of them still moving faster
+        # than 1 cm/s; 0.12 s as tutorials/settlingBed -full.
+        settle+=(-var settleTime "$( [ "$full" = 1 ] && echo 0.12 || echo 0.05 )")
         # The full variant pours at k_n/10 (3.2 times the step) and relaxes for its last
-        # 5 ms at k_n: 3.9e5 steps instead of 1.0e6, the same bed within its spread
-        # (ctest tutorial_contact_switch_soft; a pour at k_n/100 packs denser).  The
-        # quick variant's k_n is soft already.
+        # 5 ms at k_n: 7.1e5 steps for 0.12 s instead of 2.1e6, the same bed within its
+        # spread (ctest tutorial_contact_switch_soft; a pour at k_n/100 packs denser).
+        # The quick variant's k_n is soft already.
         if [ "$full" = 1 ]; then
             settle+=(-var settleKn "$(awk -v kn="$(bfb_get kn)" 'BEGIN { print kn / 10 }')" -var relaxTime 0.005)
         fi
