@@ -2,6 +2,7 @@
  * the Coulomb limit, and the neighbour-list loop against the single-contact law. */
 #include "bfbLsdContacts.h"
 #include "bfbCheck.h"
+#include "bfbLsd.h"
 
 #include <stdlib.h>
 #include <string.h>
@@ -10,11 +11,12 @@ static const double RADIUS = 0.0625e-3, DENSITY = 1680.0, KN = 1000.0, MU = 0.3;
 
 static double sphere_mass(void) { return 4.0 / 3.0 * M_PI * RADIUS * RADIUS * RADIUS * DENSITY; }
 
-/* eta giving restitution e: the damped oscillator, written here, not taken from the code */
+/* eta giving restitution e: physics/bfbLsd.h, the one definition (tested on its own) */
 static double damping(double k, double m_eff, double e)
 {
-    const double l = log(e);
-    return 2.0 * sqrt(k * m_eff) * fabs(l) / sqrt(M_PI * M_PI + l * l);
+    double eta = 0.0;
+    bfb_lsd_damping(k, m_eff, e, &eta);
+    return eta;
 }
 
 typedef struct {
@@ -67,7 +69,7 @@ static double test_head_on(double e, int uniform)
     two_bodies_init(&s, e, 2);
     s.atoms.uniform_radius = uniform ? RADIUS : 0.0;
     const double m = sphere_mass(), m_eff = m / 2.0, eta = s.eta_n[3];
-    const double t_col = M_PI / sqrt(KN / m_eff - eta * eta / (4.0 * m_eff * m_eff));
+    const double t_col = bfb_lsd_collision_time(KN, m_eff, eta);
     const double dt = t_col / 200.0, v0 = 0.1;
     s.x[0] = -RADIUS - 0.5 * v0 * dt; /* contact begins half a step in */
     s.x[3] = RADIUS + 0.5 * v0 * dt;
