@@ -135,7 +135,8 @@ def coupled(end_time):
         for script in ("in.settle", "in.liggghts"):
             path = os.path.join(case, "DEM", script)
             text = open(path).read()
-            open(path, "w").write(text.replace("variable        lsd index 1", "variable        lsd index %d" % lsd))
+            open(path, "w").write(re.sub(r"^variable        lsd index [01]$", "variable        lsd index %d" % lsd, text,
+                                         flags=re.M))
         t0 = time.time()
         subprocess.run(["./Allrun", "-np", "2", "-endTime", repr(end_time), "-noPost"], cwd=case, check=True,
                        env=env(), stdout=subprocess.DEVNULL)

@@ -122,7 +122,8 @@ FULL_BOX = dict(width=0.015, height=0.09, depth=0.0005, radius=6.25e-5, nParticl
 def settle_methanation(workdir, soft, seed, soft_kn=100.0):
     case = copy_tutorial("methanationBFB", os.path.join(tempfile.mkdtemp(dir=workdir, prefix="soft_%d_%d_" % (soft, seed)),
                                                         "case"))
-    cmd = ["liggghtsBFB", "-in", "DEM/in.settle", "-log", "log.settle", "-screen", "none", "-var", "insertSeed", str(seed)]
+    cmd = ["liggghtsBFB", "-in", "DEM/in.settle", "-log", "log.settle", "-screen", "none", "-var", "insertSeed", str(seed),
+           "-var", "lsd", "1"]
     variables = dict(FULL_BOX, settleKn=soft_kn, relaxTime=0.005) if soft else dict(FULL_BOX)
     for k, v in variables.items():
         cmd += ["-var", k, repr(v)]
@@ -173,8 +174,9 @@ def cold_run(workdir, lsd):
     case = copy_tutorial("coldBFB", os.path.join(tempfile.mkdtemp(dir=workdir, prefix="cold_%d_" % lsd), "case"))
     for script in glob.glob(os.path.join(case, "DEM", "in.*")):
         text = open(script).read()
-        if "variable        lsd index 1" in text:
-            open(script, "w").write(text.replace("variable        lsd index 1", "variable        lsd index %d" % lsd))
+        if re.search(r"^variable        lsd index [01]$", text, re.M):
+            open(script, "w").write(re.sub(r"^variable        lsd index [01]$", "variable        lsd index %d" % lsd,
+                                           text, flags=re.M))
     p = subprocess.run(["./Allrun", "-np", "1", "-noPost", "-endTime", "0.4"], cwd=case, env=env(),
                        stdout=subprocess.PIPE, stderr=subprocess.STDOUT, universal_newlines=True)
     if p.returncode != 0:
