@@ -112,7 +112,7 @@ def paired(launcher, bed, ranks, rounds, setup, a, b, steps=None):
     def med(values):
         return dict(median=statistics.median(values), min=min(values), max=max(values))
     res = dict(bed=bed, ranks=ranks, rounds=rounds, steps=steps, atoms=atoms, wall_s=time.time() - t0,
-               listed_pairs_per_rank=int(neighs[-1]) if neighs else None, work=work,
+               listed_pairs_per_rank=int(neighs[-1]) if neighs else None,
                loop_ratio=med([p[0][0] / p[1][0] for p in pairs]),
                loop_A_s_per_step=statistics.median(p[0][0] / steps for p in pairs),
                loop_B_s_per_step=statistics.median(p[1][0] / steps for p in pairs))
@@ -147,7 +147,7 @@ def coupled(end_time):
         def seconds(pattern, text=log):
             m = re.findall(pattern, text)
             return float(m[-1]) if m else float("nan")
-        out[lsd] = dict(case=case, allrun_s=wall, clock_s=seconds(r"ClockTime = ([0-9.e+-]+) s"),
+        out[lsd] = dict(allrun_s=wall, clock_s=seconds(r"ClockTime = ([0-9.e+-]+) s"),
                         dem_s=seconds(r"DEM \(LIGGGHTS\)\s*:\s*([0-9.e+-]+) s"),
                         loop_s=seconds(r"LIGGGHTS's loop time ([0-9.e+-]+) s"),
                         settle_loop_s=sum(float(x) for x in re.findall(r"^Loop time of ([0-9.e+-]+)", settle, re.M)))

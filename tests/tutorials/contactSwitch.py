@@ -41,6 +41,8 @@ sys.path.insert(0, os.path.join(HERE, "..", "python"))
 sys.path.insert(0, os.path.join(HERE, "..", "..", "tutorials"))
 from bfbtest import check, copy_tutorial, finish  # noqa: E402
 from bfbTimeAverage import time_average  # noqa: E402
+sys.path.insert(0, os.path.join(HERE, "..", "..", "tutorials", "settlingBed"))
+from plotBed import read_dump  # noqa: E402  (the tutorial's own reader of its dump)
 
 STYLES = {0: "hooke/stiffness", 1: "gran/lsd"}
 SEEDS = (49979687, 67867967, 86028121)  # primes, unlike the template's and the distribution's
@@ -50,15 +52,6 @@ WIDTH, DEPTH, KN = 0.015, 0.0005, 1000.0
 
 def env():
     return dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
-
-
-def read_dump(path):
-    with open(path) as f:
-        lines = f.readlines()
-    start = next(i for i, l in enumerate(lines) if l.startswith("ITEM: ATOMS"))
-    cols = lines[start].split()[2:]
-    data = np.loadtxt(lines[start + 1:])
-    return {c: data[:, k] for k, c in enumerate(cols)}
 
 
 def settled_bed_figures(dump):
