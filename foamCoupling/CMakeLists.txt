@@ -1,3 +1,6 @@
 add_subdirectory(kernels)
 add_subdirectory(fvOptions/catalyticMethanation)
 add_subdirectory(fvOptions/frontBackWallHeat)
+if(TARGET bfbliggghts)
+  add_subdirectory(coupling/liggghts)
+endif()

@@ -331,7 +331,8 @@ void Foam::bfb::demCoupling::evolve
     dem_->setExchange(localSlice(K_), localSlice(uStar_, 3), localSlice(Fp_, 3));
     t1 = now();
     step_.drag += t1 - t0;
-    dem_->run(nSubSteps_);
+    // A write follows this step's DEM run: its last step re-neighbours (see write())
+    dem_->run(nSubSteps_, mesh_.time().writeTime());
     t0 = now();
     step_.dem += t0 - t1;
 

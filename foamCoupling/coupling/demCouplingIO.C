@@ -110,8 +110,15 @@ void Foam::bfb::demCoupling::write() const
 {
     const Time& time = mesh_.time();
     const fileName restart = "DEM/restart." + time.timeName();
-    // write_restart is bfbRegisterStyles' atomic one: a temporary file, then a rename
-    dem_->command("write_restart " + restart);
+    // Atomic (a temporary file, then a rename), at the end of the DEM run of this step,
+    // which evolve() had re-neighbour on its last step
+    if (!dem_->writeRestart(restart))
+    {
+        FatalErrorInFunction
+            << "cannot write the DEM restart " << restart << " at time " << time.timeName()
+            << ": the DEM run of this step did not end with a re-neighbouring (a write "
+            << "time that evolve() did not know of when the DEM ran)" << exit(FatalError);
+    }
     if (writeParticles_) writeParticlesH5();
     // Every rank's fields (runTime.write, before this) and the restart are on disk:
     // the marker goes last, so a kill at any earlier point leaves the time unmarked

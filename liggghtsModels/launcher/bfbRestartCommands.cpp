@@ -3,6 +3,8 @@
 #include "comm.h"
 #include "error.h"
 #include "lammps.h"
+#include "modify.h"
+#include "neighbor.h"
 #include "read_restart.h"
 #include "update.h"
 #include "write_restart.h"
@@ -140,15 +142,16 @@ void bfbReadRestartCommand(LAMMPS *lmp, int narg, char **arg)
 }
 
 
-void bfbWriteRestartCommand(LAMMPS *lmp, int narg, char **arg)
+namespace {
+
+// Writes FILE atomically: writeTo(temporary) on every rank, then rank 0 flushes the
+// temporary and renames it to FILE.  A '*' in FILE is the current step, as in LIGGGHTS.
+template <class WriteTo>
+void writeAtomically(LAMMPS *lmp, const char *name, WriteTo writeTo)
 {
-    if (narg < 1 || std::strchr(arg[0], '%')) {
-        WriteRestart(lmp).command(narg, arg);
-        return;
-    }
     int me = 0;
     MPI_Comm_rank(lmp->world, &me);
-    std::string file = arg[0];
+    std::string file = name;
     const size_t star = file.find('*');
     if (star != std::string::npos) {
         file.replace(star, 1, std::to_string(static_cast<long long>(lmp->update->ntimestep)));
@@ -158,15 +161,7 @@ void bfbWriteRestartCommand(LAMMPS *lmp, int narg, char **arg)
     MPI_Bcast(&pid, 1, MPI_LONG, 0, lmp->world);
     const std::string temporary = file + ".tmp." + std::to_string(pid);
     if (me == 0) removeStaleTemporaries(file);
-    std::vector<std::vector<char>> copies;
-    std::vector<char *> args;
-    for (int i = 0; i < narg; ++i) {
-        const std::string a = i == 0 ? temporary : std::string(arg[i]);
-        copies.emplace_back(a.begin(), a.end());
-        copies.back().push_back('\0');
-    }
-    for (auto &c : copies) args.push_back(c.data());
-    WriteRestart(lmp).command(narg, args.data());
+    writeTo(temporary);
     std::string problem;
     if (me == 0) {
         if (!syncFile(temporary)) {
@@ -182,4 +177,42 @@ void bfbWriteRestartCommand(LAMMPS *lmp, int narg, char **arg)
     }
     problem = broadcast(lmp, problem);
     if (!problem.empty()) lmp->error->all(FLERR, problem.c_str());
+}
+
+} // namespace
+
+
+void bfbWriteRestartCommand(LAMMPS *lmp, int narg, char **arg)
+{
+    if (narg < 1 || std::strchr(arg[0], '%')) {
+        WriteRestart(lmp).command(narg, arg);
+        return;
+    }
+    writeAtomically(lmp, arg[0], [&](const std::string &temporary) {
+        std::vector<std::vector<char>> copies;
+        std::vector<char *> args;
+        for (int i = 0; i < narg; ++i) {
+            const std::string a = i == 0 ? temporary : std::string(arg[i]);
+            copies.emplace_back(a.begin(), a.end());
+            copies.back().push_back('\0');
+        }
+        for (auto &c : copies) args.push_back(c.data());
+        WriteRestart(lmp).command(narg, args.data());
+    });
+}
+
+
+bool bfbWriteRestartAtReneighbour(LAMMPS *lmp, const char *file)
+{
+    // neighbor->ago is 0 from the build of this step to the next step's check
+    if (lmp->neighbor->ago != 0) return false;
+    writeAtomically(lmp, file, [&](const std::string &temporary) {
+        // The contact history lives in the neighbour lists between re-neighbourings: the
+        // per-atom copy that the file stores is refreshed here, as write_restart does.
+        lmp->modify->setup_pre_exchange();
+        std::vector<char> name(temporary.begin(), temporary.end());
+        name.push_back('\0');
+        WriteRestart(lmp).write(name.data());
+    });
+    return true;
 }

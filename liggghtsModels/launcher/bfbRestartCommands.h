@@ -17,4 +17,11 @@ namespace LAMMPS_NS { class LAMMPS; }
 void bfbReadRestartCommand(LAMMPS_NS::LAMMPS *lmp, int narg, char **arg);
 void bfbWriteRestartCommand(LAMMPS_NS::LAMMPS *lmp, int narg, char **arg);
 
+/* Writes the restart FILE atomically, as write_restart does, but in place: without the
+ * command's re-initialisation, migration and ghost rebuild, which leave the neighbour
+ * lists, their distance check and the per-atom forces of the next 'run ... pre no'
+ * stale.  Only valid at the end of a step that re-neighboured (every atom in its
+ * sub-domain and inside the box): returns false, writing nothing, otherwise. */
+bool bfbWriteRestartAtReneighbour(LAMMPS_NS::LAMMPS *lmp, const char *file);
+
 #endif

@@ -123,6 +123,10 @@ FixBfbExchange::FixBfbExchange(LAMMPS *lmp, int narg, char **arg)
     // Until init() has seen the other fixes: it may integrate the particles itself.
     if (momentum_ && !explicit_ && !fixedParticles_) time_integrate = 1;
 
+    // Neighbor::init lists the fixes that may force a re-neighbouring; none is asked
+    // for until the coupling sets a step (reneighbourAtStep).
+    force_reneighbor = 1;
+    next_reneighbor = -1;
     vector_flag = 1;
     size_vector = 4;
     global_freq = 1;

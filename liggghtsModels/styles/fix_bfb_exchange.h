@@ -80,6 +80,10 @@ public:
     void resetAccumulators();
     bool momentumOn() const { return momentum_; }
     bool heatOn() const { return heat_; }
+    // Makes LIGGGHTS re-neighbour on the given step (its fix_check mechanism): the
+    // coupling asks it for the last step before a restart write, so that the file is
+    // written with every atom in its sub-domain, without write_restart's own migration.
+    void reneighbourAtStep(bigint step) { next_reneighbor = step; }
 
 private:
     class FixPropertyAtom *addProperty(const char *name, int nValues, const double *defaults);

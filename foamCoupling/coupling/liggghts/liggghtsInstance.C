@@ -13,6 +13,7 @@
 #include "update.h"
 #include "bfbMessages.h"
 #include "bfbRegisterStyles.h"
+#include "bfbRestartCommands.h"
 
 #include <mpi.h>
 #include <stdexcept>
@@ -118,9 +119,11 @@ double Foam::bfb::liggghtsInstance::minCollisionTime() const
 }
 
 
-void Foam::bfb::liggghtsInstance::run(long nSteps)
+void Foam::bfb::liggghtsInstance::run(long nSteps, bool reneighbourAtEnd)
 {
-    static_cast<LAMMPS_NS::FixBfbExchange*>(exchange_)->resetAccumulators();
+    auto* exchange = static_cast<LAMMPS_NS::FixBfbExchange*>(exchange_);
+    exchange->resetAccumulators();
+    exchange->reneighbourAtStep(reneighbourAtEnd ? L(lmp_)->update->ntimestep + nSteps : -1);
     const std::string cmd = "run " + std::to_string(nSteps) + " pre no post no";
     L(lmp_)->input->one(cmd.c_str());
     // LIGGGHTS resets its timer at every run: sum the parts here
@@ -131,6 +134,12 @@ void Foam::bfb::liggghtsInstance::run(long nSteps)
     timers_.comm += t[TIME_COMM];
     timers_.modify += t[TIME_MODIFY];
     timers_.output += t[TIME_OUTPUT];
+}
+
+
+bool Foam::bfb::liggghtsInstance::writeRestart(const std::string& file)
+{
+    return bfbWriteRestartAtReneighbour(L(lmp_), file.c_str());
 }
 
 

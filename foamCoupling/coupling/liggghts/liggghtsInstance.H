@@ -75,8 +75,17 @@ public:
     //- Smallest collision time of fix contact/lsd, s (0 if the script has none)
     double minCollisionTime() const;
 
-    //- Advances nSteps DEM steps; the exchange accumulators are reset first
-    void run(long nSteps);
+    //- Advances nSteps DEM steps; the exchange accumulators are reset first.
+    //  With reneighbourAtEnd the last step re-neighbours, so that writeRestart may
+    //  follow.
+    void run(long nSteps, bool reneighbourAtEnd = false);
+
+    //- Writes the restart file (atomically) of the state after a run whose last step
+    //  re-neighboured.  LIGGGHTS's write_restart command would instead re-initialise,
+    //  migrate the atoms and rebuild the ghosts, and the next 'run ... pre no' would
+    //  start from stale neighbour lists and forces.  False (nothing written) if the
+    //  last step did not re-neighbour.
+    bool writeRestart(const std::string& file);
 
     //- Atoms on this rank
     int nLocal() const;
