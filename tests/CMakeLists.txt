@@ -7,6 +7,9 @@ if(TARGET bfbBubbles)
     COMMAND ${BFB_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/tutorials/postProcessingDefaults.py $<TARGET_FILE:bfbBubbles>)
 endif()
 
+# Every tutorial works from a copy anywhere: no links, no paths through '..' (seconds)
+bfb_add_test(NAME tutorial_copyable LABEL unit
+  COMMAND ${BFB_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/tutorials/copyable.py)
 # Time averages with autocorrelation-aware confidence intervals (tutorials/bfbTimeAverage.py).
 bfb_add_test(NAME tutorial_time_average LABEL unit
   COMMAND ${BFB_PYTHON} ${PROJECT_SOURCE_DIR}/tutorials/tests/timeAverage.py)

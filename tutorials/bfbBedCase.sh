@@ -62,6 +62,20 @@ bfb_mesh_and_bed()
     fi
 }
 
+# system/decomposeParDict for np ranks: split across x only, as LIGGGHTS's
+# 'processors * 1 1' (the bed lies at the bottom, so a split in y would leave ranks idle)
+bfb_decompose_dict()
+{
+    echo "FoamFile { version 2.0; format ascii; class dictionary; object decomposeParDict; }"
+    echo "// written by the tutorial's Allrun (tutorials/bfbBedCase.sh) for $1 ranks"
+    echo "numberOfSubdomains $1;"
+    echo "method          simple;"
+    echo "coeffs"
+    echo "{"
+    echo "    n ($1 1 1);"
+    echo "}"
+}
+
 # The coupled run from time 0 (serial, or decomposed on np ranks and reconstructed)
 bfb_run_coupled()
 {
@@ -69,8 +83,7 @@ bfb_run_coupled()
     cp -r 0.orig 0
     echo "$name: running bfbReactingDEMFoam (log.bfbReactingDEMFoam)"
     if [ "$np" -gt 1 ]; then
-        sed "s/^numberOfSubdomains.*/numberOfSubdomains $np;/; s/^    n .*/    n ($np 1 1);/" \
-            system/decomposeParDict.orig > system/decomposeParDict
+        bfb_decompose_dict "$np" > system/decomposeParDict
         decomposePar -force > log.decomposePar 2>&1
         mpirun --oversubscribe -np "$np" bfbReactingDEMFoam -parallel > log.bfbReactingDEMFoam 2>&1
         # all times: -newTimes would skip the time folders that already hold particles.h5

@@ -35,8 +35,9 @@ def check(ok, what):
 def copy_tutorial(name, dest):
     """Copies tutorials/<name> to dest without anything a run wrote (time and processor
     folders, postProcessing, logs, DEM restarts, the mesh, a 0 written from 0.orig), so that a test starts
-    from the committed case whatever was run in the source tree.  Links are copied as
-    the files they point to (DEM/in.settle is shared between tutorials).  Returns dest."""
+    from the committed case whatever was run in the source tree.  Links stay links, as
+    'cp -r' keeps them: a case must not depend on its place in the tree (the files the
+    tutorials share, they reach through BFB_PROJECT_DIR).  Returns dest."""
     src = os.path.join(os.environ["BFB_PROJECT_DIR"], "tutorials", name)
     written = shutil.ignore_patterns("processor*", "[1-9]*", "0.[0-9]*", "postProcessing", "log.*",
                                      "time.*", "restart.*", "incompleteTimes", "polyMesh")
@@ -47,7 +48,7 @@ def copy_tutorial(name, dest):
         if folder == src and "0.orig" in names:
             dropped.add("0")
         return dropped
-    shutil.copytree(src, dest, symlinks=False, ignore=ignore)
+    shutil.copytree(src, dest, symlinks=True, ignore=ignore)
     return dest
 
 
