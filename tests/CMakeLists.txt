@@ -7,9 +7,12 @@ if(TARGET bfbBubbles)
     COMMAND ${BFB_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/tutorials/postProcessingDefaults.py $<TARGET_FILE:bfbBubbles>)
 endif()
 
-# Time averages with autocorrelation-aware confidence intervals (tutorials/bfbTimeAverage.py).
+# Time averages with autocorrelation-aware confidence intervals and the MSER-5 window start
+# (tutorials/bfbTimeAverage.py); the intervals' coverage on AR(1) series.
 bfb_add_test(NAME tutorial_time_average LABEL unit
   COMMAND ${BFB_PYTHON} ${PROJECT_SOURCE_DIR}/tutorials/tests/timeAverage.py)
+bfb_add_test(NAME tutorial_time_average_coverage LABEL unit
+  COMMAND ${BFB_PYTHON} ${PROJECT_SOURCE_DIR}/tutorials/tests/timeAverageCoverage.py)
 
 # The constant-property gases of the cases and the tests' gas constants come from
 # bfbChem transport, none is typed by hand (a scan of the sources).

@@ -1,46 +1,263 @@
-"""Time averages of a bubbling bed's signals with a confidence interval that accounts for
-their autocorrelation.
+"""Time averages of a bubbling bed's signals over a window, with a 95% confidence interval of
+the mean that accounts for their autocorrelation, and the window's default start (the end
+of the initial transient).
 
-A bed's pressure drop, outlet composition or temperature sampled every step is strongly
-correlated over a bubble period, so the plain standard error of N samples is far too
-small. The variance of the mean is sigma^2 tau_int / N with the integrated
-autocorrelation time tau_int = 1 + 2 sum_k rho_k (in samples), estimated with Sokal's
-automatic window (the sum to the first M >= c tau_int(M), c = 5; A. D. Sokal, "Monte
-Carlo methods in statistical mechanics", 1996, sec. 3). N / tau_int is the number of
-effectively independent samples; with fewer than about 10 the interval is itself
-uncertain and the result says so.
-usage as a module: time_average(samples) -> dict(mean, half_width_95, tau_int, n_eff)"""
+A bed's pressure drop, outlet composition or height sampled every step is correlated over
+a bubble period, so the plain standard error of n samples is far too small.  The variance
+of the mean is sigma^2 tau_int / n with the integrated autocorrelation time
+tau_int = 1 + 2 sum_k rho_k (in samples); n_eff = n / tau_int.
+
+Method (chosen on coverage measurements, below):
+- rho_k from the mean-removed, biased (1/n) autocovariance, by FFT;
+- the sum is cut at the window W of U. Wolff's automatic windowing ("Monte Carlo errors with
+  less errors", Comput. Phys. Commun. 156 (2004) 143; S = 1.5): W is the first lag where
+  the truncation bias estimated from the exponential decay of rho falls below the
+  statistical error of the sum.  (The earlier version of this module cut at the first
+  W >= 5 tau_int(W), A. D. Sokal, "Monte Carlo methods in statistical mechanics", 1996,
+  sec. 3, with the normal quantile: 88-93% coverage at n = 50 tau_int >= 2; with the
+  corrections below that window, never shorter than 5 lags, still over-covered (99%)
+  nearly uncorrelated signals.)
+- tau_int is multiplied by 1 + (2W + 1)/n, Wolff's correction (same paper) of the bias
+  that removing the sample mean puts into every rho_k (about -tau_int/n each);
+- an estimate below 1 (no positive correlation seen, or an oscillating signal whose
+  partial sums dip) is raised to 1: conservative for anticorrelated signals;
+- the half-width is t(dof) sqrt(c_0 tau_int / n), with the two-sided 95% Student-t
+  quantile on dof = n / (2W + 1): the estimate's relative variance is 2 (2W + 1) / n
+  (N. Madras and A. D. Sokal, J. Stat. Phys. 50 (1988) 109; Sokal 1996, sec. 3), which a
+  chi-square variance estimate has with that many degrees of freedom (Satterthwaite).
+  When tau_int was raised to 1 the variance is the sample variance's: dof = n - 1.
+- Below MIN_EFFECTIVE_SAMPLES effective samples no interval is given (window_statistics:
+  ci95 None and a reason; strict=True raises TooFewEffectiveSamples, a ValueError).
+
+Measured coverage of the true mean (tutorials/tests/timeAverageCoverage.py, 2000 seeded
+AR(1) series per cell, x_k = phi x_{k-1} + e_k, tau_int = (1 + phi)/(1 - phi); 93-97%
+required, binomial 1-sigma 0.5%; series refused for n_eff < 20 are left out and counted):
+    tau_int (samples)            1     2     5    10    20    50
+    n = 50 tau_int   covered %  96.8  95.3  94.6  94.9  95.7  95.2
+                     refused %   1.1   0.2   0.1   0.0   0.1   0.1
+    n = 200 tau_int  covered %  95.1  95.3  95.3  95.7  95.8  96.0   (none refused)
+(tau_int 1, n 50 over 20000 series: 96.0%; its windows that happen to show positive
+correlation get a wider interval than needed.)  Minimum effective sample size:
+MIN_EFFECTIVE_SAMPLES = 20, see its comment.  Oscillating signals (AR(2) of periods 4-100
+samples, 1000 series each): 95.6-100%, as the raised and truncated estimates of tau_int err
+on the safe side there (tau_int, hence n_eff's shortfall, overestimated by up to 2x).
+
+Window start: MSER-5 (K. P. White, "An effective truncation heuristic for bias reduction in
+simulation output", Simulation 69 (1997) 323; batch means of 5 as in White, Cobb and
+Spratt 2000): the truncation d that minimises the naive squared standard error of the
+mean of what remains, sum_{j>=d} (z_j - zbar_d)^2 / (k - d)^2 over the k batch means z.
+It trades the transient's bias against the samples lost.  A minimum in the last half of
+the series means the series drifts or is still settling: refused.  Measured (the unit
+test): on AR(1) series the cut lies where an exponential transient has decayed to about
+one standard deviation of the samples (median 0.9 sigma; 0.25-3 sigma in 98% of them); a
+slow transient's remainder can still bias the window's mean by more than its interval
+(20 sigma decaying over 500 samples, in 5000 samples of tau_int 10: 4 standard errors of
+the mean in the worst 5% of the series), so a window that starts there should be long
+compared with the decay.
+
+usage as a module:
+    window_statistics(samples, quantity, strict=False)
+        -> dict(mean, std, ci95, n, n_eff, tau_int, dof, window, reason)
+    time_average(samples) -> the same with half_width_95 (= ci95), never refused
+    steady_state_start(times, values, quantity) -> (index, time)
+    latest_steady_state_start({quantity: (times, values)}) -> (time, quantity, starts)"""
+import math
+
 import numpy as np
 
-Z_95 = 1.959963984540054   # two-sided 95% quantile of the standard normal
-SOKAL_WINDOW = 5.0
+CONFIDENCE = 0.95
+WOLFF_S = 1.5   # Wolff's S (his default; S = 1 and 2 also covered 93-97% in trials)
+# No interval below 20 effective samples: there the estimate of tau_int is itself too
+# uncertain (timeAverageCoverage.py --table, AR(1), 2000 series per cell).  Of windows
+# truly 50 tau_int long 99-100% pass and cover 94.6-95.7%; 30 tau_int: 86-93% pass, cover
+# 93.8-95.9%; 20 tau_int: 57-72% pass, cover 91-94%; 15 tau_int: 37-39% pass, cover only
+# 85-91%, 10 tau_int: 13-30% pass, cover 72-81% (those that pass are the ones whose tau_int
+# came out low).  A higher minimum does not help the windows near it (at 30, windows of 30
+# tau_int cover 91.5-95.4%) and refuses 4-7% of those of 50 tau_int.
+MIN_EFFECTIVE_SAMPLES = 20
+MSER_BATCH = 5          # samples per batch mean of MSER-5
+# MSER does not consider remainders of fewer batches than this: the statistic of a short
+# remainder is noisy, and its minimum fell there by chance (a false 'not stationary') in
+# 2.7% of stationary 200-sample AR(1) series with 10 batches, 0.4% with 20.
+MSER_MIN_TAIL = 20
+
+_GAUSS_NODES, _GAUSS_WEIGHTS = np.polynomial.legendre.leggauss(48)
+_lgamma = np.vectorize(math.lgamma, otypes=[float])
 
 
-def autocorrelation(x):
-    """rho_k for k = 0 .. N-1 of the samples x (mean removed, biased estimator via FFT)."""
-    x = np.asarray(x, dtype=float) - np.mean(x)
-    n = len(x)
-    f = np.fft.rfft(x, 2 * n)
-    acov = np.fft.irfft(f * np.conj(f))[:n] / n
-    return acov / acov[0] if acov[0] > 0 else np.zeros(n)
+class TooFewEffectiveSamples(ValueError):
+    """window_statistics(strict=True) on a window with n_eff below the minimum."""
+
+    def __init__(self, message, quantity, n, n_eff, minimum):
+        super().__init__(message)
+        self.quantity, self.n, self.n_eff, self.minimum = quantity, n, n_eff, minimum
 
 
-def integrated_autocorrelation_time(x, window=SOKAL_WINDOW):
-    """tau_int in samples (>= 1 for positively correlated data), Sokal's window."""
-    taus = 1.0 + 2.0 * np.cumsum(autocorrelation(x)[1:])   # tau_int(M), M = 1 .. N-1
-    if len(taus) == 0:
-        return 1.0
-    m = np.arange(1, len(taus) + 1)
-    stop = np.nonzero(m >= window * taus)[0]
-    return max(float(taus[stop[0]] if len(stop) else taus[-1]), 1.0)
+def _cos_power(u, exponent):
+    """cos(u)^exponent, with cos u = 1 - 2 sin^2(u/2) for precision at small u."""
+    return np.exp(exponent * np.log1p(-2 * np.sin(u / 2) ** 2))
+
+
+def t_quantile(dof, confidence=CONFIDENCE):
+    """t with P(|T| <= t) = confidence for Student's T on dof >= 1 degrees of freedom (real,
+    scalar or array).  With T = sqrt(dof) tan(theta) the probability is
+    K int_0^theta cos(u)^(dof-1) du, K = 2 Gamma((dof+1)/2) / (sqrt(pi) Gamma(dof/2)): a smooth
+    integrand (Gauss-Legendre to round-off) of a function concave in theta, so Newton's
+    iterates from theta = 0 rise monotonically onto the root."""
+    nu = np.asarray(dof, dtype=float)
+    if not (np.all(nu >= 1) and np.all(np.isfinite(nu)) and 0 < confidence < 1):
+        raise ValueError("t_quantile: dof must be finite and >= 1 and confidence in (0, 1), got %r, %r"
+                         % (dof, confidence))
+    k = 2 * np.exp(_lgamma((nu + 1) / 2) - _lgamma(nu / 2)) / math.sqrt(math.pi)
+    theta = np.zeros_like(nu)
+    for _ in range(100):
+        u = theta[..., None] * (_GAUSS_NODES + 1) / 2
+        prob = k * theta / 2 * np.sum(_GAUSS_WEIGHTS * _cos_power(u, nu[..., None] - 1), axis=-1)
+        step = (confidence - prob) / (k * _cos_power(theta, nu - 1))
+        theta = theta + step
+        if np.all(np.abs(step) <= 1e-14 * theta):
+            break
+    t = np.sqrt(nu) * np.tan(theta)
+    return float(t) if t.ndim == 0 else t
+
+
+def _finite_samples(samples, quantity, least=2):
+    """The samples as a float array; a named error unless there are >= least, all finite."""
+    x = np.asarray(samples, dtype=float).ravel()
+    bad = np.nonzero(~np.isfinite(x))[0]
+    if len(bad):
+        raise ValueError("%s: %d of %d samples are not finite (NaN or inf; the first is sample %d): "
+                         "a time average needs finite samples" % (quantity, len(bad), len(x), bad[0]))
+    if len(x) < least:
+        raise ValueError("%s: need at least %d finite samples, got %d" % (quantity, least, len(x)))
+    return x
+
+
+def autocovariance(rows):
+    """c_k for k = 0 .. n-1 of each row (mean removed, biased 1/n estimator, by FFT)."""
+    x = np.atleast_2d(rows) - np.mean(rows, axis=-1, keepdims=True)
+    n = x.shape[1]
+    size = 1 << (2 * n - 1).bit_length()   # >= 2n - 1: no wrap-around
+    f = np.fft.rfft(x, size, axis=1)
+    return np.fft.irfft(f.real ** 2 + f.imag ** 2, size, axis=1)[:, :n] / n
+
+
+def wolff_window(rho, n, s=WOLFF_S):
+    """Wolff's window of each row of rho (lags 0 .. n-1): (tau_int up to the window, W).
+    W is the first lag where exp(-W/tau_W) - tau_W/sqrt(W n) < 0, tau_W the exponential
+    decay time that tau_int(W) implies (S over ln((2 tau + 1)/(2 tau - 1)) in his half-tau
+    convention); a partial sum at or below 1/2 (no positive correlation) stops it at once."""
+    half_tau = 0.5 + np.cumsum(rho[:, 1:], axis=1)    # Wolff's tau_int(W), W = 1 .. n-1
+    lags = np.arange(1, n)
+    positive = half_tau > 0.5
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
+        decay = s / np.log(np.where(positive, (2 * half_tau + 1) / (2 * half_tau - 1), 2.0))
+        stop = ~positive | (np.exp(-lags / decay) - decay / np.sqrt(lags * n) < 0)
+    w = np.where(stop.any(axis=1), stop.argmax(axis=1) + 1, n - 1)
+    return 2 * half_tau[np.arange(len(rho)), w - 1], w
+
+
+def mean_intervals(rows):
+    """The statistics of each row of rows (series of equal length, finite: not checked here,
+    e.g. replicas) as a dict of arrays: mean, std (ddof 1), ci95 (half-width), n_eff, tau_int
+    (samples, bias-corrected), dof of the t-quantile, window W (samples); and n.  No
+    minimum n_eff is applied here (window_statistics applies it)."""
+    x = np.atleast_2d(np.asarray(rows, dtype=float))
+    n = x.shape[1]
+    c = autocovariance(x)
+    c0 = c[:, 0]
+    flat = c0 <= 0
+    tau_raw, w = wolff_window(c / np.where(flat, 1.0, c0)[:, None], n)
+    std = x.std(axis=1, ddof=1)
+    # no positive correlation seen: the independent samples' interval, s^2/n on n - 1 dof
+    uncorrelated = flat | (tau_raw <= 1)
+    tau = np.where(uncorrelated, 1.0, tau_raw * (1 + (2 * w + 1) / n))
+    var_mean = np.where(uncorrelated, std ** 2, c0 * tau) / n
+    dof = np.where(uncorrelated, n - 1.0, np.maximum(n / (2 * w + 1.0), 1.0))
+    unique, index = np.unique(dof, return_inverse=True)   # W is an integer: few distinct dof
+    t = t_quantile(unique, CONFIDENCE)[index]
+    return dict(mean=x.mean(axis=1), std=std, ci95=t * np.sqrt(var_mean), n=n, n_eff=n / tau,
+                tau_int=tau, dof=dof, window=w)
+
+
+def window_statistics(samples, quantity="samples", min_n_eff=MIN_EFFECTIVE_SAMPLES, strict=False):
+    """The statistics of one window of equally spaced samples of a quantity: dict(mean, std,
+    ci95, n, n_eff, tau_int, dof, window, reason).  With fewer than min_n_eff effective samples
+    ci95 is None and reason says why (strict: TooFewEffectiveSamples is raised instead);
+    otherwise reason is None.  Non-finite samples are refused (ValueError)."""
+    x = _finite_samples(samples, quantity)
+    r = {k: (v if k == "n" else v[0].item()) for k, v in mean_intervals(x[None, :]).items()}
+    r["reason"] = None
+    if r["n_eff"] < min_n_eff:
+        r["reason"] = ("%s: %.1f effective samples (n %d, tau_int %.3g samples) are fewer than the "
+                       "minimum %g: no %g%% confidence interval of the mean (the interval itself would "
+                       "be unreliable); average over a longer window"
+                       % (quantity, r["n_eff"], r["n"], r["tau_int"], min_n_eff, 100 * CONFIDENCE))
+        if strict:
+            raise TooFewEffectiveSamples(r["reason"], quantity, r["n"], r["n_eff"], min_n_eff)
+        r["ci95"] = None
+    return r
 
 
 def time_average(samples):
-    """Mean of equally spaced samples and the half-width of its 95% interval."""
-    x = np.asarray(samples, dtype=float)
-    if len(x) < 2 or not np.all(np.isfinite(x)):
-        raise ValueError("time_average: need at least 2 finite samples, got %d" % len(x))
-    tau = integrated_autocorrelation_time(x)
-    n_eff = len(x) / tau
-    half = Z_95 * np.sqrt(np.var(x) * tau / len(x))
-    return dict(mean=float(np.mean(x)), half_width_95=float(half), tau_int=float(tau), n_eff=float(n_eff))
+    """Mean of equally spaced samples and the half-width of its 95% interval: the statistics
+    of window_statistics with half_width_95 = ci95, given whatever n_eff (which the caller
+    reports); non-finite samples are refused."""
+    r = window_statistics(samples, min_n_eff=0)
+    r["half_width_95"] = r["ci95"]
+    return r
+
+
+def _checked_series(times, values, quantity):
+    """times and values as float arrays of one length, finite, times increasing."""
+    t = _finite_samples(times, quantity + " times", least=1)
+    x = _finite_samples(values, quantity, least=1)
+    if len(t) != len(x):
+        raise ValueError("%s: %d times for %d values" % (quantity, len(t), len(x)))
+    if np.any(np.diff(t) <= 0):
+        raise ValueError("%s: the times must increase (sample %d does not)"
+                         % (quantity, int(np.argmax(np.diff(t) <= 0)) + 1))
+    return t, x
+
+
+def mser_truncation(values, batch=MSER_BATCH, min_tail=MSER_MIN_TAIL):
+    """MSER of the batch means (of batch samples each, an incomplete last batch dropped):
+    the truncation in samples (a multiple of batch) and the number of batches k.  The
+    statistic is searched over truncations that leave at least min_tail batches."""
+    x = np.asarray(values, dtype=float)
+    k = len(x) // batch
+    z = x[:k * batch].reshape(k, batch).mean(axis=1)
+    z = z - z.mean()
+    tail_sum = np.cumsum(z[::-1])[::-1]           # sums over batches d .. k-1
+    tail_squares = np.cumsum((z * z)[::-1])[::-1]
+    m = np.arange(k, 0, -1, dtype=float)          # batches left after truncating d
+    stat = (tail_squares - tail_sum ** 2 / m) / m ** 2
+    d = int(np.argmin(stat[:k - min_tail + 1]))
+    return d * batch, k
+
+
+def steady_state_start(times, values, quantity="series", batch=MSER_BATCH, min_tail=MSER_MIN_TAIL):
+    """The default start of a time-average window: the MSER-5 truncation of the series, as
+    (sample index, time).  Refused (ValueError) when it lies in the last half of the series
+    (the series drifts or is still settling) or the series is too short to judge."""
+    t, x = _checked_series(times, values, quantity)
+    if len(x) < 2 * min_tail * batch:
+        raise ValueError("%s: %d samples are too few for a steady-state start (MSER-%d needs at least %d)"
+                         % (quantity, len(x), batch, 2 * min_tail * batch))
+    start, k = mser_truncation(x, batch, min_tail)
+    if start >= (k * batch) / 2:
+        raise ValueError("%s is not stationary: its MSER-%d truncation, t = %.6g (sample %d of %d), lies in "
+                         "the last half of the series (it drifts, is still settling, or varies slowly "
+                         "compared with its length); run longer"
+                         % (quantity, batch, t[start], start, len(x)))
+    return start, float(t[start])
+
+
+def latest_steady_state_start(series):
+    """series: {quantity: (times, values)}.  The latest of their steady-state starts:
+    (time, the quantity it is of, {quantity: start time}); refused as steady_state_start."""
+    starts = {q: steady_state_start(t, v, q)[1] for q, (t, v) in series.items()}
+    if not starts:
+        raise ValueError("latest_steady_state_start: no series given")
+    latest = max(starts, key=starts.get)
+    return starts[latest], latest, starts
