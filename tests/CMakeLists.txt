@@ -84,6 +84,10 @@ if(BFB_BUILD_FOAM_TESTS)
   # (convection only with Gunn; no convection), short 2-rank runs, 3-5 minutes.
   bfb_add_test(NAME tutorial_methanation_cases LABEL integration TIMEOUT 1800
     COMMAND bash -c "${BFB_FOAM_ENV} exec ${BFB_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/tutorials/methanationCases.py")
+  # The parametric study's driver (Allrun-study): named errors, two short cases sharing a
+  # bed, study.json's schema, no rerun of finished cases, a kill and its resume (~2.5 min)
+  bfb_add_test(NAME tutorial_study_driver LABEL integration TIMEOUT 1200
+    COMMAND bash -c "${BFB_FOAM_ENV} exec ${BFB_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/tutorials/studyDriver.py")
   bfb_add_test(NAME tutorial_coldBFB_bubbles LABEL integration TIMEOUT 900
     COMMAND bash -c "${BFB_FOAM_ENV} exec ${BFB_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/tutorials/coldBubbles.py")
   # The tutorials' contact switch (hooke/stiffness -> gran/lsd) within the beds' spread: settled

@@ -77,14 +77,36 @@ bfb_decompose_dict()
 }
 
 # The coupled run from time 0 (serial, or decomposed on np ranks and reconstructed)
+# With resume=1 a case that has a complete written time after 0 (bfbLatestTime) goes on
+# from it, on the ranks it was decomposed for, instead of starting over; its logs of
+# earlier runs are kept as log.bfbReactingDEMFoam.<n>.
 bfb_run_coupled()
 {
-    rm -rf 0 [1-9]* 0.[0-9]* processor* incompleteTimes postProcessing DEM/restart.[0-9]*
-    cp -r 0.orig 0
-    echo "$name: running bfbReactingDEMFoam (log.bfbReactingDEMFoam)"
+    local from=0
+    if [ "${resume:-0}" = 1 ] && [ -d 0 ]; then
+        from=$(bfbLatestTime -case . 2>/dev/null || echo 0)
+    fi
+    if [ "$from" != 0 ]; then
+        local parts
+        parts=$(ls -d processor[0-9]* 2>/dev/null | wc -l)
+        if [ "$np" -gt 1 ] && [ "$parts" != "$np" ]; then
+            echo "$name: cannot resume from t = $from on $np ranks: the case is decomposed for $parts" >&2
+            return 1
+        fi
+        local n=1
+        while [ -e "log.bfbReactingDEMFoam.$n" ]; do n=$((n + 1)); done
+        [ -f log.bfbReactingDEMFoam ] && mv log.bfbReactingDEMFoam "log.bfbReactingDEMFoam.$n"
+        echo "$name: resuming bfbReactingDEMFoam from t = $from (log.bfbReactingDEMFoam)"
+    else
+        rm -rf 0 [1-9]* 0.[0-9]* processor* incompleteTimes postProcessing DEM/restart.[0-9]*
+        cp -r 0.orig 0
+        echo "$name: running bfbReactingDEMFoam (log.bfbReactingDEMFoam)"
+    fi
     if [ "$np" -gt 1 ]; then
-        bfb_decompose_dict "$np" > system/decomposeParDict
-        decomposePar -force > log.decomposePar 2>&1
+        if [ "$from" = 0 ]; then
+            bfb_decompose_dict "$np" > system/decomposeParDict
+            decomposePar -force > log.decomposePar 2>&1
+        fi
         mpirun --oversubscribe -np "$np" bfbReactingDEMFoam -parallel > log.bfbReactingDEMFoam 2>&1
         # all times: -newTimes would skip the time folders that already hold particles.h5
         reconstructPar > log.reconstructPar 2>&1

@@ -1,0 +1,151 @@
+#!/usr/bin/python3
+"""tutorials/methanationBFB/Allrun-study, the parametric study's driver, on short runs:
+  - bad options (an unknown case, a window outside the run, too few written times in it
+    for an interval, more ranks than cores) stop with a named error before anything runs;
+  - cases 1 and 4 (the same particles: one settled bed), 0.01 s each, two at once on one
+    rank each: study.json holds format_version 1, the variant, and for every case its
+    settings, window, cost and every schema quantity (those not computed yet listed in
+    not_available), with finite mean, std, n and n_eff, and ci95 finite or a reason;
+    case 4 reused case 1's settled bed;
+  - the same command again runs nothing and writes the same statistics;
+  - a study of case 1 killed (SIGKILL of the driver and its runs) after its first written
+    times resumes from the latest complete one when run again, and ends with the
+    statistics of the uninterrupted run within the restart's tolerance (the reacting
+    restart is not yet exact: within 1%, or a quarter of the samples' standard deviation).
+usage: studyDriver.py [--keep DIR]"""
+import argparse
+import json
+import math
+import os
+import shutil
+import signal
+import subprocess
+import sys
+import tempfile
+import time
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "python"))
+from bfbtest import check, finish  # noqa: E402
+
+DRIVER = os.path.join(os.environ["BFB_PROJECT_DIR"], "tutorials", "methanationBFB", "Allrun-study")
+SHORT = ["-endTime", "0.01", "-writeInterval", "0.0005", "-average", "0:0.01", "-np", "1"]
+SCHEMA = ["H_bed_m", "dH_m", "N_b", "V_b_m3", "d_b_m", "frac_BP", "frac_IP", "frac_EP", "Re_BP", "Re_IP", "Re_EP",
+          "Nu_BP", "Nu_IP", "Nu_EP", "Re_mean", "Nu_mean", "BE_ratio", "T_diff_K", "q_particle_W"] + \
+    ["%s_%s" % (p, s) for p in ("Y", "X") for s in ("CO", "H2", "CH4", "H2O", "CO2", "Ar")]
+
+
+def driver(args, **kw):
+    return subprocess.run([DRIVER] + args, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+                          universal_newlines=True, **kw)
+
+
+def bad_options(work):
+    out = os.path.join(work, "bad")
+    for args, named in ((["-cases", "1,8"], "-cases"), (["-average", "0.3:0.5"], "-average"),
+                        (["-average", "0.3:0.35"], "-writeInterval"), (["-jobs", "4", "-np", "2"], "-jobs")):
+        p = driver(args + ["-out", out])
+        check(p.returncode == 2 and named in p.stdout and not os.path.exists(out),
+              "Allrun-study %s: a named error (%s) before anything runs: %s"
+              % (" ".join(args), named, p.stdout.strip().splitlines()[-1] if p.stdout.strip() else "no output"))
+
+
+def stats_of(study):
+    return json.load(open(os.path.join(study, "study.json")))
+
+
+def check_schema(d, cases):
+    check(d.get("format_version") == 1 and d.get("variant") == "quick" and sorted(d["cases"]) == sorted(cases),
+          "study.json: format_version 1, variant quick, cases %s" % ",".join(sorted(d["cases"])))
+    for case, c in sorted(d["cases"].items()):
+        keys = ("T0_K", "U_g_m_s", "d_p_m", "window_s", "cost_core_s", "stats")
+        check(all(k in c for k in keys) and c["cost_core_s"] > 0 and len(c["window_s"]) == 2,
+              "case %s: %s (cost %.0f core s)" % (case, ", ".join(keys), c.get("cost_core_s", 0)))
+        missing = [n for n in SCHEMA if n not in c["stats"] and n not in c.get("not_available", [])]
+        check(not missing, "case %s: every schema quantity, or listed in not_available (%d there)%s"
+              % (case, len(c.get("not_available", [])), ": missing " + ",".join(missing) if missing else ""))
+        bad = []
+        for name, s in c["stats"].items():
+            finite = all(s[k] is not None and math.isfinite(s[k]) for k in ("mean", "std", "n", "n_eff"))
+            interval = (s["ci95"] is not None and math.isfinite(s["ci95"])) or bool(s.get("reason"))
+            if not (finite and interval):
+                bad.append(name)
+        check(not bad, "case %s: %d quantities with finite mean, std, n, n_eff and ci95 or a reason%s"
+              % (case, len(c["stats"]), ": not " + ",".join(bad) if bad else ""))
+
+
+def run_two_cases(work):
+    study = os.path.join(work, "study")
+    t = time.time()
+    p = driver(["-cases", "1,4", "-jobs", "2"] + SHORT + ["-out", study])
+    check(p.returncode == 0, "cases 1 and 4 ran in %.0f s" % (time.time() - t))
+    if p.returncode != 0:
+        print(p.stdout[-3000:])
+        return None
+    check("ETA" in p.stdout and "case 4: t = 0.01 of 0.01 s" in p.stdout, "progress lines with an ETA")
+    check_schema(stats_of(study), ["1", "4"])
+    log4 = open(os.path.join(study, "case4", "log.study")).read()
+    same = open(os.path.join(study, "case1", "DEM", "restart.settled"), "rb").read() == \
+        open(os.path.join(study, "case4", "DEM", "restart.settled"), "rb").read()
+    check("settling the bed" not in log4 and same, "case 4 ran on case 1's settled bed, not settling its own")
+    first = stats_of(study)
+    p = driver(["-cases", "1,4", "-jobs", "2"] + SHORT + ["-out", study])
+    check(p.returncode == 0 and p.stdout.count("not run again") == 2 and stats_of(study) == first,
+          "run again: both cases finished earlier, not run again; the same statistics")
+    return first
+
+
+def kill_and_resume(work, uninterrupted):
+    study = os.path.join(work, "killed")
+    proc = subprocess.Popen([DRIVER, "-cases", "1"] + SHORT + ["-out", study], stdout=subprocess.DEVNULL,
+                            stderr=subprocess.STDOUT, start_new_session=True)
+    case = os.path.join(study, "case1")
+    deadline = time.time() + 600
+    while time.time() < deadline and proc.poll() is None:
+        times = [d for d in (os.listdir(case) if os.path.isdir(case) else []) if d.startswith("0.00")]
+        if any(float(d) >= 0.004 for d in times):
+            break
+        time.sleep(0.2)
+    os.killpg(proc.pid, signal.SIGKILL)
+    proc.wait()
+    p = driver(["-cases", "1"] + SHORT + ["-out", study])
+    resumed = [line for line in p.stdout.splitlines() if "resuming from" in line]
+    check(p.returncode == 0 and resumed, "killed after t = 0.004 s and run again: %s"
+          % (resumed[0] if resumed else "did not resume (exit %d)" % p.returncode))
+    if p.returncode != 0:
+        print(p.stdout[-3000:])
+        return
+    a, b = uninterrupted["cases"]["1"]["stats"], stats_of(study)["cases"]["1"]["stats"]
+    worst, off = (0.0, ""), []
+    for name in sorted(a):
+        ma, mb, sd = a[name]["mean"], b[name]["mean"], a[name]["std"]
+        # the outlet still holds almost only argon at 0.01 s: fractions below 1e-9 are none
+        if (name[:2] in ("X_", "Y_") and max(abs(ma), abs(mb)) < 1e-9) or ma == mb:
+            continue
+        allowed = max(0.01 * abs(ma), 0.25 * sd)
+        if abs(ma - mb) > allowed:
+            off.append("%s %.4g vs %.4g" % (name, ma, mb))
+        share = abs(ma - mb) / allowed
+        if share > worst[0]:
+            worst = (share, "%s: %.4g vs %.4g" % (name, ma, mb))
+    check(not off, "the resumed study's means against the uninterrupted one: within 1%% or a quarter of the "
+          "samples' standard deviation (the largest share of that: %.2f, %s)%s"
+          % (worst[0], worst[1], ": " + "; ".join(off) if off else ""))
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--keep", default=None)
+    a = ap.parse_args()
+    work = a.keep or tempfile.mkdtemp(prefix="bfb_studyDriver_")
+    os.makedirs(work, exist_ok=True)
+    bad_options(work)
+    first = run_two_cases(work)
+    if first:
+        kill_and_resume(work, first)
+    if not a.keep:
+        shutil.rmtree(work, ignore_errors=True)
+    finish()
+
+
+if __name__ == "__main__":
+    main()

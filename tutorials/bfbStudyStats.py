@@ -1,0 +1,185 @@
+"""The statistics of one case of the parametric study: its time series read from the case's
+postProcessing, the averaging window, and each quantity's mean, std, 95% interval, n and
+n_eff (bfbTimeAverage.window_statistics).
+
+Series and where they come from:
+- every sampleEvery CFD steps (the function objects of system/controlDict): the outlet's flux-weighted
+  mass fractions Y_* (postProcessing/outletComposition), and from them the mole fractions
+  X_*; the bed height of bedStatistics (postProcessing/bed);
+- every written time (bfbBubbles, postProcessing/bubbles/bubbles_summary.csv): H_bed and
+  dH (Eq. 31, the 'top' rule of the tutorials), N_b, V_b (Eq. 32), d_b, the phase shares,
+  B/E and T_diff.
+A case that was resumed has one folder per start time under each function object's
+folder; a later start replaces the earlier run's samples from its start on.
+
+The window: an explicit (t0, t1), or by default from the latest MSER-5 start of the outlet
+CH4 and the bed height (bfbTimeAverage.latest_steady_state_start) to the end of the run."""
+import csv
+import glob
+import json
+import math
+import os
+import subprocess
+
+import numpy as np
+
+from bfbTimeAverage import MIN_EFFECTIVE_SAMPLES, latest_steady_state_start, window_statistics
+
+SPECIES = ("CO", "H2", "CH4", "H2O", "CO2", "Ar")
+# study.json's names of bfbBubbles' per-time columns
+BUBBLE_COLUMNS = {"H_bed_m": "H_bed", "dH_m": "dH", "N_b": "N_b", "V_b_m3": "V_b", "d_b_m": "d_b_mean",
+                  "frac_BP": "frac_BP", "frac_IP": "frac_IP", "frac_EP": "frac_EP", "BE_ratio": "BE_ratio",
+                  "T_diff_K": "T_diff"}
+# Names of the schema that no series of the case holds yet: the per-phase and whole-bed
+# particle Reynolds and Nusselt numbers and the particles' heat-transfer rate
+NOT_YET = ("Re_BP", "Re_IP", "Re_EP", "Nu_BP", "Nu_IP", "Nu_EP", "Re_mean", "Nu_mean", "q_particle_W")
+
+
+class StudyDataError(ValueError):
+    """A case's postProcessing lacks a series, or a window cannot be averaged."""
+
+
+def molar_masses():
+    """kg/mol of SPECIES, libbfbchem's (bfbChem transport of each pure species)."""
+    out = {}
+    for s in SPECIES:
+        p = subprocess.run(["bfbChem", "transport", "-T", "673", "-p", "101325", "-X", s + "=1", "--json"],
+                           stdout=subprocess.PIPE, stderr=subprocess.PIPE, universal_newlines=True)
+        if p.returncode != 0:
+            raise StudyDataError("bfbChem transport -X %s=1 failed: %s" % (s, p.stderr.strip()))
+        out[s] = json.loads(p.stdout)["M_kg_mol"]
+    return out
+
+
+def _function_object_series(case, name, filename):
+    """(header columns, rows as an array) of postProcessing/<name>/<start>/<filename>, the
+    start folders joined in time order, each later start replacing the samples from it on."""
+    folders = sorted(glob.glob(os.path.join(case, "postProcessing", name, "*", filename)),
+                     key=lambda f: float(os.path.basename(os.path.dirname(f))))
+    if not folders:
+        raise StudyDataError("%s: no postProcessing/%s/*/%s (the case's function object %s)"
+                             % (case, name, filename, name))
+    header, joined = None, None
+    for f in folders:
+        start = float(os.path.basename(os.path.dirname(f)))
+        columns = None
+        for line in open(f):
+            if line.startswith("#"):
+                columns = line[1:].split()
+            else:
+                break
+        rows = np.atleast_2d(np.loadtxt(f, comments="#"))
+        if rows.size == 0:
+            continue
+        header = header or columns
+        joined = rows if joined is None else np.vstack([joined[joined[:, 0] < start - 1e-12], rows])
+    if joined is None:
+        raise StudyDataError("%s: postProcessing/%s holds no samples" % (case, name))
+    return header, joined
+
+
+def outlet_series(case, masses):
+    """{name: (t, values)}: Y_<species> and X_<species> at the outlet, every CFD step."""
+    header, rows = _function_object_series(case, "outletComposition", "surfaceFieldValue.dat")
+    t = rows[:, 0]
+    y = {}
+    for s in SPECIES:
+        key = "weightedAverage(%s)" % s.upper() if s == "Ar" else "weightedAverage(%s)" % s
+        names = [h.lower() for h in header]
+        if key.lower() not in names:
+            raise StudyDataError("%s: postProcessing/outletComposition has no column %s (columns: %s)"
+                                 % (case, key, " ".join(header)))
+        y[s] = rows[:, names.index(key.lower())]
+    moles = {s: y[s] / masses[s] for s in SPECIES}
+    total = sum(moles.values())
+    out = {}
+    for s in SPECIES:
+        out["Y_" + s] = (t, y[s])
+        out["X_" + s] = (t, moles[s] / total)
+    return out
+
+
+def bed_height_series(case):
+    """(t, H_bed) of bedStatistics (the column bedHeight, by the case's surface rule)."""
+    header, rows = _function_object_series(case, "bed", "bedStatistics.dat")
+    if "bedHeight" not in header:
+        raise StudyDataError("%s: postProcessing/bed/*/bedStatistics.dat has no column bedHeight (columns: %s)"
+                             % (case, " ".join(header)))
+    return rows[:, 0], rows[:, header.index("bedHeight")]
+
+
+def bubble_series(case):
+    """{study name: (t, values)} of bfbBubbles' per-time summary."""
+    path = os.path.join(case, "postProcessing", "bubbles", "bubbles_summary.csv")
+    if not os.path.isfile(path):
+        raise StudyDataError("%s: no postProcessing/bubbles/bubbles_summary.csv (bfbBubbles, the Allrun's "
+                             "post-processing)" % case)
+    with open(path) as f:
+        rows = list(csv.DictReader(f))
+    if not rows:
+        raise StudyDataError("%s: bubbles_summary.csv holds no time" % path)
+    t = np.array([float(r["time"]) for r in rows])
+    return {name: (t, np.array([float(r[col]) for r in rows])) for name, col in BUBBLE_COLUMNS.items()}
+
+
+def window(case, masses, average=None):
+    """The averaging window (t0, t1) and how it was chosen: the explicit one, or the latest
+    MSER start of the outlet CH4 and the bed height to the end of the run."""
+    outlet = outlet_series(case, masses)
+    t_end = float(outlet["Y_CH4"][0][-1])
+    if average is not None:
+        t0, t1 = average
+        if t1 > t_end + 1e-12:
+            raise StudyDataError("%s: the window -average %g:%g ends after the run (t = %g s)"
+                                 % (case, t0, t1, t_end))
+        return (t0, t1), "explicit (-average)"
+    t_bed, h_bed = bed_height_series(case)
+    t0, which, starts = latest_steady_state_start({"outlet Y_CH4": outlet["Y_CH4"], "bed height": (t_bed, h_bed)})
+    return (t0, t_end), "MSER-5 start of %s (%s)" % (
+        which, ", ".join("%s %.4g s" % (q, s) for q, s in sorted(starts.items())))
+
+
+def case_statistics(case, masses, average=None):
+    """dict(window_s, window_rule, stats {name: dict(mean, std, ci95, n, n_eff)}, not_available)."""
+    (t0, t1), rule = window(case, masses, average)
+    series = dict(outlet_series(case, masses))
+    series.update(bubble_series(case))
+    stats = {}
+    for name, (t, values) in sorted(series.items()):
+        inside = (t >= t0 - 1e-12) & (t <= t1 + 1e-12)
+        # a time without bubbles has no mean bubble volume or diameter (bfbBubbles: NaN):
+        # those quantities average over the times that have bubbles
+        undefined = int(np.sum(inside & ~np.isfinite(values))) if name in BUBBLE_COLUMNS else 0
+        inside &= np.isfinite(values) if undefined else True
+        if inside.sum() < 2:
+            stats[name] = dict(mean=None, std=None, ci95=None, n=int(inside.sum()), n_eff=None,
+                               reason="fewer than 2 samples in the window")
+            continue
+        r = window_statistics(values[inside], name)
+        stats[name] = dict(mean=r["mean"], std=r["std"], ci95=r["ci95"], n=r["n"], n_eff=r["n_eff"])
+        if undefined:
+            stats[name]["n_undefined"] = undefined
+        if r["reason"]:
+            stats[name]["reason"] = r["reason"]
+    return dict(window_s=[t0, t1], window_rule=rule, stats=stats, not_available=list(NOT_YET))
+
+
+def check_window_samples(average, write_interval, step):
+    """A named error before anything runs when a window cannot hold MIN_EFFECTIVE_SAMPLES of
+    the per-write quantities (write_interval) or of the per-step ones (step), all s."""
+    t0, t1 = average
+    per_write = (t1 - t0) / write_interval
+    if per_write < MIN_EFFECTIVE_SAMPLES:
+        raise StudyDataError("-average %g:%g holds %.1f written times at -writeInterval %g s: fewer than the %d "
+                             "effective samples a 95%% interval needs (the bubble and phase statistics are per "
+                             "written time); lengthen the window or write more often"
+                             % (t0, t1, per_write, write_interval, MIN_EFFECTIVE_SAMPLES))
+    per_step = (t1 - t0) / step
+    if per_step < MIN_EFFECTIVE_SAMPLES:
+        raise StudyDataError("-average %g:%g holds %.1f CFD steps of %g s: fewer than %d samples"
+                             % (t0, t1, per_step, step, MIN_EFFECTIVE_SAMPLES))
+
+
+def finite_or_none(x):
+    """JSON-safe number: None for None, NaN or inf."""
+    return None if x is None or not math.isfinite(x) else float(x)
