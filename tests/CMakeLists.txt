@@ -14,6 +14,9 @@ bfb_add_test(NAME tutorial_copyable LABEL unit
 # (tutorials/bfbTimeAverage.py); the intervals' coverage on AR(1) series.
 bfb_add_test(NAME tutorial_time_average LABEL unit
   COMMAND ${BFB_PYTHON} ${PROJECT_SOURCE_DIR}/tutorials/tests/timeAverage.py)
+# The study's per-case series and statistics on a constructed case (bfbStudyStats.py)
+bfb_add_test(NAME tutorial_study_stats LABEL unit
+  COMMAND ${BFB_PYTHON} ${PROJECT_SOURCE_DIR}/tutorials/tests/studyStats.py)
 bfb_add_test(NAME tutorial_time_average_coverage LABEL unit
   COMMAND ${BFB_PYTHON} ${PROJECT_SOURCE_DIR}/tutorials/tests/timeAverageCoverage.py)
 

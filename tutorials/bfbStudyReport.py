@@ -72,16 +72,20 @@ def write_report(path, a, results):
               "| case | phase | particles (%) | number-averaged Re_p | number-averaged Nu_p |", "|---|---|---|---|---|"]
     for case, r in sorted(results.items()):
         for phase in ("BP", "IP", "EP"):
-            lines.append("| %d | %s | %s | %s | %s |" % (case, phase, value(r["stats"].get("frac_" + phase), 100),
-                                                         "not yet computed", "not yet computed"))
+            st = r["stats"]
+            lines.append("| %d | %s | %s | %s | %s |" % (case, phase, value(st.get("frac_" + phase), 100),
+                                                         value(st.get("Re_" + phase)), value(st.get("Nu_" + phase))))
+        lines.append("| %d | bed | 100 | %s | %s |" % (case, value(r["stats"].get("Re_mean")),
+                                                      value(r["stats"].get("Nu_mean"))))
     lines += ["", "## Bubbles and outlet", "",
-              "| case | N_b | V_b (mm3) | d_b (mm) | B/E | T_diff (K) | Y_CH4 | X_CH4 | X_CO |",
-              "|---|---|---|---|---|---|---|---|---|"]
+              "| case | N_b | V_b (mm3) | d_b (mm) | B/E | T_diff (K) | q_gp per particle (W) | Y_CH4 | X_CH4 | X_CO |",
+              "|---|---|---|---|---|---|---|---|---|---|"]
     for case, r in sorted(results.items()):
         s = r["stats"]
-        lines.append("| %d | %s | %s | %s | %s | %s | %s | %s | %s |" % (
+        lines.append("| %d | %s | %s | %s | %s | %s | %s | %s | %s | %s |" % (
             case, value(s.get("N_b")), value(s.get("V_b_m3"), 1e9), value(s.get("d_b_m"), 1e3),
-            value(s.get("BE_ratio")), value(s.get("T_diff_K")), value(s.get("Y_CH4")), value(s.get("X_CH4")),
+            value(s.get("BE_ratio")), value(s.get("T_diff_K")), value(s.get("q_particle_W")),
+            value(s.get("Y_CH4")), value(s.get("X_CH4")),
             value(s.get("X_CO"))))
     lines += ["", "## Settings, windows and cost", "",
               "End time %g s, written every %g s, %d rank(s) per case." % (a.endTime, a.writeInterval, a.np), "",
@@ -91,5 +95,7 @@ def write_report(path, a, results):
         lines.append("| %d | %g | %g | %g | %.4g - %.4g | %s | %.0f |" % (
             case, r["T0_K"], r["U_g_m_s"], r["d_p_m"] * 1e3, r["window_s"][0], r["window_s"][1], r["window_rule"],
             r["cost_core_s"]))
-    lines += ["", "Not computed yet (in study.json's not_available): %s." % ", ".join(NOT_YET), ""]
+    if NOT_YET:
+        lines += ["", "Not computed yet (in study.json's not_available): %s." % ", ".join(NOT_YET)]
+    lines.append("")
     _atomic_write(path, "\n".join(lines))

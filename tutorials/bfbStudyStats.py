@@ -8,7 +8,8 @@ Series and where they come from:
   X_*; the bed height of bedStatistics (postProcessing/bed);
 - every written time (bfbBubbles, postProcessing/bubbles/bubbles_summary.csv): H_bed and
   dH (Eq. 31, the 'top' rule of the tutorials), N_b, V_b (Eq. 32), d_b, the phase shares,
-  B/E and T_diff.
+  B/E and T_diff; and (bubbles.h5, each time's particles.h5) the particles' number-averaged
+  Re_p and Nu_p per phase and over the bed, and their mean convective heat-transfer rate.
 A case that was resumed has one folder per start time under each function object's
 folder; a later start replaces the earlier run's samples from its start on.
 
@@ -30,9 +31,9 @@ SPECIES = ("CO", "H2", "CH4", "H2O", "CO2", "Ar")
 BUBBLE_COLUMNS = {"H_bed_m": "H_bed", "dH_m": "dH", "N_b": "N_b", "V_b_m3": "V_b", "d_b_m": "d_b_mean",
                   "frac_BP": "frac_BP", "frac_IP": "frac_IP", "frac_EP": "frac_EP", "BE_ratio": "BE_ratio",
                   "T_diff_K": "T_diff"}
-# Names of the schema that no series of the case holds yet: the per-phase and whole-bed
-# particle Reynolds and Nusselt numbers and the particles' heat-transfer rate
-NOT_YET = ("Re_BP", "Re_IP", "Re_EP", "Nu_BP", "Nu_IP", "Nu_EP", "Re_mean", "Nu_mean", "q_particle_W")
+PHASES = ("BP", "IP", "EP")
+# Names of the schema that no series of the case holds yet
+NOT_YET = ()
 
 
 class StudyDataError(ValueError):
@@ -72,7 +73,9 @@ def _function_object_series(case, name, filename):
         if rows.size == 0:
             continue
         header = header or columns
-        joined = rows if joined is None else np.vstack([joined[joined[:, 0] < start - 1e-12], rows])
+        # the state at the start time is the earlier run's (the resumed one writes from the
+        # step after it)
+        joined = rows if joined is None else np.vstack([joined[joined[:, 0] <= start + 1e-12], rows])
     if joined is None:
         raise StudyDataError("%s: postProcessing/%s holds no samples" % (case, name))
     return header, joined
@@ -122,6 +125,41 @@ def bubble_series(case):
     return {name: (t, np.array([float(r[col]) for r in rows])) for name, col in BUBBLE_COLUMNS.items()}
 
 
+def particle_series(case):
+    """{study name: (t, values)} of the particles at every written time: the number-averaged
+    Re_p and Nu_p of each phase (bfbBubbles, bubbles.h5 'particles'), of the bed's particles
+    (the three phases' averages weighted by their numbers), and q_particle_W, the number
+    mean of the particles' gas-particle convective heat-transfer rate q_gp (W; the
+    particles.h5 of each written time)."""
+    import h5py
+    path = os.path.join(case, "postProcessing", "bubbles", "bubbles.h5")
+    if not os.path.isfile(path):
+        raise StudyDataError("%s: no postProcessing/bubbles/bubbles.h5 (bfbBubbles)" % case)
+    out = {}
+    with h5py.File(path, "r") as f:
+        g = f["particles"]
+        t = np.asarray(g["time"], dtype=float)
+        counts = {k: np.asarray(g["n_" + k], dtype=float) for k in PHASES}
+        for quantity in ("Re", "Nu"):
+            values = {k: np.asarray(g["%s_p_%s" % (quantity, k)], dtype=float) for k in PHASES}
+            for k in PHASES:
+                out["%s_%s" % (quantity, k)] = (t, values[k])
+            weighted = sum(np.where(counts[k] > 0, counts[k] * values[k], 0.0) for k in PHASES)
+            total = sum(counts.values())
+            with np.errstate(invalid="ignore", divide="ignore"):
+                out[quantity + "_mean"] = (t, np.where(total > 0, weighted / total, np.nan))
+    q = []
+    for time_name in ("%.12g" % x for x in t):
+        h5 = os.path.join(case, time_name, "particles.h5")
+        if not os.path.isfile(h5):
+            q.append(np.nan)
+            continue
+        with h5py.File(h5, "r") as f:
+            q.append(float(np.mean(f["q_gp"])) if "q_gp" in f else np.nan)
+    out["q_particle_W"] = (t, np.array(q))
+    return out
+
+
 def window(case, masses, average=None):
     """The averaging window (t0, t1) and how it was chosen: the explicit one, or the latest
     MSER start of the outlet CH4 and the bed height to the end of the run."""
@@ -139,29 +177,39 @@ def window(case, masses, average=None):
         which, ", ".join("%s %.4g s" % (q, s) for q, s in sorted(starts.items())))
 
 
+def window_statistics_of(t, values, span, name, skip_undefined=False):
+    """The study's statistics of one series over span = (t0, t1): dict(mean, std, ci95, n,
+    n_eff[, n_undefined][, reason]).  skip_undefined: non-finite samples (a mean bubble volume
+    at a time without bubbles) are left out and counted, instead of refused."""
+    t0, t1 = span
+    inside = (t >= t0 - 1e-12) & (t <= t1 + 1e-12)
+    undefined = int(np.sum(inside & ~np.isfinite(values))) if skip_undefined else 0
+    if undefined:
+        inside &= np.isfinite(values)
+    if inside.sum() < 2:
+        return dict(mean=None, std=None, ci95=None, n=int(inside.sum()), n_eff=None,
+                    reason="%s: fewer than 2 samples in the window %g-%g s" % (name, t0, t1))
+    r = window_statistics(values[inside], name)
+    out = dict(mean=r["mean"], std=r["std"], ci95=r["ci95"], n=r["n"], n_eff=r["n_eff"])
+    if undefined:
+        out["n_undefined"] = undefined
+    if r["reason"]:
+        out["reason"] = r["reason"]
+    return out
+
+
 def case_statistics(case, masses, average=None):
     """dict(window_s, window_rule, stats {name: dict(mean, std, ci95, n, n_eff)}, not_available)."""
-    (t0, t1), rule = window(case, masses, average)
+    span, rule = window(case, masses, average)
+    per_time = bubble_series(case)
+    per_time.update(particle_series(case))
     series = dict(outlet_series(case, masses))
-    series.update(bubble_series(case))
-    stats = {}
-    for name, (t, values) in sorted(series.items()):
-        inside = (t >= t0 - 1e-12) & (t <= t1 + 1e-12)
-        # a time without bubbles has no mean bubble volume or diameter (bfbBubbles: NaN):
-        # those quantities average over the times that have bubbles
-        undefined = int(np.sum(inside & ~np.isfinite(values))) if name in BUBBLE_COLUMNS else 0
-        inside &= np.isfinite(values) if undefined else True
-        if inside.sum() < 2:
-            stats[name] = dict(mean=None, std=None, ci95=None, n=int(inside.sum()), n_eff=None,
-                               reason="fewer than 2 samples in the window")
-            continue
-        r = window_statistics(values[inside], name)
-        stats[name] = dict(mean=r["mean"], std=r["std"], ci95=r["ci95"], n=r["n"], n_eff=r["n_eff"])
-        if undefined:
-            stats[name]["n_undefined"] = undefined
-        if r["reason"]:
-            stats[name]["reason"] = r["reason"]
-    return dict(window_s=[t0, t1], window_rule=rule, stats=stats, not_available=list(NOT_YET))
+    series.update(per_time)
+    # the per-time quantities of a time without bubbles (or particles of a phase) are
+    # undefined there: they average over the times that have them
+    stats = {name: window_statistics_of(t, v, span, name, skip_undefined=name in per_time)
+             for name, (t, v) in sorted(series.items())}
+    return dict(window_s=list(span), window_rule=rule, stats=stats, not_available=list(NOT_YET))
 
 
 def check_window_samples(average, write_interval, step):
