@@ -1,5 +1,5 @@
 # Shell functions shared by the bubbling-bed tutorials' Allrun scripts (methanationBFB,
-# coldBFB); source it after setting: name (for messages), full (0|1), np, T0, Ug, dp,
+# coldBFB); source it after setting: name (for messages), full (0|1), narrow (0|1), np, T0, Ug, dp,
 # endTime and writeInterval (may be empty).  Each stage skips what is up to date.
 
 # Open MPI refuses root unless told (CI containers run as root)
@@ -17,7 +17,8 @@ bfb_bed_signature()
 bfb_case_settings()
 {
     /usr/bin/python3 "$BFB_PROJECT_DIR/tutorials/bfbCaseSettings.py" --T0 "$T0" --Ug "$Ug" \
-        --dp "$dp" $( [ "$full" = 1 ] && echo --full ) ${endTime:+--endTime "$endTime"} \
+        --dp "$dp" $( [ "$full" = 1 ] && echo --full ) $( [ "${narrow:-0}" = 1 ] && echo --narrow ) \
+        ${endTime:+--endTime "$endTime"} \
         ${writeInterval:+--writeInterval "$writeInterval"} > system/caseSettings.new
     if [ ! -f system/caseSettings ] \
         || [ "$(bfb_bed_signature system/caseSettings.new)" != "$(bfb_bed_signature system/caseSettings)" ]; then
@@ -48,8 +49,9 @@ bfb_mesh_and_bed()
         done
         # The full bed's particles fall from up to 36 mm (the pour region is three bed
         # heights): 0.086 s in free fall, so 0.06 s left 29% of them still moving faster
-        # than 1 cm/s; 0.12 s as tutorials/settlingBed -full.
-        settle+=(-var settleTime "$( [ "$full" = 1 ] && echo 0.12 || echo 0.05 )")
+        # than 1 cm/s; 0.12 s as tutorials/settlingBed -full.  The narrow variant's bed is
+        # as high.
+        settle+=(-var settleTime "$( [ "$full" = 1 ] || [ "${narrow:-0}" = 1 ] && echo 0.12 || echo 0.05 )")
         # The full variant pours at k_n/10 (3.2 times the step) and relaxes for its last
         # 5 ms at k_n: 7.1e5 steps for 0.12 s instead of 2.1e6, the same bed within its
         # spread (ctest tutorial_contact_switch_soft; a pour at k_n/100 packs denser).
@@ -75,6 +77,9 @@ bfb_decompose_dict()
     echo "    n ($1 1 1);"
     echo "}"
 }
+
+# The variant's name, for messages
+bfb_variant() { [ "$full" = 1 ] && echo full || { [ "${narrow:-0}" = 1 ] && echo narrow || echo quick; }; }
 
 # The coupled run from time 0 (serial, or decomposed on np ranks and reconstructed)
 # With resume=1 a case that has a complete written time after 0 (bfbLatestTime) goes on

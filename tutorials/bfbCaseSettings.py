@@ -3,8 +3,11 @@
 to stdout: every number of a case, read by its dictionaries (#include) and, through
 couplingProperties' demVariables, by its DEM scripts.
 
-usage: bfbCaseSettings.py --T0 K --Ug m/s --dp m [--full] [--endTime s]
+usage: bfbCaseSettings.py --T0 K --Ug m/s --dp m [--full | --narrow] [--endTime s]
   quick (default): 5 x 30 x 0.5 mm, 3 mm bed, k_n = 10 N/m, CFD step 2e-5 s, 0.4 s
+  --narrow: the paper's heights at the quick width: 5 x 90 x 0.5 mm, 12 mm bed (so that
+            the catalyst per feed W/F, the bed's aspect for the bubbles and the gas
+            residence time are the paper's), the quick variant's k_n and steps, 1 s
   --full: the paper's Table 2: 15 x 90 x 0.5 mm, 12 mm bed, k_n = 1000 N/m, 1e-5 s, 15 s
 The DEM step is the largest whole fraction of the CFD step at or below t_col/50 (fix
 contact/lsd's default check, dt_fraction 50), t_col of the LSD contact with e = 0.9: both
@@ -30,7 +33,9 @@ def main():
     ap.add_argument("--T0", type=float, required=True)
     ap.add_argument("--Ug", type=float, required=True)
     ap.add_argument("--dp", type=float, required=True)
-    ap.add_argument("--full", action="store_true")
+    variant = ap.add_mutually_exclusive_group()
+    variant.add_argument("--full", action="store_true")
+    variant.add_argument("--narrow", action="store_true")
     ap.add_argument("--endTime", type=float, default=None)
     ap.add_argument("--writeInterval", type=float, default=None)
     a = ap.parse_args()
@@ -38,6 +43,8 @@ def main():
         ap.error("--writeInterval must be > 0 s (got %g)" % a.writeInterval)
     if a.full:
         width, height, bed, kn, dt_cfd, t_end, dt_write, every = 0.015, 0.090, 0.012, 1000.0, 1e-5, 15.0, 0.1, 10
+    elif a.narrow:
+        width, height, bed, kn, dt_cfd, t_end, dt_write, every = 0.005, 0.090, 0.012, 10.0, 2e-5, 1.0, 0.02, 5
     else:
         width, height, bed, kn, dt_cfd, t_end, dt_write, every = 0.005, 0.030, 0.003, 10.0, 2e-5, 0.4, 0.02, 5
     t_end = a.endTime if a.endTime else t_end
@@ -49,7 +56,7 @@ def main():
     mass = bfbphysics.sphere_mass(a.dp / 2, RHO_P)
     t_col = bfbphysics.lsd_collision_time(kn, bfbphysics.lsd_effective_mass(mass, mass), RESTITUTION)
     sub = bfbphysics.lsd_substeps(dt_cfd, t_col, DT_FRACTION)
-    print("// written by bfbCaseSettings.py: %s variant" % ("full" if a.full else "quick"))
+    print("// written by bfbCaseSettings.py: %s variant" % ("full" if a.full else "narrow" if a.narrow else "quick"))
     for k, v in [("width", width), ("height", height), ("depth", DEPTH),
                  ("cellsX", int(round(width / CELL))), ("cellsY", int(round(height / CELL))),
                  ("radius", a.dp / 2), ("nParticles", n), ("bedHeight", bed), ("kn", kn),

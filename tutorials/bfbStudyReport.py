@@ -58,7 +58,7 @@ def value(s, scale=1.0, digits=3):
     return "%s +- %.2g" % (mean, s["ci95"] * scale)
 
 
-def write_report(path, a, results):
+def write_report(path, a, results, figures=()):
     lines = ["# The parametric study (Table 3), %s variant" % a.variant, "",
              "Values are time averages over each case's window with their 95% confidence interval "
              "(tutorials/bfbTimeAverage.py: autocorrelation-aware; no interval below 20 effective samples).", "",
@@ -95,6 +95,8 @@ def write_report(path, a, results):
         lines.append("| %d | %g | %g | %g | %.4g - %.4g | %s | %.0f |" % (
             case, r["T0_K"], r["U_g_m_s"], r["d_p_m"] * 1e3, r["window_s"][0], r["window_s"][1], r["window_rule"],
             r["cost_core_s"]))
+    if figures:
+        lines += ["", "## Figures", ""] + ["![%s](%s)" % (f[:-4], f) for f in figures]
     if NOT_YET:
         lines += ["", "Not computed yet (in study.json's not_available): %s." % ", ".join(NOT_YET)]
     lines.append("")

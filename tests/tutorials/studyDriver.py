@@ -6,6 +6,7 @@
     rank each: study.json holds format_version 1, the variant, and for every case its
     settings, window, cost and every schema quantity (those not computed yet listed in
     not_available), with finite mean, std, n and n_eff, and ci95 finite or a reason;
+    report.md holds Tables 4 and 5 and the figures across cases;
     case 4 reused case 1's settled bed;
   - the same command again runs nothing and writes the same statistics;
   - a study of case 1 killed (SIGKILL of the driver and its runs) after its first written
@@ -83,6 +84,10 @@ def run_two_cases(work):
         return None
     check("ETA" in p.stdout and "case 4: t = 0.01 of 0.01 s" in p.stdout, "progress lines with an ETA")
     check_schema(stats_of(study), ["1", "4"])
+    figures = sorted(f for f in os.listdir(study) if f.startswith("study_") and f.endswith(".png"))
+    report = open(os.path.join(study, "report.md")).read()
+    check(len(figures) == 8 and all(f in report for f in figures) and "Table 4" in report and "Table 5" in report,
+          "report.md with Tables 4 and 5 and the %d figures across cases (%s)" % (len(figures), ", ".join(figures)))
     log4 = open(os.path.join(study, "case4", "log.study")).read()
     same = open(os.path.join(study, "case1", "DEM", "restart.settled"), "rb").read() == \
         open(os.path.join(study, "case4", "DEM", "restart.settled"), "rb").read()
