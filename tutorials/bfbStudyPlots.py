@@ -69,14 +69,12 @@ def _panels(plt, study, differs, out, filename, panels, title):
     plt.close(fig)
 
 
-def outlet_time(plt, study, out, folders, masses):
-    from bfbStudyStats import outlet_series
+def outlet_time(plt, study, out, series):
     fig, axes = plt.subplots(2, 3, figsize=(12, 6), sharex=True)
     for case in sorted(study["cases"], key=int):
-        series = outlet_series(folders[case], masses)
+        t = np.asarray(series[case]["outlet_t_s"])
         for ax, s in zip(axes.flat, SPECIES):
-            t, x = series["X_" + s]
-            ax.plot(t, x, lw=0.8, label="case %s" % case)
+            ax.plot(t, series[case]["outlet_X"][s], lw=0.8, label="case %s" % case)
     for ax, s in zip(axes.flat, SPECIES):
         ax.set_title("outlet X_%s" % s, fontsize=9)
         ax.grid(alpha=0.3)
@@ -87,17 +85,12 @@ def outlet_time(plt, study, out, folders, masses):
     plt.close(fig)
 
 
-def db_height(plt, study, out, folders):
-    import h5py
+def db_height(plt, study, out, series):
     fig, axes = plt.subplots(1, 2, figsize=(10, 4))
     for k, case in enumerate(sorted(study["cases"], key=int)):
-        path = os.path.join(folders[case], "postProcessing", "bubbles", "bubbles.h5")
-        if not os.path.isfile(path):
-            continue
-        with h5py.File(path, "r") as f:
-            g = f["profiles"]
-            h, db = np.asarray(g["h"]), np.asarray(g["d_b_mean"])
-            hn, dt = np.asarray(g["d_b_HorioNonaka"]), np.asarray(g["d_b_Darton"])
+        g = {name: np.array([np.nan if x is None else x for x in v], dtype=float)
+             for name, v in series[case]["profile"].items()}
+        h, db, hn, dt = g["h"], g["d_b_mean"], g["d_b_HorioNonaka"], g["d_b_Darton"]
         H = study["cases"][case]["stats"].get("H_bed_m", {}).get("mean") or np.nan
         c = "C%d" % k
         for ax, x in ((axes[0], h * 1e3), (axes[1], h / H)):
@@ -119,9 +112,10 @@ def particles_last(plt, study, out, folders):
     cases = sorted(study["cases"], key=int)
     fig, axes = plt.subplots(len(cases), 3, figsize=(12, 2.6 * len(cases)), squeeze=False)
     for row, case in enumerate(cases):
-        times = sorted((d for d in glob.glob(os.path.join(folders[case], "[0-9]*", "particles.h5"))),
+        times = sorted((d for d in glob.glob(os.path.join(folders.get(case, ""), "[0-9]*", "particles.h5"))),
                        key=lambda p: float(os.path.basename(os.path.dirname(p))))
-        if not times:
+        if not times:  # the case's folder is gone (a study carried over): its summary only
+            axes[row, 0].set_title("case %s: no written times here" % case, fontsize=8, loc="left")
             continue
         with h5py.File(times[-1], "r") as f:
             eps_s = 1 - np.asarray(f["gas_fraction"])
@@ -139,8 +133,8 @@ def particles_last(plt, study, out, folders):
     plt.close(fig)
 
 
-def write_figures(study, out, folders, masses, differs):
-    """All the figures; returns their file names."""
+def write_figures(study, out, folders, series, differs):
+    """All the figures (series: each case's figure_series); returns their file names."""
     plt = _plt()
     _panels(plt, study, differs, out, "study_bed_height.png",
             [("H_bed (mm)", [("H_bed_m", 1e3, "H_bed")]), ("dH (mm)", [("dH_m", 1e3, "dH")])],
@@ -159,7 +153,7 @@ def write_figures(study, out, folders, masses, differs):
     _panels(plt, study, differs, out, "study_outlet.png",
             [("outlet mole fraction", [("X_" + s, 1, s) for s in SPECIES])],
             "Time-averaged outlet composition (Fig. 15)")
-    outlet_time(plt, study, out, folders, masses)
-    db_height(plt, study, out, folders)
+    outlet_time(plt, study, out, series)
+    db_height(plt, study, out, series)
     particles_last(plt, study, out, folders)
     return sorted(os.path.basename(p) for p in glob.glob(os.path.join(out, "study_*.png")))

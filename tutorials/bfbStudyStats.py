@@ -212,6 +212,23 @@ def case_statistics(case, masses, average=None):
     return dict(window_s=list(span), window_rule=rule, stats=stats, not_available=list(NOT_YET))
 
 
+def figure_series(case, masses, every_s=1e-3):
+    """What the figures across cases need of a case, small enough to keep without the case:
+    the outlet mole fractions against time (one sample per every_s) and the d_b profile
+    against height with its correlations (bfbBubbles)."""
+    import h5py
+    outlet = outlet_series(case, masses)
+    t = outlet["X_CH4"][0]
+    keep = np.unique(np.searchsorted(t, np.arange(t[0], t[-1] + every_s / 2, every_s)).clip(0, len(t) - 1))
+    out = dict(outlet_t_s=t[keep].tolist(), outlet_X={s: outlet["X_" + s][1][keep].tolist() for s in SPECIES})
+    path = os.path.join(case, "postProcessing", "bubbles", "bubbles.h5")
+    with h5py.File(path, "r") as f:
+        g = f["profiles"]
+        out["profile"] = {k: [finite_or_none(x) for x in np.asarray(g[k], dtype=float)]
+                          for k in ("h", "d_b_mean", "d_b_HorioNonaka", "d_b_Darton")}
+    return out
+
+
 def check_window_samples(average, write_interval, step):
     """A named error before anything runs when a window cannot hold MIN_EFFECTIVE_SAMPLES of
     the per-write quantities (write_interval) or of the per-step ones (step), all s."""

@@ -8,7 +8,8 @@
     not_available), with finite mean, std, n and n_eff, and ci95 finite or a reason;
     report.md holds Tables 4 and 5 and the figures across cases;
     case 4 reused case 1's settled bed;
-  - the same command again runs nothing and writes the same statistics;
+  - the same command again runs nothing and writes the same statistics, also in a new
+    study folder that holds only the case summaries (DIR/cases: a study carried over);
   - a study of case 1 killed (SIGKILL of the driver and its runs) after its first written
     times resumes from the latest complete one when run again, and ends with the
     statistics of the uninterrupted run within the restart's tolerance (the reacting
@@ -96,6 +97,15 @@ def run_two_cases(work):
     p = driver(["-cases", "1,4", "-jobs", "2"] + SHORT + ["-out", study])
     check(p.returncode == 0 and p.stdout.count("not run again") == 2 and stats_of(study) == first,
           "run again: both cases finished earlier, not run again; the same statistics")
+    # carried over: only DIR/cases/ (the summaries) in a new study folder
+    carried = os.path.join(work, "carried")
+    shutil.copytree(os.path.join(study, "cases"), os.path.join(carried, "cases"))
+    p = driver(["-cases", "1,4", "-jobs", "2"] + SHORT + ["-out", carried])
+    check(p.returncode == 0 and p.stdout.count("its summary") == 2 and stats_of(carried) == first
+          and not os.path.exists(os.path.join(carried, "case1")),
+          "a study carried over as its case summaries (DIR/cases, %d kB) runs nothing and writes the same "
+          "study.json" % (sum(os.path.getsize(os.path.join(carried, "cases", f))
+                                for f in os.listdir(os.path.join(carried, "cases"))) // 1024))
     return first
 
 
