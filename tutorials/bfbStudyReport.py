@@ -62,6 +62,8 @@ def write_report(path, a, results, figures=()):
     lines = ["# The parametric study (Table 3), %s variant" % a.variant, "",
              "Values are time averages over each case's window with their 95% confidence interval "
              "(tutorials/bfbTimeAverage.py: autocorrelation-aware; no interval below 20 effective samples).", "",
+             ] + (["Not finished yet (collected with -collect): cases %s." % ", ".join(map(str, a.unfinished)), ""]
+                  if getattr(a, "unfinished", None) else []) + [
              "## Table 4: bed expansion height", "",
              "| case | differs from the base case | H_bed (mm) | dH (mm) |", "|---|---|---|---|"]
     for case, r in sorted(results.items()):
