@@ -94,8 +94,9 @@ bfb_run_coupled()
     if [ "$from" != 0 ]; then
         local parts
         parts=$(ls -d processor[0-9]* 2>/dev/null | wc -l)
-        if [ "$np" -gt 1 ] && [ "$parts" != "$np" ]; then
-            echo "$name: cannot resume from t = $from on $np ranks: the case is decomposed for $parts" >&2
+        # serial: no processor folders; parallel: one per rank
+        if { [ "$np" -gt 1 ] && [ "$parts" != "$np" ]; } || { [ "$np" = 1 ] && [ "$parts" != 0 ]; }; then
+            echo "$name: cannot resume from t = $from on $np rank(s): the case ran on $( [ "$parts" = 0 ] && echo 1 || echo "$parts")" >&2
             return 1
         fi
         local n=1
