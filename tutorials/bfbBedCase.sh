@@ -122,6 +122,17 @@ bfb_run_coupled()
     grep -h "^ExecutionTime" log.bfbReactingDEMFoam | tail -1
 }
 
+# The written times of a run that stopped (killed, or between sessions) as one case: later
+# incomplete times moved to incompleteTimes/ (bfbLatestTime), the others reconstructed when
+# the case ran in parallel
+bfb_reconstruct_complete()
+{
+    bfbLatestTime -case . -quarantine > /dev/null
+    if [ -d processor0 ]; then
+        reconstructPar > log.reconstructPar 2>&1
+    fi
+}
+
 # Bubbles and phases of the written times, with their plots (bfbBubbles -plot,
 # postProcessing/bubbles/).  Cells sharing a point are neighbours (the paper's Fig. 1).
 # The correlations' gas is the feed at T0 (libbfbchem; feed: CO:H2:Ar = 0.2:0.6:0.2 by

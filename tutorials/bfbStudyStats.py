@@ -6,7 +6,8 @@ Series and where they come from:
 - every sampleEvery CFD steps (the function objects of system/controlDict): the outlet's flux-weighted
   mass fractions Y_* (postProcessing/outletComposition), and from them the mole fractions
   X_*; the bed height of bedStatistics (postProcessing/bed);
-- every written time (bfbBubbles, postProcessing/bubbles/bubbles_summary.csv): H_bed and
+- every written time (bfbBubbles, postProcessing/bubbles/bubbles_summary.csv, after the
+  segments a committed state carried, postProcessing/bubbleSegments/): H_bed and
   dH (Eq. 31, the 'top' rule of the tutorials), N_b, V_b (Eq. 32), d_b, the phase shares,
   B/E and T_diff; and (bubbles.h5, each time's particles.h5) the particles' number-averaged
   Re_p and Nu_p per phase and over the bed, and their mean convective heat-transfer rate.
@@ -111,18 +112,85 @@ def bed_height_series(case):
     return rows[:, 0], rows[:, header.index("bedHeight")]
 
 
-def bubble_series(case):
-    """{study name: (t, values)} of bfbBubbles' per-time summary."""
-    path = os.path.join(case, "postProcessing", "bubbles", "bubbles_summary.csv")
-    if not os.path.isfile(path):
+SEGMENTS = "bubbleSegments"
+
+
+def bubble_analyses(case):
+    """[(first time s, folder)] of the case's bfbBubbles analyses in time order: the segments a
+    committed state carried (postProcessing/bubbleSegments/<first time>/, each the analysis of
+    the written times before the state was saved, whose time folders the state left out),
+    then the current one (postProcessing/bubbles).  Each is used up to the next one's first
+    time, as the function objects' start folders are."""
+    out = []
+    for folder in glob.glob(os.path.join(case, "postProcessing", SEGMENTS, "*")):
+        try:
+            out.append((float(os.path.basename(folder)), folder))
+        except ValueError:
+            pass
+    out.sort()
+    current = os.path.join(case, "postProcessing", "bubbles")
+    if os.path.isfile(os.path.join(current, "bubbles_summary.csv")):
+        out.append((_first_summary_time(current), current))
+    if not out:
         raise StudyDataError("%s: no postProcessing/bubbles/bubbles_summary.csv (bfbBubbles, the Allrun's "
                              "post-processing)" % case)
-    with open(path) as f:
-        rows = list(csv.DictReader(f))
-    if not rows:
-        raise StudyDataError("%s: bubbles_summary.csv holds no time" % path)
-    t = np.array([float(r["time"]) for r in rows])
-    return {name: (t, np.array([float(r[col]) for r in rows])) for name, col in BUBBLE_COLUMNS.items()}
+    return out
+
+
+def _first_summary_time(folder):
+    with open(os.path.join(folder, "bubbles_summary.csv")) as f:
+        rows = csv.DictReader(f)
+        first = next(rows, None)
+    return float(first["time"]) if first else math.inf
+
+
+def _join_analyses(case, read):
+    """{name: (t, values)} of read(folder) -> {name: (t, values)} over the case's analyses,
+    each up to the next one's first time."""
+    analyses = bubble_analyses(case)
+    joined = {}
+    for i, (_, folder) in enumerate(analyses):
+        until = analyses[i + 1][0] if i + 1 < len(analyses) else math.inf
+        for name, (t, v) in read(folder).items():
+            keep = t < until - 1e-12
+            if name in joined:
+                t0, v0 = joined[name]
+                joined[name] = (np.concatenate([t0, t[keep]]), np.concatenate([v0, v[keep]]))
+            else:
+                joined[name] = (t[keep], v[keep])
+    return joined
+
+
+def bubble_series(case):
+    """{study name: (t, values)} of bfbBubbles' per-time summary."""
+    def read(folder):
+        path = os.path.join(folder, "bubbles_summary.csv")
+        with open(path) as f:
+            rows = list(csv.DictReader(f))
+        if not rows:
+            raise StudyDataError("%s: bubbles_summary.csv holds no time" % path)
+        t = np.array([float(r["time"]) for r in rows])
+        return {name: (t, np.array([float(r[col]) for r in rows])) for name, col in BUBBLE_COLUMNS.items()}
+    return _join_analyses(case, read)
+
+
+PARTICLE_HEAT = "q_particle.csv"
+
+
+def particle_heat_rates(case, times):
+    """The number mean of the particles' gas-particle convective heat-transfer rate q_gp (W)
+    at each of times (s), from the particles.h5 of each written time; NaN where a time has
+    none."""
+    import h5py
+    q = []
+    for time_name in ("%.12g" % x for x in times):
+        h5 = os.path.join(case, time_name, "particles.h5")
+        if not os.path.isfile(h5):
+            q.append(np.nan)
+            continue
+        with h5py.File(h5, "r") as f:
+            q.append(float(np.mean(f["q_gp"])) if "q_gp" in f else np.nan)
+    return np.array(q)
 
 
 def particle_series(case):
@@ -130,34 +198,36 @@ def particle_series(case):
     Re_p and Nu_p of each phase (bfbBubbles, bubbles.h5 'particles'), of the bed's particles
     (the three phases' averages weighted by their numbers), and q_particle_W, the number
     mean of the particles' gas-particle convective heat-transfer rate q_gp (W; the
-    particles.h5 of each written time)."""
+    particles.h5 of each written time, or a carried segment's q_particle.csv)."""
     import h5py
-    path = os.path.join(case, "postProcessing", "bubbles", "bubbles.h5")
-    if not os.path.isfile(path):
-        raise StudyDataError("%s: no postProcessing/bubbles/bubbles.h5 (bfbBubbles)" % case)
-    out = {}
-    with h5py.File(path, "r") as f:
-        g = f["particles"]
-        t = np.asarray(g["time"], dtype=float)
-        counts = {k: np.asarray(g["n_" + k], dtype=float) for k in PHASES}
-        for quantity in ("Re", "Nu"):
-            values = {k: np.asarray(g["%s_p_%s" % (quantity, k)], dtype=float) for k in PHASES}
-            for k in PHASES:
-                out["%s_%s" % (quantity, k)] = (t, values[k])
-            weighted = sum(np.where(counts[k] > 0, counts[k] * values[k], 0.0) for k in PHASES)
-            total = sum(counts.values())
-            with np.errstate(invalid="ignore", divide="ignore"):
-                out[quantity + "_mean"] = (t, np.where(total > 0, weighted / total, np.nan))
-    q = []
-    for time_name in ("%.12g" % x for x in t):
-        h5 = os.path.join(case, time_name, "particles.h5")
-        if not os.path.isfile(h5):
-            q.append(np.nan)
-            continue
-        with h5py.File(h5, "r") as f:
-            q.append(float(np.mean(f["q_gp"])) if "q_gp" in f else np.nan)
-    out["q_particle_W"] = (t, np.array(q))
-    return out
+
+    def read(folder):
+        path = os.path.join(folder, "bubbles.h5")
+        if not os.path.isfile(path):
+            raise StudyDataError("%s: no bubbles.h5 (bfbBubbles)" % folder)
+        out = {}
+        with h5py.File(path, "r") as f:
+            g = f["particles"]
+            t = np.asarray(g["time"], dtype=float)
+            counts = {k: np.asarray(g["n_" + k], dtype=float) for k in PHASES}
+            for quantity in ("Re", "Nu"):
+                values = {k: np.asarray(g["%s_p_%s" % (quantity, k)], dtype=float) for k in PHASES}
+                for k in PHASES:
+                    out["%s_%s" % (quantity, k)] = (t, values[k])
+                weighted = sum(np.where(counts[k] > 0, counts[k] * values[k], 0.0) for k in PHASES)
+                total = sum(counts.values())
+                with np.errstate(invalid="ignore", divide="ignore"):
+                    out[quantity + "_mean"] = (t, np.where(total > 0, weighted / total, np.nan))
+        carried = os.path.join(folder, PARTICLE_HEAT)
+        if os.path.isfile(carried):
+            with open(carried) as f:
+                by_time = {"%.12g" % float(r["time"]): float(r["q_gp_mean_W"]) for r in csv.DictReader(f)}
+            q = np.array([by_time.get("%.12g" % x, np.nan) for x in t])
+        else:
+            q = particle_heat_rates(case, t)
+        out["q_particle_W"] = (t, q)
+        return out
+    return _join_analyses(case, read)
 
 
 def window(case, masses, average=None):
@@ -215,7 +285,9 @@ def case_statistics(case, masses, average=None):
 def figure_series(case, masses, every_s=1e-3):
     """What the figures across cases need of a case, small enough to keep without the case:
     the outlet mole fractions against time (one sample per every_s) and the d_b profile
-    against height with its correlations (bfbBubbles)."""
+    against height with its correlations (bfbBubbles; a case resumed from a saved state
+    has the profile of its last analysis only, the written times since the state: the
+    segments' height bins differ, so they are not merged)."""
     import h5py
     outlet = outlet_series(case, masses)
     t = outlet["X_CH4"][0]

@@ -13,7 +13,11 @@
   - a study of case 1 killed (SIGKILL of the driver and its runs) after its first written
     times resumes from the latest complete one when run again, and ends with the
     statistics of the uninterrupted run within the restart's tolerance (the reacting
-    restart is not yet exact: within 1%, or a quarter of the samples' standard deviation).
+    restart is not yet exact: within 1%, or a quarter of the samples' standard deviation);
+  - the killed case's state saved (-saveState: an archive of its latest complete time and
+    the analysis of the times before it), restored in a new study folder (-state) as on
+    another machine, resumes and ends within the same tolerance; a state of other
+    settings is a named error, as is a second driver on a case in use.
 usage: studyDriver.py [--keep DIR]"""
 import argparse
 import json
@@ -109,26 +113,7 @@ def run_two_cases(work):
     return first
 
 
-def kill_and_resume(work, uninterrupted):
-    study = os.path.join(work, "killed")
-    proc = subprocess.Popen([DRIVER, "-cases", "1"] + SHORT + ["-out", study], stdout=subprocess.DEVNULL,
-                            stderr=subprocess.STDOUT, start_new_session=True)
-    case = os.path.join(study, "case1")
-    deadline = time.time() + 600
-    while time.time() < deadline and proc.poll() is None:
-        times = [d for d in (os.listdir(case) if os.path.isdir(case) else []) if d.startswith("0.00")]
-        if any(float(d) >= 0.004 for d in times):
-            break
-        time.sleep(0.2)
-    os.killpg(proc.pid, signal.SIGKILL)
-    proc.wait()
-    p = driver(["-cases", "1"] + SHORT + ["-out", study])
-    resumed = [line for line in p.stdout.splitlines() if "resuming from" in line]
-    check(p.returncode == 0 and resumed, "killed after t = 0.004 s and run again: %s"
-          % (resumed[0] if resumed else "did not resume (exit %d)" % p.returncode))
-    if p.returncode != 0:
-        print(p.stdout[-3000:])
-        return
+def compare_means(uninterrupted, study, what):
     a, b = uninterrupted["cases"]["1"]["stats"], stats_of(study)["cases"]["1"]["stats"]
     worst, off = (0.0, ""), []
     for name in sorted(a):
@@ -142,9 +127,59 @@ def kill_and_resume(work, uninterrupted):
         share = abs(ma - mb) / allowed
         if share > worst[0]:
             worst = (share, "%s: %.4g vs %.4g" % (name, ma, mb))
-    check(not off, "the resumed study's means against the uninterrupted one: within 1%% or a quarter of the "
+    check(not off, "%s study's means against the uninterrupted one: within 1%% or a quarter of the "
           "samples' standard deviation (the largest share of that: %.2f, %s)%s"
-          % (worst[0], worst[1], ": " + "; ".join(off) if off else ""))
+          % (what, worst[0], worst[1], ": " + "; ".join(off) if off else ""))
+
+
+def kill_and_resume(work, uninterrupted):
+    study = os.path.join(work, "killed")
+    proc = subprocess.Popen([DRIVER, "-cases", "1"] + SHORT + ["-out", study], stdout=subprocess.DEVNULL,
+                            stderr=subprocess.STDOUT, start_new_session=True)
+    case = os.path.join(study, "case1")
+    deadline = time.time() + 600
+    while time.time() < deadline and proc.poll() is None:
+        times = [d for d in (os.listdir(case) if os.path.isdir(case) else []) if d.startswith("0.00")]
+        if any(float(d) >= 0.004 for d in times):
+            break
+        time.sleep(0.2)
+    # a second driver on the study folder in use
+    p = driver(["-cases", "1"] + SHORT + ["-out", study])
+    check(p.returncode == 2 and "case 1 is in the hands of another Allrun-study" in p.stdout,
+          "a second driver on the same case: a named error (%s)" % p.stdout.strip().splitlines()[-1:])
+    os.killpg(proc.pid, signal.SIGKILL)
+    proc.wait()
+    saved = os.path.join(work, "state")
+    p = driver(["-cases", "1"] + SHORT + ["-out", study, "-saveState", saved])
+    line = [x for x in p.stdout.splitlines() if x.startswith("case 1: state at")]
+    size = os.path.getsize(os.path.join(saved, "case1.tar.xz")) if os.path.exists(
+        os.path.join(saved, "case1.tar.xz")) else 0
+    check(p.returncode == 0 and line and size > 0, "-saveState after the kill: %s"
+          % (line[0] if line else p.stdout[-1500:]))
+    p = driver(["-cases", "1"] + SHORT + ["-out", study])
+    resumed = [line for line in p.stdout.splitlines() if "resuming from" in line]
+    check(p.returncode == 0 and resumed, "killed after t = 0.004 s and run again: %s"
+          % (resumed[0] if resumed else "did not resume (exit %d)" % p.returncode))
+    if p.returncode != 0:
+        print(p.stdout[-3000:])
+        return
+    compare_means(uninterrupted, study, "the resumed")
+    # the state on "another machine": a new study folder
+    other = SHORT[:2] + ["-writeInterval", "0.00025"] + SHORT[4:]
+    p = driver(["-cases", "1"] + other + ["-out", os.path.join(work, "wrong"), "-state", saved])
+    check(p.returncode == 2 and "state was saved with" in p.stdout and not os.path.exists(os.path.join(work, "wrong")),
+          "a state of other settings (-writeInterval 0.00025): a named error before anything runs")
+    restored = os.path.join(work, "restored")
+    p = driver(["-cases", "1"] + SHORT + ["-out", restored, "-state", saved])
+    lines = [x for x in p.stdout.splitlines() if "restored from" in x or "resuming from" in x]
+    check(p.returncode == 0 and len(lines) == 2, "a new study folder with -state: %s"
+          % ("; ".join(lines) if p.returncode == 0 else p.stdout[-3000:]))
+    if p.returncode == 0:
+        compare_means(uninterrupted, restored, "the restored")
+        cost = stats_of(restored)["cases"]["1"]["cost_core_s"], stats_of(study)["cases"]["1"]["cost_core_s"]
+        check(0.5 * cost[1] < cost[0] < 2 * cost[1],
+              "the restored case's cost carries the runs before its state: %.0f core s (resumed in place: %.0f)"
+              % cost)
 
 
 def main():

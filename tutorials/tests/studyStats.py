@@ -3,7 +3,9 @@
 (two start folders; the later one replaces the earlier run's samples from its start on),
 mole fractions from mass fractions (sum 1, the ratio of two species = the ratio of their
 Y/M), a window's statistics of a known series, the bubble quantities of times without
-bubbles left out (counted), and named errors for a missing function object or column."""
+bubbles left out (counted), the bubble analyses a saved state carried (segments, each up
+to the next one's first time) joined with the current one, and named errors for a
+missing function object or column."""
 import os
 import shutil
 import sys
@@ -32,8 +34,8 @@ def write_outlet(case, start, t, y_ch4):
             f.write("%.10g %.10g %.10g %.10g %.10g %.10g %.10g 673\n" % (ti, rest, rest, y, rest, rest, rest))
 
 
-def write_bubbles(case, t, n_b, v_b):
-    folder = os.path.join(case, "postProcessing", "bubbles")
+def write_bubbles(case, t, n_b, v_b, folder=None):
+    folder = folder or os.path.join(case, "postProcessing", "bubbles")
     os.makedirs(folder, exist_ok=True)
     with open(os.path.join(folder, "bubbles_summary.csv"), "w") as f:
         cols = ["time"] + sorted(set(S.BUBBLE_COLUMNS.values()))
@@ -73,6 +75,23 @@ def main():
     write_bubbles(case, tb, n_b, v_b)
     series = S.bubble_series(case)
     check(np.array_equal(series["N_b"][1], n_b), "bubbles_summary.csv read per written time (%d times)" % len(tb))
+
+    # a case resumed twice from saved states: segments from 0.005 s (to 0.4 s) and from
+    # 0.3 s (to 0.7 s), the current analysis from 0.6 s on: each up to the next one's start
+    segments = os.path.join(case, "postProcessing", S.SEGMENTS)
+    parts = [(0.005, 0.4, 1.0), (0.3, 0.7, 2.0), (0.6, 1.0, 3.0)]
+    for i, (t_first, t_last, n) in enumerate(parts):
+        ts = tb[(tb >= t_first - 1e-12) & (tb <= t_last + 1e-12)]
+        folder = os.path.join(segments, "%.12g" % t_first) if i < 2 else None
+        write_bubbles(case, ts, np.full(len(ts), n), np.full(len(ts), 1e-9), folder)
+    joined = S.bubble_series(case)
+    tj, nj = joined["N_b"]
+    expect = np.where(tb < 0.3 - 1e-12, 1.0, np.where(tb < 0.6 - 1e-12, 2.0, 3.0))
+    check(np.array_equal(tj, tb) and np.array_equal(nj, expect),
+          "two saved segments and the current analysis joined: each written time once (%d), each "
+          "analysis up to the next one's first time" % len(tj))
+    shutil.rmtree(segments)
+    write_bubbles(case, tb, n_b, v_b)
 
     # case_statistics needs the particle series too: without bubbles.h5 it names the file
     try:
