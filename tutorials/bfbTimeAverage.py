@@ -7,6 +7,10 @@ a bubble period, so the plain standard error of n samples is far too small.  The
 of the mean is sigma^2 tau_int / n with the integrated autocorrelation time
 tau_int = 1 + 2 sum_k rho_k (in samples); n_eff = n / tau_int.
 
+The estimator is libbfbphysics' (physics/include/bfbTimeAverage.h, through ctypes:
+physics/python/bfbphysics.py), the one bfbBubbles' averages use too; this module applies
+the minimum effective sample size, names its refusals, and holds the window-start rule.
+
 Method (chosen on coverage measurements, below):
 - rho_k from the mean-removed, biased (1/n) autocovariance, by FFT;
 - the sum is cut at the window W of U. Wolff's automatic windowing ("Monte Carlo errors with
@@ -61,12 +65,15 @@ usage as a module:
     time_average(samples) -> the same with half_width_95 (= ci95), never refused
     steady_state_start(times, values, quantity) -> (index, time)
     latest_steady_state_start({quantity: (times, values)}) -> (time, quantity, starts)"""
-import math
+import os
+import sys
 
 import numpy as np
 
-CONFIDENCE = 0.95
-WOLFF_S = 1.5   # Wolff's S (his default; S = 1 and 2 also covered 93-97% in trials)
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "physics", "python"))
+import bfbphysics  # noqa: E402
+
+CONFIDENCE = 0.95   # bfbTimeAverage.h's BFB_TA_CONFIDENCE
 # No interval below 20 effective samples: there the estimate of tau_int is itself too
 # uncertain (timeAverageCoverage.py --table, AR(1), 2000 series per cell).  Of windows
 # truly 50 tau_int long 99-100% pass and cover 94.6-95.7%; 30 tau_int: 86-93% pass, cover
@@ -74,15 +81,12 @@ WOLFF_S = 1.5   # Wolff's S (his default; S = 1 and 2 also covered 93-97% in tri
 # 85-91%, 10 tau_int: 13-30% pass, cover 72-81% (those that pass are the ones whose tau_int
 # came out low).  A higher minimum does not help the windows near it (at 30, windows of 30
 # tau_int cover 91.5-95.4%) and refuses 4-7% of those of 50 tau_int.
-MIN_EFFECTIVE_SAMPLES = 20
+MIN_EFFECTIVE_SAMPLES = bfbphysics.TIME_AVERAGE_MIN_EFFECTIVE_SAMPLES
 MSER_BATCH = 5          # samples per batch mean of MSER-5
 # MSER does not consider remainders of fewer batches than this: the statistic of a short
 # remainder is noisy, and its minimum fell there by chance (a false 'not stationary') in
 # 2.7% of stationary 200-sample AR(1) series with 10 batches, 0.4% with 20.
 MSER_MIN_TAIL = 20
-
-_GAUSS_NODES, _GAUSS_WEIGHTS = np.polynomial.legendre.leggauss(48)
-_lgamma = np.vectorize(math.lgamma, otypes=[float])
 
 
 class TooFewEffectiveSamples(ValueError):
@@ -93,31 +97,11 @@ class TooFewEffectiveSamples(ValueError):
         self.quantity, self.n, self.n_eff, self.minimum = quantity, n, n_eff, minimum
 
 
-def _cos_power(u, exponent):
-    """cos(u)^exponent, with cos u = 1 - 2 sin^2(u/2) for precision at small u."""
-    return np.exp(exponent * np.log1p(-2 * np.sin(u / 2) ** 2))
-
-
 def t_quantile(dof, confidence=CONFIDENCE):
     """t with P(|T| <= t) = confidence for Student's T on dof >= 1 degrees of freedom (real,
-    scalar or array).  With T = sqrt(dof) tan(theta) the probability is
-    K int_0^theta cos(u)^(dof-1) du, K = 2 Gamma((dof+1)/2) / (sqrt(pi) Gamma(dof/2)): a smooth
-    integrand (Gauss-Legendre to round-off) of a function concave in theta, so Newton's
-    iterates from theta = 0 rise monotonically onto the root."""
+    scalar or array; libbfbphysics' bfb_t_quantile)."""
     nu = np.asarray(dof, dtype=float)
-    if not (np.all(nu >= 1) and np.all(np.isfinite(nu)) and 0 < confidence < 1):
-        raise ValueError("t_quantile: dof must be finite and >= 1 and confidence in (0, 1), got %r, %r"
-                         % (dof, confidence))
-    k = 2 * np.exp(_lgamma((nu + 1) / 2) - _lgamma(nu / 2)) / math.sqrt(math.pi)
-    theta = np.zeros_like(nu)
-    for _ in range(100):
-        u = theta[..., None] * (_GAUSS_NODES + 1) / 2
-        prob = k * theta / 2 * np.sum(_GAUSS_WEIGHTS * _cos_power(u, nu[..., None] - 1), axis=-1)
-        step = (confidence - prob) / (k * _cos_power(theta, nu - 1))
-        theta = theta + step
-        if np.all(np.abs(step) <= 1e-14 * theta):
-            break
-    t = np.sqrt(nu) * np.tan(theta)
+    t = np.array([bfbphysics.t_quantile(float(v), confidence) for v in nu.ravel()]).reshape(nu.shape)
     return float(t) if t.ndim == 0 else t
 
 
@@ -133,51 +117,17 @@ def _finite_samples(samples, quantity, least=2):
     return x
 
 
-def autocovariance(rows):
-    """c_k for k = 0 .. n-1 of each row (mean removed, biased 1/n estimator, by FFT)."""
-    x = np.atleast_2d(rows) - np.mean(rows, axis=-1, keepdims=True)
-    n = x.shape[1]
-    size = 1 << (2 * n - 1).bit_length()   # >= 2n - 1: no wrap-around
-    f = np.fft.rfft(x, size, axis=1)
-    return np.fft.irfft(f.real ** 2 + f.imag ** 2, size, axis=1)[:, :n] / n
-
-
-def wolff_window(rho, n, s=WOLFF_S):
-    """Wolff's window of each row of rho (lags 0 .. n-1): (tau_int up to the window, W).
-    W is the first lag where exp(-W/tau_W) - tau_W/sqrt(W n) < 0, tau_W the exponential
-    decay time that tau_int(W) implies (S over ln((2 tau + 1)/(2 tau - 1)) in his half-tau
-    convention); a partial sum at or below 1/2 (no positive correlation) stops it at once."""
-    half_tau = 0.5 + np.cumsum(rho[:, 1:], axis=1)    # Wolff's tau_int(W), W = 1 .. n-1
-    lags = np.arange(1, n)
-    positive = half_tau > 0.5
-    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
-        decay = s / np.log(np.where(positive, (2 * half_tau + 1) / (2 * half_tau - 1), 2.0))
-        stop = ~positive | (np.exp(-lags / decay) - decay / np.sqrt(lags * n) < 0)
-    w = np.where(stop.any(axis=1), stop.argmax(axis=1) + 1, n - 1)
-    return 2 * half_tau[np.arange(len(rho)), w - 1], w
-
-
 def mean_intervals(rows):
     """The statistics of each row of rows (series of equal length, finite: not checked here,
     e.g. replicas) as a dict of arrays: mean, std (ddof 1), ci95 (half-width), n_eff, tau_int
     (samples, bias-corrected), dof of the t-quantile, window W (samples); and n.  No
     minimum n_eff is applied here (window_statistics applies it)."""
     x = np.atleast_2d(np.asarray(rows, dtype=float))
-    n = x.shape[1]
-    c = autocovariance(x)
-    c0 = c[:, 0]
-    flat = c0 <= 0
-    tau_raw, w = wolff_window(c / np.where(flat, 1.0, c0)[:, None], n)
-    std = x.std(axis=1, ddof=1)
-    # no positive correlation seen: the independent samples' interval, s^2/n on n - 1 dof
-    uncorrelated = flat | (tau_raw <= 1)
-    tau = np.where(uncorrelated, 1.0, tau_raw * (1 + (2 * w + 1) / n))
-    var_mean = np.where(uncorrelated, std ** 2, c0 * tau) / n
-    dof = np.where(uncorrelated, n - 1.0, np.maximum(n / (2 * w + 1.0), 1.0))
-    unique, index = np.unique(dof, return_inverse=True)   # W is an integer: few distinct dof
-    t = t_quantile(unique, CONFIDENCE)[index]
-    return dict(mean=x.mean(axis=1), std=std, ci95=t * np.sqrt(var_mean), n=n, n_eff=n / tau,
-                tau_int=tau, dof=dof, window=w)
+    results = [bfbphysics.time_average(np.ascontiguousarray(row)) for row in x]
+    out = {k: np.array([r[k] for r in results]) for k in ("mean", "std", "ci95", "n_eff", "tau_int", "dof")}
+    out["window"] = np.array([r["window"] for r in results])
+    out["n"] = x.shape[1]
+    return out
 
 
 def window_statistics(samples, quantity="samples", min_n_eff=MIN_EFFECTIVE_SAMPLES, strict=False):

@@ -1,5 +1,6 @@
 #define _POSIX_C_SOURCE 200809L
 #include "writer.h"
+#include "bfbTimeAverage.h"
 
 #include "correlations.h"
 #include "h5out.h"
@@ -160,7 +161,7 @@ static int write_root(hid_t f, const bfb_ctx *C, const char *run_id)
     r |= h5o_attr_double(f, "phase_threshold_BP", o->es_bp);
     r |= h5o_attr_double(f, "phase_threshold_EP", o->es_ep);
     r |= h5o_attr_double(f, "g", o->g);
-    r |= h5o_attr_double(f, "format_version", 2);
+    r |= h5o_attr_double(f, "format_version", 3);
     const char *axes = "xyz";
     char up[4] = {o->up_sign < 0 ? '-' : '+', axes[o->up_axis], 0};
     r |= h5o_attr_str(f, "vertical", up);
@@ -307,7 +308,29 @@ static int write_tracks(hid_t f, const bfb_ctx *C)
     return r;
 }
 
-/* Time averages over the window, Eqs. (29)-(30); the CSV rows go to av. */
+/* One quantity's row of the averages over the window's k values x (NaN where undefined):
+ * Eqs. (29)-(30), and the 95% interval of the mean by libbfbphysics' estimator over the
+ * defined values (bfbTimeAverage.h; NaN below its minimum of effective samples, or with
+ * fewer than 2 values), with their effective number. */
+static int average_row(hid_t g, bfb_sbuf *av, const char *name, const char *units, double *x, int k)
+{
+    double v[4];
+    mean_std(x, k, &v[0], &v[1]);
+    int defined = 0;
+    for (int i = 0; i < k; i++) if (!isnan(x[i])) x[defined++] = x[i];
+    bfb_ta_result ta;
+    v[2] = v[3] = NAN;
+    if (bfb_time_average(x, defined, &ta) == BFB_TA_OK) {
+        v[3] = ta.n_eff;
+        if (ta.n_eff >= BFB_TA_MIN_EFFECTIVE_SAMPLES) v[2] = ta.ci95;
+    }
+    bfb_sb_printf(av, "%s,%s,%.10g,%.10g,%.10g,%.10g,%d\n", name, units, v[0], v[1], v[2], v[3], k);
+    return h5o_double(g, name, v, 4, 1, units);
+}
+
+/* Time averages over the window, Eqs. (29)-(30), with the 95% intervals of the means; the
+ * particles' phase shares and per-phase Re_p, Nu_p (Table 5) when particles.h5 was read;
+ * the CSV rows go to av. */
 static int write_averages(hid_t f, const bfb_ctx *C, bfb_sbuf *av)
 {
     const bfb_options *o = C->o;
@@ -323,20 +346,34 @@ static int write_averages(hid_t f, const bfb_ctx *C, bfb_sbuf *av)
     r |= h5o_attr_double(g, "t_start", nw ? wt0 : NAN);
     r |= h5o_attr_double(g, "t_end", nw ? wt1 : NAN);
     r |= h5o_attr_double(g, "n_times", nw);
-    r |= h5o_attr_str(g, "columns", "mean, standard deviation");
-    double ms[2];
-    bfb_sb_printf(av, "quantity,units,mean,std,n_times\n");
+    r |= h5o_attr_str(g, "columns", "mean, standard deviation (Eq. 30), half-width of the 95% interval of the mean "
+                      "(NaN below 20 effective samples), effective samples");
+    bfb_sb_printf(av, "quantity,units,mean,std,ci95,n_eff,n_times\n");
     int k = 0;
     for (int i = 0; i < nt; i++) if (in_window(o, C->ts[i].time)) x[k++] = (double)C->ts[i].nb;
-    mean_std(x, k, &ms[0], &ms[1]);
-    r |= h5o_double(g, "N_b", ms, 2, 1, "1");
-    bfb_sb_printf(av, "N_b,1,%.10g,%.10g,%d\n", ms[0], ms[1], k);
+    r |= average_row(g, av, "N_b", "1", x, k);
     for (int q = 0; q < NSTAT; q++) {
         k = 0;
         for (int i = 0; i < nt; i++) if (in_window(o, C->ts[i].time)) x[k++] = stat_get(&C->ts[i], q);
-        mean_std(x, k, &ms[0], &ms[1]);
-        r |= h5o_double(g, stat_cols[q].name, ms, 2, 1, stat_cols[q].units);
-        bfb_sb_printf(av, "%s,%s,%.10g,%.10g,%d\n", stat_cols[q].name, stat_cols[q].units, ms[0], ms[1], k);
+        r |= average_row(g, av, stat_cols[q].name, stat_cols[q].units, x, k);
+    }
+    const char *phase[3] = {"BP", "IP", "EP"};
+    for (int p = 0; C->have_particles && p < 3; p++) {
+        char name[32];
+        const bfb_time_stats *ts = C->ts;
+        k = 0;
+        for (int i = 0; i < nt; i++) if (in_window(o, ts[i].time))
+            x[k++] = ts[i].np > 0 ? (double)ts[i].np_phase[p] / ts[i].np : NAN;
+        snprintf(name, sizeof name, "fraction_%s", phase[p]);
+        r |= average_row(g, av, name, "1", x, k);
+        k = 0;
+        for (int i = 0; i < nt; i++) if (in_window(o, ts[i].time)) x[k++] = ts[i].re_phase[p];
+        snprintf(name, sizeof name, "Re_p_%s", phase[p]);
+        r |= average_row(g, av, name, "1", x, k);
+        k = 0;
+        for (int i = 0; i < nt; i++) if (in_window(o, ts[i].time)) x[k++] = ts[i].nu_phase[p];
+        snprintf(name, sizeof name, "Nu_p_%s", phase[p]);
+        r |= average_row(g, av, name, "1", x, k);
     }
     H5Gclose(g);
     free(x);

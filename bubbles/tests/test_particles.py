@@ -44,6 +44,11 @@ for k, name in enumerate(("BP", "IP", "EP")):
     check(abs(p["fraction_" + name][0] - sel.mean()) < 1e-12, "%s: proportion %.4f" % (name, sel.mean()))
     check(abs(p["Re_p_" + name][0] - Re[sel].mean()) < 1e-12, "%s: mean Re_p" % name)
     check(abs(p["Nu_p_" + name][0] - Nu[sel].mean()) < 1e-12, "%s: mean Nu_p" % name)
+    # the time averages over the times that have particles (one here: no interval)
+    av = res["averages"]
+    check(all(abs(av[q + name][0] - p[q + name][0]) < 1e-12 and np.isnan(av[q + name][2])
+              for q in ("fraction_", "Re_p_", "Nu_p_")),
+          "%s: time averages of the proportion, Re_p and Nu_p (one time with particles: no interval)" % name)
 h = p["heat_vs_holdup"] if "heat_vs_holdup" in p else None
 import h5py as _h  # noqa: E402
 with _h.File(os.path.join(case, "postProcessing", "bubbles", "bubbles.h5"), "r") as f:

@@ -1,11 +1,14 @@
-"""Time selection (-time, -latestTime, -noZero), time averages (Eqs. 29-30),
-and tracking: rise velocity, coalescence and splitting by overlap."""
+"""Time selection (-time, -latestTime, -noZero), time averages (Eqs. 29-30) with the 95%
+interval of the mean (libbfbphysics' estimator: none below 20 effective samples), and
+tracking: rise velocity, coalescence and splitting by overlap."""
 import os
 import sys
 
 import numpy as np
 
 sys.path.insert(0, os.path.dirname(__file__))
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "physics", "python"))
+import bfbphysics  # noqa: E402
 import foamcase as fc  # noqa: E402
 
 check = fc.Checker()
@@ -57,6 +60,9 @@ check(list(P["N_b"]) == [0, 2, 2, 2, 1, 2], "N_b per time %s" % list(P["N_b"]))
 nb = np.array([0, 2, 2, 2, 1, 2], float)
 check(abs(r["averages"]["N_b"][0] - nb.mean()) < 1e-12 and abs(r["averages"]["N_b"][1] - nb.std()) < 1e-12,
       "time average and standard deviation of N_b (Eqs. 29-30)")
+ta = bfbphysics.time_average(list(nb))
+check(np.isnan(r["averages"]["N_b"][2]) and abs(r["averages"]["N_b"][3] - ta["n_eff"]) < 1e-12,
+      "6 times: no interval of the mean (n_eff %.1f < 20), n_eff written" % r["averages"]["N_b"][3])
 vb = [np.mean(B["V_gas"][B["time_index"] == i]) if np.any(B["time_index"] == i) else np.nan for i in range(6)]
 check(np.allclose(P["V_b"], vb, equal_nan=True), "V_b is the number-averaged bubble volume (Eq. 32)")
 # rise velocity of one-to-one matches
@@ -76,6 +82,24 @@ csv = open(os.path.join(case, "postProcessing", "bubbles", "bubbles_summary.csv"
 check(len(csv) == 7 and csv[0].startswith("time,N_b,V_b"), "CSV summary beside the HDF5 file")
 left = [f for f in os.listdir(os.path.join(case, "postProcessing", "bubbles")) if ".tmp" in f]
 check(not left, "no temporary files left behind")
+# 40 times of 0-3 bubbles: the interval of the mean, from the estimator of libbfbphysics
+many = fc.workdir("timesMany")
+fc.write_mesh(many, m)
+counts = np.random.default_rng(3).integers(0, 4, 40)
+places = [(0.0055, 0.015), (0.0155, 0.025), (0.0245, 0.035)]
+for i, n in enumerate(counts):
+    fc.write_field(many, "%g" % (0.01 * (i + 1)), "voidfraction",
+                   field([(x, y, 0.0025) for x, y in places[:n]]), m)
+fc.run(["-case", many, "-quiet"])
+rows = {line.split(",")[0]: line.split(",") for line in
+        open(os.path.join(many, "postProcessing", "bubbles", "bubbles_averages.csv")).read().splitlines()}
+expect = bfbphysics.time_average([float(c) for c in counts])
+got = [float(v) for v in rows["N_b"][2:7]]
+check(rows["quantity"][2:7] == ["mean", "std", "ci95", "n_eff", "n_times"]
+      and abs(got[0] - counts.mean()) < 1e-9 and abs(got[2] - expect["ci95"]) < 1e-9 * expect["ci95"]
+      and abs(got[3] - expect["n_eff"]) < 1e-9 * expect["n_eff"] and got[4] == 40 and expect["n_eff"] >= 20,
+      "40 times of 0-3 bubbles: N_b %.4g +- %.3g (n_eff %.1f), the estimator's interval"
+      % (got[0], got[2], got[3]))
 # progress line
 rr = fc.run(["-case", case])
 check("[6/6] time 0.05" in rr.stderr, "progress line printed")

@@ -10,6 +10,15 @@ import os
 
 _HERE = os.path.dirname(os.path.abspath(__file__))
 _lib = None
+# bfbTimeAverage.h's BFB_TA_MIN_EFFECTIVE_SAMPLES: no interval below it
+TIME_AVERAGE_MIN_EFFECTIVE_SAMPLES = 20
+
+
+class _TimeAverage(ctypes.Structure):
+    """bfb_ta_result"""
+    _fields_ = [("mean", ctypes.c_double), ("std", ctypes.c_double), ("ci95", ctypes.c_double),
+                ("n_eff", ctypes.c_double), ("tau_int", ctypes.c_double), ("dof", ctypes.c_double),
+                ("window", ctypes.c_long), ("n", ctypes.c_long)]
 
 
 def library_path():
@@ -39,7 +48,10 @@ def _library():
                 ("bfb_lsd_strerror", ctypes.c_char_p, [i]),
                 ("bfb_particle_reynolds", d, [d, d, d, d, d]),
                 ("bfb_archimedes", d, [d, d, d, d, d]),
-                ("bfb_umf_wenyu", d, [d, d, d, d, d])]:
+                ("bfb_umf_wenyu", d, [d, d, d, d, d]),
+                ("bfb_time_average", i, [pd, ctypes.c_long, ctypes.POINTER(_TimeAverage)]),
+                ("bfb_t_quantile", d, [d, d]),
+                ("bfb_ta_strerror", ctypes.c_char_p, [i])]:
             f = getattr(lib, name)
             f.restype, f.argtypes = res, args
         _lib = lib
@@ -106,3 +118,31 @@ def archimedes(d_p_m, rho_g_kg_m3, rho_p_kg_m3, mu_g_Pa_s, g_m_s2):
 def umf_wenyu(d_p_m, rho_g_kg_m3, rho_p_kg_m3, mu_g_Pa_s, g_m_s2):
     """Wen & Yu (1966) minimum fluidisation velocity, m/s (NaN outside the domain)."""
     return _library().bfb_umf_wenyu(d_p_m, rho_g_kg_m3, rho_p_kg_m3, mu_g_Pa_s, g_m_s2)
+
+
+def time_average(samples):
+    """The statistics of equally spaced samples (a sequence of floats, or a numpy array, all
+    finite, >= 2) by libbfbphysics' estimator (bfbTimeAverage.h): dict(mean, std, ci95,
+    n_eff, tau_int, dof, window, n); ValueError naming the problem otherwise."""
+    if hasattr(samples, "ctypes") and hasattr(samples, "dtype"):
+        if samples.dtype.str != "<f8" or not samples.flags["C_CONTIGUOUS"] or samples.ndim != 1:
+            raise ValueError("time_average: a numpy array must be 1-D, contiguous float64 (got %s, %s)"
+                             % (samples.dtype, samples.shape))
+        pointer, n = samples.ctypes.data_as(ctypes.POINTER(ctypes.c_double)), samples.shape[0]
+    else:
+        n = len(samples)
+        pointer = (ctypes.c_double * n)(*samples)
+    r = _TimeAverage()
+    status = _library().bfb_time_average(pointer, n, ctypes.byref(r))
+    if status:
+        raise ValueError("bfb_time_average (%d samples): %s" % (n, _library().bfb_ta_strerror(status).decode()))
+    return {name: getattr(r, name) for name, _ in _TimeAverage._fields_}
+
+
+def t_quantile(dof, confidence):
+    """t with P(|T| <= t) = confidence for Student's T on dof >= 1 (real); ValueError outside."""
+    t = _library().bfb_t_quantile(dof, confidence)
+    if math.isnan(t):
+        raise ValueError("t_quantile: dof must be finite and >= 1 and confidence in (0, 1), got %r, %r"
+                         % (dof, confidence))
+    return t

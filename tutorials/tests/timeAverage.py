@@ -56,7 +56,7 @@ def tau_int_and_std(rng):
     rows = mean_intervals(x)
     one = [window_statistics(row, "x") for row in x]
     check(np.allclose(rows["std"], np.std(x, axis=1, ddof=1), rtol=1e-13, atol=0)
-          and all(o["std"] == np.std(row, ddof=1) for o, row in zip(one, x)),
+          and all(np.isclose(o["std"], np.std(row, ddof=1), rtol=1e-13, atol=0) for o, row in zip(one, x)),
           "std is the sample standard deviation, numpy's ddof=1 (%s)" % ", ".join("%.6f" % o["std"] for o in one))
     same = all(all(np.isclose(o[k], rows[k][i], rtol=1e-14) for k in ("mean", "ci95", "n_eff", "tau_int", "dof"))
                for i, o in enumerate(one))
