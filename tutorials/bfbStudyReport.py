@@ -58,6 +58,19 @@ def value(s, scale=1.0, digits=3):
     return "%s +- %.2g" % (mean, s["ci95"] * scale)
 
 
+# the quantities whose intervals the study must bring within 10% of their means
+PRECISION_NAMES = ("H_bed_m", "frac_BP", "frac_IP", "frac_EP", "Y_CH4")
+
+
+def relative(s):
+    """ci95/|mean| in %, or why there is none."""
+    if not s or s.get("mean") is None:
+        return "-"
+    if s.get("ci95") is None:
+        return "no CI (n_eff %.1f)" % (s.get("n_eff") or 0.0)
+    return "%.1f%%" % (100 * s["ci95"] / abs(s["mean"])) if s["mean"] else "-"
+
+
 def write_report(path, a, results, figures=()):
     lines = ["# The parametric study (Table 3), %s variant" % a.variant, "",
              "Values are time averages over each case's window with their 95% confidence interval "
@@ -89,6 +102,10 @@ def write_report(path, a, results, figures=()):
             value(s.get("BE_ratio")), value(s.get("T_diff_K")), value(s.get("q_particle_W")),
             value(s.get("Y_CH4")), value(s.get("X_CH4")),
             value(s.get("X_CO"))))
+    lines += ["", "## Precision: the 95% interval relative to the mean (the study's target: within 10%)", "",
+              "| case | " + " | ".join(PRECISION_NAMES) + " |", "|---|" + "---|" * len(PRECISION_NAMES)]
+    for case, r in sorted(results.items()):
+        lines.append("| %d | %s |" % (case, " | ".join(relative(r["stats"].get(n)) for n in PRECISION_NAMES)))
     lines += ["", "## Settings, windows and cost", "",
               "End time %g s, written every %g s, %d rank(s) per case." % (a.endTime, a.writeInterval, a.np), "",
               "| case | T0 (K) | U_g (m/s) | d_p (mm) | window (s) | window rule | cost (core s) |",

@@ -91,7 +91,8 @@ def run_two_cases(work):
     check_schema(stats_of(study), ["1", "4"])
     figures = sorted(f for f in os.listdir(study) if f.startswith("study_") and f.endswith(".png"))
     report = open(os.path.join(study, "report.md")).read()
-    check(len(figures) == 8 and all(f in report for f in figures) and "Table 4" in report and "Table 5" in report,
+    check(len(figures) == 8 and all(f in report for f in figures) and "Table 4" in report and "Table 5" in report
+          and "## Precision" in report,
           "report.md with Tables 4 and 5 and the %d figures across cases (%s)" % (len(figures), ", ".join(figures)))
     log4 = open(os.path.join(study, "case4", "log.study")).read()
     same = open(os.path.join(study, "case1", "DEM", "restart.settled"), "rb").read() == \
