@@ -14,8 +14,11 @@ Series and where they come from:
 A case that was resumed has one folder per start time under each function object's
 folder; a later start replaces the earlier run's samples from its start on.
 
-The window: an explicit (t0, t1), or by default from the latest MSER-5 start of the outlet
-CH4 and the bed height (bfbTimeAverage.latest_steady_state_start) to the end of the run."""
+The window: an explicit (t0, t1), or by default from the latest MSER start of the outlet
+CH4 and the bed height (bfbTimeAverage.latest_steady_state_start, batches of tau_int) to
+the end of the run; a series shorter than 40 of its correlation times (the outlet CH4 of a
+run of a few seconds) gets shorter batches, and the window rule says so; a drifting one
+refuses the window."""
 import csv
 import glob
 import json
@@ -242,9 +245,12 @@ def window(case, masses, average=None):
                                  % (case, t0, t1, t_end))
         return (t0, t1), "explicit (-average)"
     t_bed, h_bed = bed_height_series(case)
-    t0, which, starts = latest_steady_state_start({"outlet Y_CH4": outlet["Y_CH4"], "bed height": (t_bed, h_bed)})
-    return (t0, t_end), "MSER-5 start of %s (%s)" % (
-        which, ", ".join("%s %.4g s" % (q, s) for q, s in sorted(starts.items())))
+    notes = []
+    t0, which, starts = latest_steady_state_start({"outlet Y_CH4": outlet["Y_CH4"], "bed height": (t_bed, h_bed)},
+                                                  notes)
+    return (t0, t_end), "MSER start of %s (%s)%s" % (
+        which, ", ".join("%s %.4g s" % (q, s) for q, s in sorted(starts.items())),
+        "; " + "; ".join(notes) if notes else "")
 
 
 def window_statistics_of(t, values, span, name, skip_undefined=False):

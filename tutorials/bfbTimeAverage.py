@@ -51,7 +51,16 @@ simulation output", Simulation 69 (1997) 323; batch means of 5 as in White, Cobb
 Spratt 2000): the truncation d that minimises the naive squared standard error of the
 mean of what remains, sum_{j>=d} (z_j - zbar_d)^2 / (k - d)^2 over the k batch means z.
 It trades the transient's bias against the samples lost.  A minimum in the last half of
-the series means the series drifts or is still settling: refused.  Measured (the unit
+the series means the series drifts or is still settling: refused.  The batches are at
+least tau_int long (tau_int of the series' last half, its linear trend removed): the statistic is a naive standard
+error, and over batches much shorter than the correlation time a slow wander of a
+stationary signal (the outlet CH4 of the quick tutorial: tau_int 0.25 s, 2500 samples)
+looks like a drift, its minimum falling at the end.  With batches of tau_int the last
+MSER_MIN_TAIL batches hold about as many effective samples.  A series shorter than
+2 MSER_MIN_TAIL tau_int gets the longest batches it allows (len/(2 MSER_MIN_TAIL), the
+search then covers its first half only), and the caller is told: its start is less
+certain (the quick tutorial's outlet CH4 after 1.5 s: batches of 0.0375 s for tau_int
+0.14 s).  Measured (the unit
 test): on AR(1) series the cut lies where an exponential transient has decayed to about
 one standard deviation of the samples (median 0.9 sigma; 0.25-3 sigma in 98% of them); a
 slow transient's remainder can still bias the window's mean by more than its interval
@@ -65,6 +74,7 @@ usage as a module:
     time_average(samples) -> the same with half_width_95 (= ci95), never refused
     steady_state_start(times, values, quantity) -> (index, time)
     latest_steady_state_start({quantity: (times, values)}) -> (time, quantity, starts)"""
+import math
 import os
 import sys
 
@@ -87,6 +97,10 @@ MSER_BATCH = 5          # samples per batch mean of MSER-5
 # remainder is noisy, and its minimum fell there by chance (a false 'not stationary') in
 # 2.7% of stationary 200-sample AR(1) series with 10 batches, 0.4% with 20.
 MSER_MIN_TAIL = 20
+
+
+class NotJudgeable(ValueError):
+    """steady_state_start on a series too short for its own correlation time."""
 
 
 class TooFewEffectiveSamples(ValueError):
@@ -186,27 +200,58 @@ def mser_truncation(values, batch=MSER_BATCH, min_tail=MSER_MIN_TAIL):
     return d * batch, k
 
 
-def steady_state_start(times, values, quantity="series", batch=MSER_BATCH, min_tail=MSER_MIN_TAIL):
-    """The default start of a time-average window: the MSER-5 truncation of the series, as
-    (sample index, time).  Refused (ValueError) when it lies in the last half of the series
-    (the series drifts or is still settling) or the series is too short to judge."""
+def mser_batch(values):
+    """Samples per MSER batch: MSER_BATCH, or tau_int of the series' last half if longer.
+    The half's linear trend is removed first: a drift is MSER's to find, not a correlation
+    to batch over (it would make the batches as long as the series)."""
+    half = np.asarray(values, dtype=float)[len(values) // 2:]
+    if len(half) < 3:
+        return MSER_BATCH
+    k = np.arange(len(half), dtype=float)
+    residual = np.ascontiguousarray(half - np.polyval(np.polyfit(k, half, 1), k))
+    return max(MSER_BATCH, int(math.ceil(bfbphysics.time_average(residual)["tau_int"])))
+
+
+def steady_state_start(times, values, quantity="series", batch=None, min_tail=MSER_MIN_TAIL, info=None):
+    """The default start of a time-average window: the MSER truncation of the series over
+    batches of max(5, tau_int) samples (mser_batch, unless batch is given), as (sample index,
+    time).  A series shorter than 2 min_tail tau_int gets the longest batches it allows,
+    len/(2 min_tail), and info (a dict, if given) says so: shortened True, with batch and
+    tau_int_samples.  Refused (ValueError) when the start lies in the last half of the series
+    (the series drifts or is still settling), and (NotJudgeable) when the series holds
+    fewer than 2 min_tail batches of MSER_BATCH."""
     t, x = _checked_series(times, values, quantity)
-    if len(x) < 2 * min_tail * batch:
-        raise ValueError("%s: %d samples are too few for a steady-state start (MSER-%d needs at least %d)"
-                         % (quantity, len(x), batch, 2 * min_tail * batch))
+    if len(x) < 2 * min_tail * MSER_BATCH:
+        raise NotJudgeable("%s: %d samples are too few for a steady-state start (MSER needs at least %d)"
+                           % (quantity, len(x), 2 * min_tail * MSER_BATCH))
+    tau = mser_batch(x) if batch is None else batch
+    batch = min(tau, len(x) // (2 * min_tail))
+    if info is not None:
+        info.update(batch=batch, tau_int_samples=tau, shortened=batch < tau)
     start, k = mser_truncation(x, batch, min_tail)
     if start >= (k * batch) / 2:
-        raise ValueError("%s is not stationary: its MSER-%d truncation, t = %.6g (sample %d of %d), lies in "
-                         "the last half of the series (it drifts, is still settling, or varies slowly "
-                         "compared with its length); run longer"
+        raise ValueError("%s is not stationary: its MSER truncation (batches of %d samples), t = %.6g (sample %d "
+                         "of %d), lies in the last half of the series (it drifts, is still settling, or varies "
+                         "slowly compared with its length); run longer"
                          % (quantity, batch, t[start], start, len(x)))
     return start, float(t[start])
 
 
-def latest_steady_state_start(series):
+def latest_steady_state_start(series, notes=None):
     """series: {quantity: (times, values)}.  The latest of their steady-state starts:
-    (time, the quantity it is of, {quantity: start time}); refused as steady_state_start."""
-    starts = {q: steady_state_start(t, v, q)[1] for q, (t, v) in series.items()}
+    (time, the quantity it is of, {quantity: start time}); refused as steady_state_start.
+    notes (a list, if given) gets one line per series whose batches had to be shorter than
+    its tau_int (the start is then less certain)."""
+    starts = {}
+    for q, (t, v) in series.items():
+        info = {}
+        starts[q] = steady_state_start(t, v, q, info=info)[1]
+        if notes is not None and info["shortened"]:
+            dt = (t[-1] - t[0]) / (len(t) - 1)
+            notes.append("%s: batches of %d samples (%.3g s), shorter than its tau_int %d samples (%.3g s): the run "
+                         "is shorter than the %d tau_int a judged start needs" % (
+                             q, info["batch"], info["batch"] * dt, info["tau_int_samples"],
+                             info["tau_int_samples"] * dt, 2 * MSER_MIN_TAIL))
     if not starts:
         raise ValueError("latest_steady_state_start: no series given")
     latest = max(starts, key=starts.get)

@@ -130,6 +130,14 @@ def transient(rng):
     check(which == "bed height" and latest == steady_state_start(t, bed)[1] and each["outlet CH4"] < latest,
           "of outlet CH4 (start %.3f s) and bed height (%.3f s) the later start is taken: %s at %.3f s"
           % (each["outlet CH4"], each["bed height"], which, latest))
+    # tau_int 50: MSER's 20 batches of tau_int in the last half need 2000 samples; 1000
+    # get batches of 25, and the caller is told
+    slow = ar1_with_tau(rng, 50, 1000)[0]
+    info = {}
+    steady_state_start(t[:1000], slow, "slow", info=info)
+    check(info["shortened"] and info["batch"] == 25 and info["tau_int_samples"] > 25,
+          "a series of 1000 samples of tau_int 50: batches of %d (tau_int estimated %d), said so"
+          % (info["batch"], info["tau_int_samples"]))
     check(raises(lambda: steady_state_start(t[:150], ch4[:150], "short"), ["short", "150 samples", "200"])
           and raises(lambda: steady_state_start(t[::-1], ch4, "reversed"), ["reversed", "increase"])
           and raises(lambda: steady_state_start(t[:10], ch4, "mismatch"), ["mismatch", "10 times"]),
