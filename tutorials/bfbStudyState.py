@@ -23,6 +23,7 @@ import os
 import shutil
 import subprocess
 import tarfile
+import time
 
 import bfbStudyStats as stats
 
@@ -133,7 +134,7 @@ def save(folder, dest, case, settings, allrun_post, cost_core_s):
         # the cost goes into the archive only: in the folder it would count twice with its logs
         cost = json.dumps(dict(cost_core_s=cost_core_s)).encode()
         info = tarfile.TarInfo(os.path.join("case%d" % case, COST))
-        info.size = len(cost)
+        info.size, info.mtime = len(cost), time.time()
         tar.addfile(info, io.BytesIO(cost))
     with open(tmp, "rb") as f:
         os.fsync(f.fileno())
