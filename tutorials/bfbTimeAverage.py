@@ -91,7 +91,7 @@ CONFIDENCE = 0.95   # bfbTimeAverage.h's BFB_TA_CONFIDENCE
 # 85-91%, 10 tau_int: 13-30% pass, cover 72-81% (those that pass are the ones whose tau_int
 # came out low).  A higher minimum does not help the windows near it (at 30, windows of 30
 # tau_int cover 91.5-95.4%) and refuses 4-7% of those of 50 tau_int.
-MIN_EFFECTIVE_SAMPLES = bfbphysics.TIME_AVERAGE_MIN_EFFECTIVE_SAMPLES
+MIN_EFFECTIVE_SAMPLES = bfbphysics.time_average_min_effective_samples()
 MSER_BATCH = 5          # samples per batch mean of MSER-5
 # MSER does not consider remainders of fewer batches than this: the statistic of a short
 # remainder is noisy, and its minimum fell there by chance (a false 'not stationary') in

@@ -56,6 +56,9 @@ double bfb_t_quantile(double dof, double confidence);
 
 const char *bfb_ta_strerror(int status);
 
+/* BFB_TA_MIN_EFFECTIVE_SAMPLES, for callers that cannot read the macro (ctypes) */
+int bfb_ta_min_effective_samples(void);
+
 #ifdef __cplusplus
 }
 #endif

@@ -10,8 +10,6 @@ import os
 
 _HERE = os.path.dirname(os.path.abspath(__file__))
 _lib = None
-# bfbTimeAverage.h's BFB_TA_MIN_EFFECTIVE_SAMPLES: no interval below it
-TIME_AVERAGE_MIN_EFFECTIVE_SAMPLES = 20
 
 
 class _TimeAverage(ctypes.Structure):
@@ -51,7 +49,8 @@ def _library():
                 ("bfb_umf_wenyu", d, [d, d, d, d, d]),
                 ("bfb_time_average", i, [pd, ctypes.c_long, ctypes.POINTER(_TimeAverage)]),
                 ("bfb_t_quantile", d, [d, d]),
-                ("bfb_ta_strerror", ctypes.c_char_p, [i])]:
+                ("bfb_ta_strerror", ctypes.c_char_p, [i]),
+                ("bfb_ta_min_effective_samples", i, [])]:
             f = getattr(lib, name)
             f.restype, f.argtypes = res, args
         _lib = lib
@@ -137,6 +136,11 @@ def time_average(samples):
     if status:
         raise ValueError("bfb_time_average (%d samples): %s" % (n, _library().bfb_ta_strerror(status).decode()))
     return {name: getattr(r, name) for name, _ in _TimeAverage._fields_}
+
+
+def time_average_min_effective_samples():
+    """No 95% interval below this many effective samples (bfbTimeAverage.h)."""
+    return _library().bfb_ta_min_effective_samples()
 
 
 def t_quantile(dof, confidence):

@@ -136,3 +136,5 @@ const char *bfb_ta_strerror(int status)
     default: return "unknown status";
     }
 }
+
+int bfb_ta_min_effective_samples(void) { return BFB_TA_MIN_EFFECTIVE_SAMPLES; }
