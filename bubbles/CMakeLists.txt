@@ -28,6 +28,12 @@ target_compile_definitions(bfbBubbles PRIVATE
   BFB_PYTHON_EXE="${BFB_PYTHON}"
   BFB_PLOT_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/scripts/plot_bubbles.py")
 
+# OpenFOAM meshes and fields for Python (python/bfbfoam.py): the reader bfbBubbles uses.
+add_library(bfbbubbles_foam SHARED src/foam_api.c src/foamio.c src/foamlist.c src/mesh.c src/label.c)
+target_include_directories(bfbbubbles_foam PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(bfbbubbles_foam PRIVATE ZLIB::ZLIB m)
+target_compile_options(bfbbubbles_foam PRIVATE -Wno-format-truncation)
+
 # Shared library for the ctypes benchmark (benchmarks/bubbles_speed).
 add_library(bfbbubbles_label SHARED src/label_api.c src/label.c)
 target_include_directories(bfbbubbles_label PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
@@ -54,6 +60,9 @@ bfb_add_test(NAME bubbles_plot LABEL unit COMMAND ${BFB_PYTHON} ${BT}/test_plot.
 bfb_add_test(NAME bubbles_app LABEL unit COMMAND test_bubbles_app ${BWORK}/app)
 bfb_add_test(NAME bubbles_bed_height LABEL unit COMMAND ${BFB_PYTHON} ${BT}/test_bed_height.py ENVIRONMENT ${BENV})
 bfb_add_test(NAME bubbles_species_gas LABEL unit COMMAND ${BFB_PYTHON} ${BT}/test_species_gas.py ENVIRONMENT ${BENV})
+# bfbfoam (Python over the C reader) and bfbSnapshots (Figs. 6-8, animation) on constructed cases
+bfb_add_test(NAME bubbles_snapshots LABEL unit COMMAND ${BFB_PYTHON} ${BT}/test_snapshots.py
+  ENVIRONMENT ${BENV} BFB_FOAM_LIBRARY=$<TARGET_FILE:bfbbubbles_foam>)
 
 # Real solver output: Debian's twoPhaseEulerFoam fluidisedBed tutorial (openfoam-examples).
 set(BFB_FOAM_TUTORIAL /usr/share/doc/openfoam-examples/examples/multiphase/twoPhaseEulerFoam/laminar/fluidisedBed)

@@ -116,3 +116,9 @@ if(BFB_BUILD_FOAM_TESTS AND TARGET bfbWriteParticlesH5Test)
   bfb_add_test(NAME foam_particles_h5_utilities LABEL integration
     COMMAND bash -c "${BFB_FOAM_ENV} exec ${BFB_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/foam/particlesH5Case.py ${BFB_PH5_ARGS}")
 endif()
+if(BFB_BUILD_FOAM_TESTS AND TARGET bfbWriteParticlesH5Test AND TARGET bfbParticlesXdmf)
+  # <case>/particles.xdmf read back by ParaView's XDMF Reader (pvbatch) equals particles.h5,
+  # beside the gas from ParaView's OpenFOAM reader; also after decomposePar/reconstructPar
+  bfb_add_test(NAME foam_particles_xdmf LABEL integration
+    COMMAND bash -c "${BFB_FOAM_ENV} exec ${BFB_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/foam/particlesXdmf.py $<TARGET_FILE:bfbWriteParticlesH5Test> $<TARGET_FILE:bfbParticlesXdmf>")
+endif()

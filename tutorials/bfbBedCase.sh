@@ -138,6 +138,18 @@ bfb_reconstruct_complete()
 # The correlations' gas is the feed at T0 (libbfbchem; feed: CO:H2:Ar = 0.2:0.6:0.2 by
 # mole in both tutorials).  H_bed by 'top' as bedStatistics' surface (README.md: slugs),
 # both rules written; H_0 is bedStatistics' H0, the settled bed as the run started.
+# Pictures of the bed (bfbSnapshots): the latest time's figures with bfbBubbles's bubbles
+# outlined, and an animation of at most about 100 frames over the written times.
+bfb_snapshots()
+{
+    local bubbles="" n every
+    [ -f postProcessing/bubbles/bubbles.h5 ] && bubbles=-bubbles
+    n=$(ls -d [0-9]* 2>/dev/null | wc -l)
+    every=$(( (n + 99) / 100 )); [ "$every" -ge 1 ] || every=1
+    bfbSnapshots -case . -latestTime $bubbles -animate -every "$every" > log.bfbSnapshots 2>&1 \
+        || echo "$name: bfbSnapshots failed (log.bfbSnapshots)" >&2
+}
+
 bfb_bubbles()
 {
     local bed H0=""

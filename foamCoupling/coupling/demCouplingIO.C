@@ -8,6 +8,7 @@
 extern "C"
 {
 #include "bfbParticlesH5.h"
+#include "bfbParticlesXdmf.h"
 #include "bfbWriteTimes.h"
 }
 
@@ -232,6 +233,19 @@ void Foam::bfb::demCoupling::writeParticlesH5() const
                                sizeof message) != BFB_OK)
     {
         FatalErrorInFunction << message << exit(FatalError);
+    }
+    // The case's particles over time for ParaView (<case>/particles.xdmf), outside the
+    // time folders, where OpenFOAM's utilities would read it as a field file.
+    if
+    (
+        bfb_particles_xdmf_write_case
+        (
+            (time.rootPath()/time.globalCaseName()).c_str(), nullptr, nullptr, message, sizeof message
+        ) != BFB_OK
+    )
+    {
+        // A convenience for viewers: the run and its particles.h5 go on without it.
+        WarningInFunction << message << nl;
     }
 }
 

@@ -9,6 +9,7 @@ add_library(bfbcouplingkernels SHARED
   src/bfbExchange.c
   src/bfbLocate.c
   src/bfbParticlesH5.c
+  src/bfbParticlesXdmf.c
   src/bfbGasParticleHeat.c
   src/bfbWriteTimes.c)
 target_include_directories(bfbcouplingkernels PUBLIC
@@ -35,7 +36,11 @@ set_target_properties(bfbcouplingkernels PROPERTIES
 add_executable(bfbLatestTime tools/bfbLatestTime.c)
 target_link_libraries(bfbLatestTime PRIVATE bfbcouplingkernels)
 
-foreach(t drag heat voidage exchange locate gasParticleHeat writeTimes)
+# XDMF descriptions of a case's particles.h5 files, for ParaView
+add_executable(bfbParticlesXdmf tools/bfbParticlesXdmf.c)
+target_link_libraries(bfbParticlesXdmf PRIVATE bfbcouplingkernels)
+
+foreach(t drag heat voidage exchange locate gasParticleHeat writeTimes particlesXdmf)
   add_executable(test_coupling_${t} tests/test_${t}.c)
   target_link_libraries(test_coupling_${t} PRIVATE bfbcouplingkernels)
   target_include_directories(test_coupling_${t} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/tests)

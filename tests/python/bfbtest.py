@@ -19,6 +19,9 @@ import types
 
 import numpy as np
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "bubbles", "python"))
+import bfbfoam  # noqa: E402
+
 _passed, _failed = [0], []
 
 
@@ -173,17 +176,10 @@ def run_liggghts(launcher, infile, workdir, variables=None, np_ranks=1, expect_o
 
 
 def read_scalar_field(path, n_cells=None):
-    """internalField of an ASCII OpenFOAM volScalarField, as an array (uniform values
-    need n_cells)."""
-    text = open(path).read()
-    m = re.search(r"internalField\s+nonuniform\s+List<scalar>\s*(\d+)\s*\(", text)
-    if m:
-        n = int(m.group(1))
-        return np.array(text[m.end():].split(")")[0].split(), dtype=float)[:n]
-    m = re.search(r"internalField\s+uniform\s+([^;]+);", text)
-    if m is None or n_cells is None:
-        raise ValueError("%s: no internalField list" % path)
-    return np.full(n_cells, float(m.group(1)))
+    """internalField of an OpenFOAM volScalarField (ASCII or binary, uniform or not), as
+    an array: bfbfoam, the reader bfbBubbles uses (n_cells: the mesh's, read from the
+    case when not given)."""
+    return bfbfoam.read_field_file(path, n_cells)
 
 
 FEED_X = "CO=0.2,H2=0.6,Ar=0.2"   # the paper's feed, by mole (Table 2)

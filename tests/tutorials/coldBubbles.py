@@ -15,6 +15,9 @@ the bed before they burst.  Asserted from postProcessing/bubbles/bubbles.h5:
     in at least 2 separate episodes;
   - the bed surface heaves with them (H_bed, bfbBubbles -bedSurface top, varies by at
     least 2 mm).
+Also the particles in ParaView: the solver's <case>/particles.xdmf lists every written
+time, and ParaView's XDMF Reader returns each time's particles.h5 exactly (the master
+writes the whole bed on 2 ranks).
 usage: coldBubbles.py [--keep DIR] [--endTime s]"""
 import argparse
 import os
@@ -26,6 +29,7 @@ import h5py
 import numpy as np
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "python"))
+import bfbxdmf  # noqa: E402
 from bfbtest import check, copy_tutorial, finish  # noqa: E402
 
 WRITE_INTERVAL = 0.002  # s
@@ -108,6 +112,33 @@ def main():
     cycles = 1 + sum(1 for a_, b_ in zip(bursts, bursts[1:]) if b_[0] - a_[0] > 0.02)
     check(len(bursts) >= 2 and cycles >= 2,
           "bubbles burst: %d bursts into the freeboard, in %d separate episodes (>= 2)" % (len(bursts), cycles))
+    written = sorted(float(t) for t in os.listdir(case)
+                     if os.path.isfile(os.path.join(case, t, "particles.h5")))
+    listed = bfbxdmf.xdmf_times(case)
+    check([t for t, _, _ in listed] == written and len(written) >= nt,
+          "the solver's particles.xdmf lists all %d times with particles.h5" % len(written))
+    if bfbxdmf.PVBATCH:
+        summary = bfbxdmf.read_with_paraview(case, foam=False)
+        bfbxdmf.compare(case, summary, check)
+    else:
+        check(False, "pvbatch found (etc/debian-test-packages)")
+    # the tutorial's pictures (bfbSnapshots): the latest time's particles figure with as
+    # many discs as particles.h5 holds, and the animation
+    snap = os.path.join(case, "postProcessing", "snapshots")
+    summary = os.path.join(snap, "snapshots.json")
+    if os.path.isfile(summary):
+        import json
+        s = json.load(open(summary))
+        last = s["times"][-1]
+        with h5py.File(os.path.join(case, last, "particles.h5"), "r") as f:
+            n_file = len(f["id"])
+        drawn = [p["particles"] for p in s["panels"] if p.get("panel") == "particles"]
+        anim = [f for f in s["files"] if f.startswith("particles.")]
+        check(drawn == [n_file] and os.path.isfile(os.path.join(snap, "particles_%s.png" % last)) and anim,
+              "bfbSnapshots: particles_%s.png with %s discs (particles.h5: %d), animation %s"
+              % (last, drawn, n_file, anim))
+    else:
+        check(False, "bfbSnapshots wrote %s (log.bfbSnapshots)" % summary)
     heave = np.ptp(h_bed[developed])
     print("bed surface H_bed %.2f .. %.2f mm after 10 ms" % (1e3 * h_bed[developed].min(), 1e3 * h_bed[developed].max()))
     check(heave >= 4 * CELL, "the bed surface heaves by %.2f mm (>= a bubble's 2 mm)" % (1e3 * heave))

@@ -35,7 +35,7 @@ import time
 import numpy as np
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "python"))
-from bfbtest import check, finish, read_scalar_field  # noqa: E402
+from bfbtest import bfbfoam, check, finish, read_scalar_field  # noqa: E402
 
 TUTORIAL = os.path.join(os.environ["BFB_PROJECT_DIR"], "tutorials", "methanationBFB")
 SPECIES = ["CO", "H2", "CH4", "H2O", "CO2", "AR"]
@@ -79,14 +79,7 @@ def setting(case, key):
 
 
 def read_vector_field(path, n_cells):
-    text = open(path).read()
-    m = re.search(r"internalField\s+nonuniform\s+List<vector>\s*(\d+)\s*\(", text)
-    if m:
-        body = text[m.end():]
-        vals = re.findall(r"\(([^()]*)\)", body[:body.find("\n)")])
-        return np.array([v.split() for v in vals[:int(m.group(1))]], dtype=float)
-    m = re.search(r"internalField\s+uniform\s+\(([^)]*)\)", text)
-    return np.tile(np.array(m.group(1).split(), dtype=float), (n_cells, 1))
+    return bfbfoam.read_field_file(path, n_cells)
 
 
 def time_dirs(case):

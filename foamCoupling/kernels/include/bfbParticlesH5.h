@@ -107,6 +107,11 @@ int bfb_particles_h5_write(const char *path, double time, size_t n,
                            const bfb_particles_h5_fields *fields, char *errmsg,
                            size_t errlen);
 
+/* The number of particles and the time (s) of a particles.h5 file, read from
+ * its 'id' dataset and 'time' attribute.  BFB_OK, or BFB_EIO with errmsg naming
+ * the file and what could not be read (missing, not HDF5, no 'id'). */
+int bfb_particles_h5_info(const char *path, double *time, size_t *n, char *errmsg, size_t errlen);
+
 #ifdef __cplusplus
 }
 #endif

@@ -3,6 +3,7 @@
  * sees a partial file; every failure removes the temporary file. */
 #define _POSIX_C_SOURCE 200809L
 #include "bfbParticlesH5.h"
+#include "bfbParticlesFormat.h"
 
 #include <hdf5.h>
 
@@ -16,17 +17,8 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
-/* One dataset of the format: name, units, integer (int64) or double, columns. */
-typedef struct {
-    const char *name;
-    const char *units;
-    int is_int;
-    int cols;
-} field_desc;
-
-enum { N_FIELDS = 15 };
-
-static const field_desc FIELDS[N_FIELDS] = {
+/* The format's datasets, in file order (bfbParticlesFormat.h). */
+const bfb_particles_field_desc bfb_particles_fields[BFB_PARTICLES_N_FIELDS] = {
     {"id", "1", 1, 1},
     {"position", "m", 0, 3},
     {"velocity", "m/s", 0, 3},
@@ -43,9 +35,13 @@ static const field_desc FIELDS[N_FIELDS] = {
     {"q_rad", "W", 0, 1},
     {"cell", "1", 1, 1},
 };
-enum { CELL_FIELD = 14 };
+#define FIELDS bfb_particles_fields
+#define set_msg bfb_particles_message
+#define N_FIELDS BFB_PARTICLES_N_FIELDS
+#define CELL_FIELD BFB_PARTICLES_CELL_FIELD
+typedef bfb_particles_field_desc field_desc;
 
-static void set_msg(char *errmsg, size_t errlen, const char *fmt, ...)
+void bfb_particles_message(char *errmsg, size_t errlen, const char *fmt, ...)
 {
     if (!errmsg || errlen == 0) return;
     va_list ap;
@@ -240,10 +236,89 @@ static int write_file(const char *tmp, const void *image, size_t size, const cha
     return r;
 }
 
+/* Folder and temporary name of `path`: ".<base>.tmp.<pid>" beside the target,
+ * so that rename() stays within one file system (atomic) and the hidden name is
+ * not mistaken for output.  The folder must exist (the writers create none).
+ * Returns 0 with *dir and *tmp allocated, or a bfb_status with errmsg set. */
+int bfb_particles_target_names(const char *writer, const char *path, char **dir_out, char **tmp_out,
+                        char *errmsg, size_t errlen)
+{
+    *dir_out = *tmp_out = NULL;
+    const char *slash = strrchr(path, '/');
+    size_t dlen = slash ? (size_t)(slash - path) : 0;
+    const char *base = slash ? slash + 1 : path;
+    if (!base[0]) {
+        set_msg(errmsg, errlen, "%s: %s: names a folder, not a file", writer, path);
+        return BFB_EINVAL;
+    }
+    size_t cap = strlen(path) + 64;
+    char *dir = malloc(cap), *tmp = malloc(cap);
+    if (!dir || !tmp) {
+        free(dir);
+        free(tmp);
+        set_msg(errmsg, errlen, "%s: %s: out of memory", writer, path);
+        return BFB_EIO;
+    }
+    if (slash)
+        snprintf(dir, cap, "%.*s", (int)(dlen ? dlen : 1), dlen ? path : "/");
+    else
+        snprintf(dir, cap, ".");
+    snprintf(tmp, cap, "%.*s.%s.tmp.%ld", (int)(slash ? dlen + 1 : 0), path, base, (long)getpid());
+    struct stat st;
+    if (stat(dir, &st) != 0 || !S_ISDIR(st.st_mode)) {
+        set_msg(errmsg, errlen,
+                "%s: %s: folder '%s' does not exist (the writer creates no "
+                "folders: write the time directory first)",
+                writer, path, dir);
+        free(dir);
+        free(tmp);
+        return BFB_EIO;
+    }
+    *dir_out = dir;
+    *tmp_out = tmp;
+    return BFB_OK;
+}
+
+/* The image to `tmp`, fsync, rename over `path`, fsync of the folder: a reader
+ * sees the old file or the new one.  Returns BFB_OK or BFB_EIO with errmsg set;
+ * the temporary file never stays behind a failure it can be removed after. */
+int bfb_particles_publish(const char *writer, const char *path, const char *dir, const char *tmp,
+                   const void *image, size_t size, char *errmsg, size_t errlen)
+{
+    const char *stage = "";
+    if (write_file(tmp, image, size, &stage) < 0) {
+        set_msg(errmsg, errlen, "%s: %s: temporary file %s: %s: %s", writer, path, tmp, stage,
+                strerror(errno));
+        if (unlink(tmp) == 0 && errmsg && errlen > 0) {
+            size_t used = strlen(errmsg);
+            snprintf(errmsg + used, errlen - used, " (temporary file removed)");
+        }
+        return BFB_EIO;
+    }
+    if (rename(tmp, path) != 0) {
+        set_msg(errmsg, errlen, "%s: %s: cannot rename %s to it: %s (temporary file ", writer, path, tmp,
+                strerror(errno));
+        if (errmsg && errlen > 0) {
+            size_t used = strlen(errmsg);
+            snprintf(errmsg + used, errlen - used, unlink(tmp) == 0 ? "removed)" : "left behind)");
+        }
+        return BFB_EIO;
+    }
+    /* The directory entry itself; best effort (some file systems refuse fsync
+     * on a directory, and the data is already safe). */
+    int dfd = open(dir, O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+    if (dfd >= 0) {
+        (void)fsync(dfd);
+        close(dfd);
+    }
+    return BFB_OK;
+}
+
 int bfb_particles_h5_write(const char *path, double time, size_t n,
                            const bfb_particles_h5_fields *fields, char *errmsg, size_t errlen)
 {
     static const bfb_particles_h5_fields none; /* fields == NULL: all zero-filled */
+    static const char writer[] = "particles.h5 writer";
     const bfb_particles_h5_fields *fl = fields ? fields : &none;
     set_msg(errmsg, errlen, "%s", "");
 
@@ -269,41 +344,9 @@ int bfb_particles_h5_write(const char *path, double time, size_t n,
                         path, i, (long long)fl->cell[i]);
                 return BFB_EINVAL;
             }
-
-    /* Folder and temporary name: ".<base>.tmp.<pid>" beside the target, so
-     * that rename() stays within one file system (atomic) and the hidden name
-     * is not mistaken for output. */
-    const char *slash = strrchr(path, '/');
-    size_t dlen = slash ? (size_t)(slash - path) : 0;
-    const char *base = slash ? slash + 1 : path;
-    if (!base[0]) {
-        set_msg(errmsg, errlen, "particles.h5 writer: %s: names a folder, not a file", path);
-        return BFB_EINVAL;
-    }
-    size_t cap = strlen(path) + 64;
-    char *dir = malloc(cap), *tmp = malloc(cap);
-    if (!dir || !tmp) {
-        free(dir);
-        free(tmp);
-        set_msg(errmsg, errlen, "particles.h5 writer: %s: out of memory", path);
-        return BFB_EIO;
-    }
-    if (slash)
-        snprintf(dir, cap, "%.*s", (int)(dlen ? dlen : 1), dlen ? path : "/");
-    else
-        snprintf(dir, cap, ".");
-    snprintf(tmp, cap, "%.*s.%s.tmp.%ld", (int)(slash ? dlen + 1 : 0), path, base, (long)getpid());
-
-    struct stat st;
-    if (stat(dir, &st) != 0 || !S_ISDIR(st.st_mode)) {
-        set_msg(errmsg, errlen,
-                "particles.h5 writer: %s: folder '%s' does not exist (the writer creates no "
-                "folders: write the time directory first)",
-                path, dir);
-        free(dir);
-        free(tmp);
-        return BFB_EIO;
-    }
+    char *dir = NULL, *tmp = NULL;
+    int status = bfb_particles_target_names(writer, path, &dir, &tmp, errmsg, errlen);
+    if (status != BFB_OK) return status;
 
     /* HDF5 prints its error stack to stderr by default; the caller gets the
      * reason in errmsg instead.  The handler is global state of the library,
@@ -321,34 +364,11 @@ int bfb_particles_h5_write(const char *path, double time, size_t n,
                                   fl->q_pp, fl->q_pgp, fl->q_rad, fl->cell};
     void *image = NULL;
     size_t size = 0;
-    int status = BFB_OK;
     if (build_image(tmp, time, n, data, &image, &size, &what, dname, &stage, reason) < 0) {
         set_msg(errmsg, errlen, "particles.h5 writer: %s: %s: %s: %s", path, what, stage, reason);
         status = BFB_EIO;
-    } else if (write_file(tmp, image, size, &stage) < 0) {
-        set_msg(errmsg, errlen, "particles.h5 writer: %s: temporary file %s: %s: %s", path, tmp,
-                stage, strerror(errno));
-        status = BFB_EIO;
-        if (unlink(tmp) == 0 && errmsg && errlen > 0) {
-            size_t used = strlen(errmsg);
-            snprintf(errmsg + used, errlen - used, " (temporary file removed)");
-        }
-    } else if (rename(tmp, path) != 0) {
-        set_msg(errmsg, errlen, "particles.h5 writer: %s: cannot rename %s to it: %s (temporary file ",
-                path, tmp, strerror(errno));
-        status = BFB_EIO;
-        if (errmsg && errlen > 0) {
-            size_t used = strlen(errmsg);
-            snprintf(errmsg + used, errlen - used, unlink(tmp) == 0 ? "removed)" : "left behind)");
-        }
     } else {
-        /* The directory entry itself; best effort (some file systems refuse
-         * fsync on a directory, and the data is already safe). */
-        int dfd = open(dir, O_RDONLY | O_DIRECTORY | O_CLOEXEC);
-        if (dfd >= 0) {
-            (void)fsync(dfd);
-            close(dfd);
-        }
+        status = bfb_particles_publish(writer, path, dir, tmp, image, size, errmsg, errlen);
     }
     free(image);
     H5Eset_auto2(H5E_DEFAULT, old_func, old_data);
@@ -356,3 +376,42 @@ int bfb_particles_h5_write(const char *path, double time, size_t n,
     free(tmp);
     return status;
 }
+
+int bfb_particles_h5_info(const char *path, double *time, size_t *n, char *errmsg, size_t errlen)
+{
+    set_msg(errmsg, errlen, "%s", "");
+    H5E_auto2_t old_func = NULL;
+    void *old_data = NULL;
+    H5Eget_auto2(H5E_DEFAULT, &old_func, &old_data);
+    H5Eset_auto2(H5E_DEFAULT, NULL, NULL);
+    const char *what = "cannot open it as HDF5";
+    hid_t f = path && path[0] ? H5Fopen(path, H5F_ACC_RDONLY, H5P_DEFAULT) : -1;
+    hid_t a = -1, ds = -1, sp = -1;
+    int ok = f >= 0;
+    if (ok) {
+        what = "no attribute 'time'";
+        a = H5Aopen(f, "time", H5P_DEFAULT);
+        ok = a >= 0 && H5Aread(a, H5T_NATIVE_DOUBLE, time) >= 0;
+    }
+    if (ok) {
+        what = "no dataset 'id' of one dimension";
+        ds = H5Dopen2(f, "id", H5P_DEFAULT);
+        sp = ds >= 0 ? H5Dget_space(ds) : -1;
+        hsize_t dims[1] = {0};
+        ok = sp >= 0 && H5Sget_simple_extent_ndims(sp) == 1 && H5Sget_simple_extent_dims(sp, dims, NULL) == 1;
+        if (ok) *n = (size_t)dims[0];
+    }
+    char reason[256] = "";
+    if (!ok) h5_reason(reason);
+    if (sp >= 0) H5Sclose(sp);
+    if (ds >= 0) H5Dclose(ds);
+    if (a >= 0) H5Aclose(a);
+    if (f >= 0) H5Fclose(f);
+    H5Eset_auto2(H5E_DEFAULT, old_func, old_data);
+    if (!ok) {
+        set_msg(errmsg, errlen, "particles.h5 reader: %s: %s (%s)", path ? path : "(null)", what, reason);
+        return BFB_EIO;
+    }
+    return BFB_OK;
+}
+
