@@ -26,6 +26,9 @@ import tempfile
 import h5py
 import numpy as np
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "bubbles", "python"))
+import bfbfoam  # noqa: E402
+
 NX, NY, NZ = 4, 8, 1
 LX, LY, LZ = 0.01, 0.02, 0.001  # m
 TIMES = ["0", "0.1", "0.2", "0.3"]
@@ -112,14 +115,8 @@ def write_fields(case, t):
 
 
 def read_internal(path):
-    """internalField of an ASCII field as a flat list of floats."""
-    text = open(path).read()
-    m = re.search(r"internalField\s+nonuniform\s+List<(\w+)>\s*(\d+)\s*\(", text)
-    n = int(m.group(2))
-    body = text[m.end():]
-    nums = re.findall(r"[-+0-9.eE]+", body[:body.index(";")])
-    width = 3 if m.group(1) == "vector" else 1
-    return [float(x) for x in nums[:n * width]]
+    """internalField of a field as a flat list of floats (bfbfoam: the reader bfbBubbles uses)."""
+    return [float(v) for v in bfbfoam.read_field_file(path).ravel()]
 
 
 def foreign_file_warnings(log, what, expected):
