@@ -3,8 +3,8 @@
 Figs. 6-8 show it, and an animation over the written times.
 
 usage: bfbSnapshots [-case DIR ...] [-time T[,T...] | -latestTime | -allTimes]
-                    [-figures particles,species,rates] [-bubbles] [-animate] [-every N]
-                    [-out DIR] [-dpi N]
+                    [-figures particles,species,rates] [-fields A,B,...] [-bubbles]
+                    [-animate] [-every N] [-out DIR] [-dpi N]
 
   -case DIR     a case folder (default .); several: side-by-side panels, one column per
                 case, on common colour scales (the cases of a study)
@@ -15,6 +15,8 @@ usage: bfbSnapshots [-case DIR ...] [-time T[,T...] | -latestTime | -allTimes]
                              vertical velocity (Fig. 6); the gas alone without particles.h5
                   species    mass fractions of CH4, CO, CO2, H2, H2O (Fig. 7)
                   rates      the reaction rates R1 and R2 (Fig. 8)
+  -fields A,... also a figure of any fields of the case (vectors as their magnitude) (fields_<time>.png), e.g.
+                -fields T,p (only that figure unless -figures is given too)
   -bubbles      outline the bubbles bfbBubbles found (its threshold on the gas fraction,
                 from postProcessing/bubbles/bubbles.h5) and mark their centres
   -animate      also an animation of the particles figure over the written times
@@ -57,7 +59,8 @@ def fields_of(kind):
 
 
 LABELS = {"voidfraction": r"$\varepsilon_g$", "CH4": r"$Y_{CH_4}$", "CO": r"$Y_{CO}$", "CO2": r"$Y_{CO_2}$",
-          "H2": r"$Y_{H_2}$", "H2O": r"$Y_{H_2O}$", "R1": r"$R_1$ (mol/m$^3$/s)", "R2": r"$R_2$ (mol/m$^3$/s)"}
+          "H2": r"$Y_{H_2}$", "H2O": r"$Y_{H_2O}$", "R1": r"$R_1$ (mol/m$^3$/s)", "R2": r"$R_2$ (mol/m$^3$/s)",
+          "T": "T (K)", "p": "p (Pa)", "U": "|U| (m/s)", "rho": r"$\\rho$ (kg/m$^3$)"}
 CMAPS = {"voidfraction": "viridis", "R1": "inferno", "R2": "inferno"}
 
 
@@ -99,7 +102,7 @@ class Case:
         except bfbfoam.FoamError as e:
             fail(str(e))
         if v.ndim > 1:
-            fail("%s/%s/%s is a vector field; the figures draw scalar fields" % (self.path, time, name))
+            v = np.linalg.norm(v, axis=1)      # a vector field is drawn as its magnitude
         return np.bincount(self.column, weights=v * self.mesh.volumes) / self.weights
 
     def particles(self, time):
@@ -287,6 +290,7 @@ def main(argv=None):
     g.add_argument("-latestTime", action="store_true")
     g.add_argument("-allTimes", action="store_true")
     ap.add_argument("-figures", default=None)
+    ap.add_argument("-fields", default=None)
     ap.add_argument("-bubbles", action="store_true")
     ap.add_argument("-animate", action="store_true")
     ap.add_argument("-every", type=int, default=1)
@@ -318,6 +322,14 @@ def main(argv=None):
         wanted = common or [min((c.times[-1] for c in cases), key=float)]
     # the figures: what every case has fields for
     present = set.intersection(*[set(bfbfoam.fields(c.path, wanted[-1])) for c in cases])
+    chosen = []
+    if opts.fields:
+        chosen = [n.strip() for n in opts.fields.split(",") if n.strip()]
+        unknown = [n for n in chosen if n not in present]
+        if unknown:
+            fail("-fields: unknown field(s) %s at time %s of %s; allowed (its scalar and vector fields): %s"
+                 % (", ".join(unknown), wanted[-1], cases[0].path, ", ".join(sorted(present))))
+        FIGURES["fields"] = chosen
     if opts.figures:
         kinds = [k.strip() for k in opts.figures.split(",") if k.strip()]
         for k in kinds:
@@ -327,8 +339,12 @@ def main(argv=None):
             if lack:
                 fail("-figures %s needs the field(s) %s, which time %s of %s does not have (it has: %s)"
                      % (k, ", ".join(lack), wanted[-1], cases[0].path, ", ".join(sorted(present))))
+    elif chosen:
+        kinds = []
     else:
         kinds = [k for k in FIGURES if all(n in present for n in fields_of(k))]
+    if chosen:
+        kinds.append("fields")
         if not kinds:
             fail("case %s has none of the fields the figures draw (%s)"
                  % (cases[0].path, ", ".join(sorted({n for k in FIGURES for n in fields_of(k)}))))

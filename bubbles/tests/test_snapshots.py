@@ -10,7 +10,8 @@ cases with known content:
     one colour scale; an animation (GIF without ffmpeg) with one frame per time; a case
     without particles draws the gas alone;
   - named errors: a time without particles.h5 in a case with particles, a figure whose
-    fields are missing, an unknown figure, an unknown time, several cases without -out."""
+    fields are missing, an unknown figure, an unknown field name (-fields), an unknown
+    time, several cases without -out."""
 import json
 import os
 import subprocess
@@ -146,6 +147,9 @@ check(abs(ranges.get("voidfraction", [0, 0])[1] - 1.0) < 1e-12 and abs(ranges.ge
 
 rc2, _ = snapshots("-case", case, "-time", "0.3", "-figures", "species", "-out", os.path.join(case, "cmp"))
 check(rc2 == 0, "-time and -figures and -out select what is drawn")
+rc2, _ = snapshots("-case", case, "-time", "0.2", "-fields", "CH4,U", "-out", os.path.join(case, "fields"))
+got = sorted(os.listdir(os.path.join(case, "fields"))) if rc2 == 0 else []
+check(got == ["fields_0.2.png", "snapshots.json"], "-fields CH4,U: one figure of the chosen fields (|U| for U): %s" % got)
 
 # --- two cases side by side, all times, an animation ----------------------------------
 case_b = make_case("snapshots_b", TIMES)
@@ -180,6 +184,7 @@ for args, want in [
         (["-case", case, "-time", "0.4", "-figures", "species"], "-figures species needs the field(s) CH4, CO, CO2, H2, H2O"),
         (["-case", case, "-figures", "voidage"], "unknown figure 'voidage'; allowed: particles, species, rates"),
         (["-case", case, "-time", "0.7"], "no time 0.7"),
+        (["-case", case, "-time", "0.3", "-fields", "T"], "-fields: unknown field(s) T at time 0.3"),
         (["-case", case, "-case", case_b], "several cases need -out DIR"),
         (["-case", case, "-time", "0.3", "-bubbles"], "-bubbles needs")]:
     rc, out = snapshots(*args)
