@@ -60,7 +60,7 @@ def fields_of(kind):
 
 LABELS = {"voidfraction": r"$\varepsilon_g$", "CH4": r"$Y_{CH_4}$", "CO": r"$Y_{CO}$", "CO2": r"$Y_{CO_2}$",
           "H2": r"$Y_{H_2}$", "H2O": r"$Y_{H_2O}$", "R1": r"$R_1$ (mol/m$^3$/s)", "R2": r"$R_2$ (mol/m$^3$/s)",
-          "T": "T (K)", "p": "p (Pa)", "U": "|U| (m/s)", "rho": r"$\\rho$ (kg/m$^3$)"}
+          "T": "T (K)", "p": "p (Pa)", "U": "|U| (m/s)", "rho": r"$\rho$ (kg/m$^3$)"}
 CMAPS = {"voidfraction": "viridis", "R1": "inferno", "R2": "inferno"}
 
 
