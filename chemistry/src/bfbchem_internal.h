@@ -46,6 +46,9 @@ struct bfbchem_s {
   int geom[BFBCHEM_NSP];
   double eps_k[BFBCHEM_NSP], sigma_A[BFBCHEM_NSP], dipole_D[BFBCHEM_NSP];
   double polar_A3[BFBCHEM_NSP], zrot[BFBCHEM_NSP];
+  /* Wilke's constant factors of each pair (bfb_transport_prepare): (M_j/M_i)^(1/4) and
+   * sqrt(8 (1 + M_i/M_j)), so that a mixture's viscosity takes no pow per pair. */
+  double wilke_m25[BFBCHEM_NSP][BFBCHEM_NSP], wilke_root[BFBCHEM_NSP][BFBCHEM_NSP];
   /* Mechanism: X(T) = A exp[E/(R T_ref) (1 - T_ref/T)], Eqs. (18)-(23). */
   double T_ref;
   double A[MF_N], E[MF_N];
@@ -72,6 +75,9 @@ void bfb_set_create_error(bfbchem_t *chem);
 int bfb_read_therm(bfbchem_t *c, const char *path);
 int bfb_read_tran(bfbchem_t *c, const char *path);
 int bfb_read_mech(bfbchem_t *c, const char *path);
+
+/* The species' constant transport factors, once the molar masses are known (thermo.c). */
+void bfb_transport_prepare(bfbchem_t *c);
 
 /* Thermo kernels without range checks (thermo.c): molar cp/R, h/(RT), s/R, d(cp/R)/dT. */
 void bfb_nasa(const bfbchem_t *c, int k, double T, double *cp_R, double *h_RT, double *s_R,

@@ -204,6 +204,7 @@ int bfbchem_create(bfbchem_t **out, const char *therm_path, const char *tran_pat
   }
   if (rc == BFBCHEM_SUCCESS && (rc = bfb_read_therm(c, therm_path)) != BFBCHEM_SUCCESS) create_failed_file = 0;
   if (rc == BFBCHEM_SUCCESS && (rc = bfb_read_tran(c, tran_path)) != BFBCHEM_SUCCESS) create_failed_file = 1;
+  if (rc == BFBCHEM_SUCCESS) bfb_transport_prepare(c);
   if (rc == BFBCHEM_SUCCESS && (rc = bfb_read_mech(c, mech_path)) != BFBCHEM_SUCCESS) create_failed_file = 2;
   for (int i = 0; i < 3; ++i) free(shipped[i]);
   if (rc != BFBCHEM_SUCCESS) {

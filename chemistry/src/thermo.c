@@ -175,6 +175,14 @@ static double species_lambda(const bfbchem_t *c, int k, double T, double mu) {
   return mu / c->M[k] * BFB_R_J_MOLK * (1.32 * cvR + 1.77);
 }
 
+void bfb_transport_prepare(bfbchem_t *c) {
+  for (int i = 0; i < BFBCHEM_NSP; ++i)
+    for (int j = 0; j < BFBCHEM_NSP; ++j) {
+      c->wilke_m25[i][j] = pow(c->M[j] / c->M[i], 0.25);
+      c->wilke_root[i][j] = sqrt(8.0 * (1.0 + c->M[i] / c->M[j]));
+    }
+}
+
 static double binary_D(const bfbchem_t *c, int j, int k, double T, double p) {
   double eps = sqrt(c->eps_k[j] * c->eps_k[k]);
   double sig = 0.5 * (c->sigma_A[j] + c->sigma_A[k]);
@@ -202,6 +210,22 @@ static double mix_mu_ce(const bfbchem_t *c, double T, const double x[BFBCHEM_NSP
   int idx[BFBCHEM_NSP], n = 0;
   for (int k = 0; k < BFBCHEM_NSP; ++k)
     if (x[k] > 0.0) idx[n++] = k;
+  /* The pair's Omega22* and Omega11* (the pow and exp) are symmetric to the bit (T* from
+   * sqrt(eps_i eps_k), one product): each pair once.  mu_ik is not (its product of three
+   * factors is rounded in the order written) and is evaluated for each order. */
+  double o22p[BFBCHEM_NSP][BFBCHEM_NSP], o11p[BFBCHEM_NSP][BFBCHEM_NSP], mup[BFBCHEM_NSP][BFBCHEM_NSP];
+  for (int a = 0; a < n; ++a)
+    for (int b = 0; b < a; ++b) {
+      int i = idx[a], k = idx[b];
+      double eps = sqrt(c->eps_k[i] * c->eps_k[k]), Ts = T / eps;
+      double s = 0.5 * (c->sigma_A[i] + c->sigma_A[k]) * 1e-10;
+      double o22 = omega22_lj(Ts), o11 = omega11_lj(Ts);
+      double mi = c->M[i] / BFB_NA_1_MOL, mk = c->M[k] / BFB_NA_1_MOL;
+      o22p[i][k] = o22p[k][i] = o22;
+      o11p[i][k] = o11p[k][i] = o11;
+      mup[i][k] = 5.0 / 16.0 * sqrt(M_PI * 2.0 * mi * mk / (mi + mk) * BFB_KB_J_K * T) / (M_PI * s * s * o22);
+      mup[k][i] = 5.0 / 16.0 * sqrt(M_PI * 2.0 * mk * mi / (mk + mi) * BFB_KB_J_K * T) / (M_PI * s * s * o22);
+    }
   double H[BFBCHEM_NSP][BFBCHEM_NSP + 1];
   for (int a = 0; a < n; ++a) {
     int i = idx[a];
@@ -211,11 +235,7 @@ static double mix_mu_ce(const bfbchem_t *c, double T, const double x[BFBCHEM_NSP
     for (int b = 0; b < n; ++b) {
       int k = idx[b];
       if (k == i) continue;
-      double eps = sqrt(c->eps_k[i] * c->eps_k[k]), Ts = T / eps;
-      double s = 0.5 * (c->sigma_A[i] + c->sigma_A[k]) * 1e-10;
-      double o22 = omega22_lj(Ts), o11 = omega11_lj(Ts);
-      double mi = c->M[i] / BFB_NA_1_MOL, mk = c->M[k] / BFB_NA_1_MOL;
-      double muik = 5.0 / 16.0 * sqrt(M_PI * 2.0 * mi * mk / (mi + mk) * BFB_KB_J_K * T) / (M_PI * s * s * o22);
+      double o22 = o22p[i][k], o11 = o11p[i][k], muik = mup[i][k];
       double f = 2.0 * x[i] * x[k] / muik * c->M[i] * c->M[k] / ((c->M[i] + c->M[k]) * (c->M[i] + c->M[k]));
       double As = o22 / o11;
       H[a][a] += f * (5.0 / (3.0 * As) + c->M[k] / c->M[i]);
@@ -298,8 +318,8 @@ int bfbchem_mixture_props(bfbchem_t *chem, double T_K, double p_Pa, const double
     if (x[i] <= 0.0) continue;
     double den = 0.0;
     for (int j = 0; j < BFBCHEM_NSP; ++j) {
-      double a = 1.0 + sqrt(mu[i] / mu[j]) * pow(chem->M[j] / chem->M[i], 0.25);
-      den += x[j] * a * a / sqrt(8.0 * (1.0 + chem->M[i] / chem->M[j]));
+      double a = 1.0 + sqrt(mu[i] / mu[j]) * chem->wilke_m25[i][j];
+      den += x[j] * a * a / chem->wilke_root[i][j];
     }
     mumix += x[i] * mu[i] / den;
     lmix += x[i] * lam[i] / den;
@@ -313,10 +333,19 @@ int bfbchem_mixture_props(bfbchem_t *chem, double T_K, double p_Pa, const double
   for (int k = 0; k < BFBCHEM_NSP; ++k) sf += (xf[k] = x[k] > 1e-12 ? x[k] : 1e-12);
   double Mf = 0.0;
   for (int k = 0; k < BFBCHEM_NSP; ++k) Mf += (xf[k] /= sf) * chem->M[k];
+  /* D_jk = D_kj: each pair once (binary_D is symmetric to the bit for a pair that is not
+   * polar-polar; such a pair is evaluated both ways, as before). */
+  double Dpair[BFBCHEM_NSP][BFBCHEM_NSP];
+  for (int k = 0; k < BFBCHEM_NSP; ++k)
+    for (int j = 0; j < k; ++j) {
+      Dpair[j][k] = binary_D(chem, j, k, T_K, p_Pa);
+      Dpair[k][j] = chem->dipole_D[j] > 0.0 && chem->dipole_D[k] > 0.0 ? binary_D(chem, k, j, T_K, p_Pa)
+                                                                      : Dpair[j][k];
+    }
   for (int k = 0; k < BFBCHEM_NSP; ++k) {
     double den = 0.0;
     for (int j = 0; j < BFBCHEM_NSP; ++j)
-      if (j != k) den += xf[j] / binary_D(chem, j, k, T_K, p_Pa);
+      if (j != k) den += xf[j] / Dpair[j][k];
     double Yk = xf[k] * chem->M[k] / Mf;
     pr->D_m2_s[k] = (1.0 - Yk) / den;
   }
