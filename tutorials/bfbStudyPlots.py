@@ -26,6 +26,8 @@ def _plt():
 
 
 def _save(fig, path):
+    # the cases' labels are long: lay the panels out around them (suptitle kept clear)
+    fig.tight_layout(rect=(0, 0, 1, 0.95))
     tmp = path + ".tmp.%d.png" % os.getpid()
     fig.savefig(tmp, dpi=110, bbox_inches="tight")
     os.replace(tmp, path)
@@ -47,7 +49,8 @@ def _points(ax, cases, study, name, scale=1.0, label=None, offset=0.0, color=Non
 
 def _case_axis(ax, cases, study, differs):
     ax.set_xticks(range(len(cases)))
-    ax.set_xticklabels(["%s\n%s" % (c, differs(study["cases"][c])) for c in cases], fontsize=7)
+    ax.set_xticklabels(["%s: %s" % (c, differs(study["cases"][c])) for c in cases], fontsize=7, rotation=35,
+                       ha="right", rotation_mode="anchor")
     ax.set_xlim(-0.5, len(cases) - 0.5)
     ax.grid(alpha=0.3)
 
