@@ -4,7 +4,7 @@ Figs. 6-8 show it, and an animation over the written times.
 
 usage: bfbSnapshots [-case DIR ...] [-time T[,T...] | -latestTime | -allTimes]
                     [-figures particles,species,rates] [-fields A,B,...] [-bubbles]
-                    [-animate] [-every N] [-out DIR] [-dpi N]
+                    [-animate] [-format mp4|gif] [-every N] [-out DIR] [-dpi N]
 
   -case DIR     a case folder (default .); several: side-by-side panels, one column per
                 case, on common colour scales (the cases of a study)
@@ -21,6 +21,8 @@ usage: bfbSnapshots [-case DIR ...] [-time T[,T...] | -latestTime | -allTimes]
                 from postProcessing/bubbles/bubbles.h5) and mark their centres
   -animate      also an animation of the particles figure over the written times
                 (every N-th with -every N): MP4 through ffmpeg when present, else GIF
+  -format F     the animation's format: mp4 (ffmpeg) or gif (default: mp4 when ffmpeg is
+                installed, else gif)
   -out DIR      where to write (default: <case>/postProcessing/snapshots; required for
                 several cases)
 
@@ -255,8 +257,8 @@ def animate(cases, frames, ranges, vlim, opts, out):
     the bubble outlines: bfbBubbles need not have analysed every frame."""
     from matplotlib import animation
     opts = argparse.Namespace(**dict(vars(opts), bubbles=False))
-    writer_cls = animation.FFMpegWriter if shutil.which("ffmpeg") else animation.PillowWriter
-    ext = ".mp4" if writer_cls is animation.FFMpegWriter else ".gif"
+    writer_cls = animation.FFMpegWriter if opts.format == "mp4" else animation.PillowWriter
+    ext = "." + opts.format
     path = os.path.join(out, "particles" + ext)
     tmp = os.path.join(out, ".particles.tmp" + ext)
     writer = writer_cls(fps=10)
@@ -294,12 +296,19 @@ def main(argv=None):
     ap.add_argument("-bubbles", action="store_true")
     ap.add_argument("-animate", action="store_true")
     ap.add_argument("-every", type=int, default=1)
+    ap.add_argument("-format", default=None)
     ap.add_argument("-out", default=None)
     ap.add_argument("-dpi", type=int, default=150)
     opts = ap.parse_args(argv)
     cases = [Case(p) for p in (opts.case or ["."])]
     if len(cases) > 1 and not opts.out:
         fail("several cases need -out DIR (where the side-by-side figures go)")
+    if opts.format is None:
+        opts.format = "mp4" if shutil.which("ffmpeg") else "gif"
+    if opts.format not in ("mp4", "gif"):
+        fail("-format %s: allowed: mp4, gif" % opts.format)
+    if opts.format == "mp4" and not shutil.which("ffmpeg"):
+        fail("-format mp4 needs ffmpeg (Debian's package ffmpeg); -format gif needs nothing more")
     if opts.every < 1:
         fail("-every %d: must be at least 1" % opts.every)
     for c in cases:

@@ -7,13 +7,14 @@ cases with known content:
     a case with a bubble in the bed: PNGs of the expected size, the bed region not
     uniform, the bubble (high gas fraction) brighter than the dense bed in the viridis
     panel, as many particle discs drawn as particles.h5 holds; two cases side by side on
-    one colour scale; an animation (GIF without ffmpeg) with one frame per time; a case
+    one colour scale; the animation as GIF and as MP4 (ffmpeg), one frame per time; a case
     without particles draws the gas alone;
   - named errors: a time without particles.h5 in a case with particles, a figure whose
     fields are missing, an unknown figure, an unknown field name (-fields), an unknown
     time, several cases without -out."""
 import json
 import os
+import shutil
 import subprocess
 import sys
 
@@ -155,7 +156,7 @@ check(got == ["fields_0.2.png", "snapshots.json"], "-fields CH4,U: one figure of
 case_b = make_case("snapshots_b", TIMES)
 out_dir = os.path.join(fc.workdir("snapshots_study"))
 rc, out = snapshots("-case", case, "-case", case_b, "-out", out_dir, "-allTimes", "-figures", "particles",
-                    "-animate")
+                    "-animate", "-format", "gif")
 print(out.strip().splitlines()[-1] if out.strip() else "")
 files = sorted(os.listdir(out_dir))
 check(rc == 0 and ["particles_%s.png" % t for t in TIMES] == [f for f in files if f.endswith(".png")],
@@ -166,6 +167,17 @@ if anim and anim[0].endswith(".gif"):
     from PIL import Image
     with Image.open(os.path.join(out_dir, anim[0])) as g:
         check(g.n_frames == len(TIMES), "the GIF holds %d frames" % g.n_frames)
+# MP4 through ffmpeg (etc/debian-test-packages): its frames counted by ffprobe
+if shutil.which("ffmpeg") and shutil.which("ffprobe"):
+    mp4_dir = fc.workdir("snapshots_mp4")
+    rc, out = snapshots("-case", case, "-out", mp4_dir, "-figures", "particles", "-animate", "-format", "mp4")
+    mp4 = os.path.join(mp4_dir, "particles.mp4")
+    frames = subprocess.run(["ffprobe", "-v", "error", "-count_frames", "-select_streams", "v:0", "-show_entries",
+                             "stream=nb_read_frames", "-of", "csv=p=0", mp4], stdout=subprocess.PIPE,
+                            universal_newlines=True).stdout.strip() if os.path.isfile(mp4) else ""
+    check(rc == 0 and frames == str(len(TIMES)), "an MP4 through ffmpeg with %s frames (%d times)" % (frames, len(TIMES)))
+else:
+    check(False, "ffmpeg and ffprobe found (etc/debian-test-packages)")
 s2 = json.load(open(os.path.join(out_dir, "snapshots.json")))
 vr = {tuple(p["range"]) for p in s2["panels"] if p["field"] == "voidfraction"}
 check(len(vr) == 1, "one colour scale across the cases and times: %s" % vr)
@@ -186,7 +198,8 @@ for args, want in [
         (["-case", case, "-time", "0.7"], "no time 0.7"),
         (["-case", case, "-time", "0.3", "-fields", "T"], "-fields: unknown field(s) T at time 0.3"),
         (["-case", case, "-case", case_b], "several cases need -out DIR"),
-        (["-case", case, "-time", "0.3", "-bubbles"], "-bubbles needs")]:
+        (["-case", case, "-time", "0.3", "-bubbles"], "-bubbles needs"),
+        (["-case", case, "-animate", "-format", "avi"], "-format avi: allowed: mp4, gif")]:
     rc, out = snapshots(*args)
     check(rc != 0 and want in out and "Traceback" not in out, "named error: %s" % out.strip().splitlines()[-1])
 check.done()
