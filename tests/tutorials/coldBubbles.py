@@ -115,7 +115,10 @@ def main():
     written = sorted(float(t) for t in os.listdir(case)
                      if os.path.isfile(os.path.join(case, t, "particles.h5")))
     listed = bfbxdmf.xdmf_times(case)
-    check([t for t, _, _ in listed] == written and len(written) >= nt,
+    # the file's times are the particles.h5 'time' attributes (the solver's double), the
+    # folders' names OpenFOAM's rounded timeName
+    check(len(listed) == len(written) >= nt
+          and np.allclose([t for t, _, _ in listed], written, rtol=1e-9, atol=1e-12),
           "the solver's particles.xdmf lists all %d times with particles.h5" % len(written))
     if bfbxdmf.PVBATCH:
         summary = bfbxdmf.read_with_paraview(case, foam=False)
