@@ -29,6 +29,24 @@ bfb_case_settings()
 
 bfb_get() { sed -n "s/^$1 *\([^;]*\);/\1/p" system/caseSettings; }
 
+# -postOnly: T0, Ug and dp from the case's own system/caseSettings.  With -case given
+# too (argument 1), its T0, U_g and d_p must be those the case ran with.
+bfb_settings_as_run()
+{
+    if [ ! -f system/caseSettings ]; then
+        echo "Allrun: -postOnly: no system/caseSettings in $(pwd): the case has not run" >&2
+        exit 1
+    fi
+    local T0r Ugr dpr
+    T0r=$(bfb_get T0); Ugr=$(bfb_get Ug)
+    dpr=$(/usr/bin/python3 -c "print(repr(2 * float('$(bfb_get radius)')))")
+    if [ "${1:-0}" = 1 ] && ! /usr/bin/python3 -c "import sys; a = [float(x) for x in sys.argv[1:]]; sys.exit(0 if all(abs(a[i] - a[i + 3]) <= 1e-9 * abs(a[i + 3]) for i in range(3)) else 1)" "$T0" "$Ug" "$dp" "$T0r" "$Ugr" "$dpr"; then
+        echo "Allrun: -postOnly -case: the case ran with T0 $T0r K, U_g $Ugr m/s, d_p $dpr m (system/caseSettings), not those of the -case given (T0 $T0 K, U_g $Ug m/s, d_p $dp m); drop -case" >&2
+        exit 1
+    fi
+    T0=$T0r Ug=$Ugr dp=$dpr
+}
+
 # The properties of the paper's feed, CO:H2:Ar = 0.2:0.6:0.2 by mole, at T0 and the outlet's
 # 1 atm (Table 2), from libbfbchem, never typed by hand: bfb_feed_gas [bfbChem options]
 bfb_feed_gas() { bfbChem transport -T "$T0" -p 101325 -X CO=0.2,H2=0.6,Ar=0.2 "$@"; }
