@@ -74,6 +74,7 @@ FixHeatGranBfb::FixHeatGranBfb(LAMMPS *lmp, int narg, char **arg)
     tenv_ = a.tenv;
     tenvName_ = a.tenv_atom;
     every_ = a.every;
+    stiffnessReference_ = a.stiffness_reference;
     model_.conduction = conduction_;
     model_.contact_mode =
         a.contact_radius == BFB_ARGS_CONTACT_RADIUS_LIGGGHTS ? BFB_HEAT_CONTACT_LIGGGHTS : BFB_HEAT_CONTACT_PAPER;
@@ -235,9 +236,24 @@ void FixHeatGranBfb::init()
                 fail(lmp, msg.str());
             }
         }
+        // 'stiffness_reference': H_pp is linear in R_c, so the contact radius of the
+        // reference stiffness is the conductance factor times (k_n/k_ref)^(1/2), per type
+        // pair with the k_n that fix contact/lsd set (bfb_heat_stiffness_correction).
+        FixPropertyGlobal *kn = nullptr;
+        if (stiffnessReference_ > 0.0) {
+            kn = static_cast<FixPropertyGlobal *>(
+                modify->find_fix_property("kn", "property/global", "peratomtypepair", ntypes, ntypes, style, false));
+            if (!kn)
+                fail(lmp, "keyword 'stiffness_reference' needs the contact's stiffness k_n per type pair "
+                          "(property/global kn peratomtypepair, as fix contact/lsd sets it)");
+        }
         for (int a = 1; a <= ntypes; ++a)
-            for (int b = 1; b <= ntypes; ++b)
-                contactFactor_[a * (ntypes + 1) + b] = bfb_heat_contact_factor(conductivity_[a], conductivity_[b]);
+            for (int b = 1; b <= ntypes; ++b) {
+                const double correction =
+                    kn ? bfb_heat_stiffness_correction(kn->compute_array(a - 1, b - 1), stiffnessReference_) : 1.0;
+                contactFactor_[a * (ntypes + 1) + b] =
+                    bfb_heat_contact_factor(conductivity_[a], conductivity_[b]) * correction;
+            }
     }
     fixGasConductivity_ = gasConductivityName_.empty() ? nullptr : requireProperty(gasConductivityName_, "gas_conductivity");
     fixTenv_ = tenvMode_ == TENV_ATOM ? requireProperty(tenvName_, "tenv") : nullptr;

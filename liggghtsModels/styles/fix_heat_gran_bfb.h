@@ -8,6 +8,15 @@
  *       [radiation yes|no] [emissivity <0.7 (Table 2)>]
  *           [tenv <K> | tenv atom <property/atom> | tenv mean]
  *       [every <N, 1>] [integration exact|euler] [q_gp yes|no] [pgp_table yes|no] [simd yes|no]
+ *       [stiffness_reference <k_ref, N/m>]
+ *
+ * 'stiffness_reference k_ref' (with 'conduction yes'): a contact softened to run at a
+ * longer DEM step overlaps more, and its contact radius, hence q_pp, grows as
+ * k_n^(-1/2) for the enduring contacts of a packed bed (bfb_heat_stiffness_correction,
+ * bfbHeat.h): q_pp then takes the contact radius the contact would have at k_ref (the
+ * paper's Table 2 stiffness, 1000 N/m), R_c (k_n/k_ref)^(1/2), with k_n per type pair
+ * from fix contact/lsd.  The static exponent: impacts (R_c ~ k_n^(-1/4)) are
+ * under-corrected.  q_pgp keeps the overlap as it is.
  *
  * LIGGGHTS's thermal conventions (as fix heat/gran): per-atom property/atom Temp (K),
  * heatFlux (W) and heatSource (W), created here if missing; property/global
@@ -98,6 +107,7 @@ private:
     double tenv_; // K
     std::string tenvName_;
     int every_;
+    double stiffnessReference_ = 0.0; // N/m; 0: q_pp with the contact radius as it is
     bigint nextEvaluation_;
 
     class Pair *pair_; // the granular pair style (required for the pair modes)

@@ -38,7 +38,7 @@ bfb_add_test(NAME liggghts_bad_inputs LABEL integration TIMEOUT 600
   COMMAND ${BFB_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/badinputs.py tally
           --launcher $<TARGET_FILE:liggghtsBFB> --workdir ${CMAKE_CURRENT_BINARY_DIR}/work_bad_inputs)
 # energy: 1000 particles, 1e5 steps, serial and 2 ranks (about 3 min on 2 idle cores)
-foreach(check twobody liggghts radiation energy errors exchange simd)
+foreach(check twobody liggghts radiation energy errors exchange simd stiffness)
   set(timeout 900)
   if(check STREQUAL "energy")
     set(timeout 1800)

@@ -2,7 +2,7 @@
 """Integration tests of fix heat/gran/bfb: real LIGGGHTS runs through liggghtsBFB.
 
 usage: heat.py <check> --launcher PATH [--workdir DIR]
-checks: twobody liggghts radiation energy errors exchange
+checks: twobody liggghts radiation energy errors exchange simd stiffness
 
 Expected values are computed here from closed forms (not from the code under test):
 two bodies joined by a conductance H relax as dT(t) = dT0 exp(-H (1/C1 + 1/C2) t), with
@@ -264,6 +264,10 @@ def errors(a):
         ("no initial temperature", dict(heatFix="fix heat all heat/gran/bfb conduction yes"), ["initial_temperature"]),
         ("parameter of a mode that is off", dict(heatFix=base + "emissivity 0.5"), ["emissivity", "radiation yes"]),
         ("with fix heat/gran", dict(heatFix=base + "conduction yes"), ["heat/gran", "transportequation"]),
+        ("stiffness_reference without conduction", dict(heatFix=base + "stiffness_reference 1000"),
+         ["stiffness_reference", "conduction yes"]),
+        ("stiffness_reference not > 0", dict(heatFix=base + "conduction yes stiffness_reference -5"),
+         ["stiffness_reference"]),
     ]
     for what, variables, words in cases:
         wd = tempfile.mkdtemp(dir=a.workdir, prefix="errors_")
@@ -313,9 +317,43 @@ def exchange(a):
         check(np.all(d[:, 2] > 0.0), "exchange, %s: q_gp diagnostic recorded (%.4e, %.4e W)" % (what, d[0, 2], d[1, 2]))
 
 
+def stiffness(a):
+    """'stiffness_reference': a gravity-loaded packed bed settled at k_n 10 N/m, its contact
+    conduction with the contact radius of k_n 1000 N/m, against the same bed settled at
+    1000 N/m: the heat flow through the bed's mid-plane (the q_pp of the upper half's
+    atoms) within 2%; without the correction the soft bed conducts about
+    (1000/10)^(1/2) = 10 times more."""
+    fix = "fix heat all heat/gran/bfb initial_temperature 300 conduction yes integration euler"
+    runs = {"stiff": (1000.0, fix), "soft": (10.0, fix),
+            "soft corrected": (10.0, fix + " stiffness_reference 1000")}
+    flow = {}
+    for name, (kn, heat_fix) in runs.items():
+        # t_col/50 (the tutorials' guard), settled for 2 ms (about 70 t_col at 10 N/m)
+        t_col = math.pi * math.sqrt(0.5 * MASS / kn)
+        dt = t_col / 50.0
+        wd = tempfile.mkdtemp(dir=a.workdir, prefix="stiffness_%s_" % name.replace(" ", "_"))
+        # the column's slowest mode, 24 layers: omega_1 = pi/(2 24) (k_n/m)^(1/2); damped
+        # critically, it relaxes in 1/omega_1 (0.2 ms at 10 N/m)
+        omega1 = math.pi / 48.0 * math.sqrt(kn / MASS)
+        run(a, wd, dict(kn=kn, heatFix=heat_fix, dt=dt, gamma=2.0 * MASS * omega1, settleSteps=int(round(float(os.environ.get("BFB_SETTLE", "2e-3")) / dt))), "in.stiffnessBed")
+        blocks = read_dump(os.path.join(wd, "flux.dump"))
+        last = blocks[max(blocks)]  # the step after the temperatures were set: id, y, q_pp
+        y, q = last[:, 1], last[:, 2]
+        mid = 0.5 * y.max()
+        flow[name] = q[y > mid].sum()
+        print("INFO stiffness %s: k_n %g N/m, dt %.3g s, %d atoms, %d conducting, heat flow through the "
+              "mid-plane %.6g W" % (name, kn, dt, len(y), np.count_nonzero(q), flow[name]))
+    ratio = flow["soft corrected"] / flow["stiff"]
+    inflated = flow["soft"] / flow["stiff"]
+    check(flow["stiff"] > 0 and abs(ratio - 1) < 0.02,
+          "stiffness_reference 1000 at k_n 10: the mid-plane heat flow is %.4f of k_n 1000's (within 2%%)" % ratio)
+    check(6 < inflated < 14, "without it the soft bed conducts %.2f times more (about (1000/10)^(1/2) = 10)"
+          % inflated)
+
+
 def main():
     run_check_from_command_line({"twobody": twobody, "liggghts": liggghts, "radiation": radiation, "energy": energy,
-     "errors": errors, "exchange": exchange, "simd": simd}, "bfb_heat_")
+     "errors": errors, "exchange": exchange, "simd": simd, "stiffness": stiffness}, "bfb_heat_")
 
 
 if __name__ == "__main__":

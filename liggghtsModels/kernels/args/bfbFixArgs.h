@@ -105,6 +105,7 @@ typedef struct {
     int exact_pair;                   /* 'integration exact' (default) or euler (0) */
     int record_gas_flux;              /* 'q_gp yes' */
     int pgp_table, simd;              /* default yes */
+    double stiffness_reference;       /* N/m: q_pp with the contact radius of this k_n; 0: off */
 } bfb_heat_gran_args;
 
 bfb_args_status bfb_heat_gran_args_parse(int narg, const char *const *arg, bfb_heat_gran_args *out,

@@ -5,11 +5,11 @@
 #include <string.h>
 
 static const char *const allowed = "initial_temperature conduction contact_radius pgp gas_conductivity lens min_gap "
-                                   "radiation emissivity tenv every integration q_gp pgp_table simd";
+                                   "radiation emissivity tenv every integration q_gp pgp_table simd stiffness_reference";
 
 /* Parameters given for a mode that is off are errors: they would silently do nothing. */
 typedef struct {
-    int contact_radius, gas, lens, emissivity, tenv;
+    int contact_radius, gas, lens, emissivity, tenv, stiffness_reference;
 } given_keywords;
 
 static bfb_args_status ranged(const bfb_args_cursor *c, int i, double lo, int lo_open, double hi, const char *unit,
@@ -98,6 +98,9 @@ static bfb_args_status keyword(const bfb_args_cursor *c, int *i, bfb_heat_gran_a
         const int lens = key[0] == 'l';
         s = ranged(c, *i, 0.0, 1, lens ? 10.0 : 1.0, "of d_p", lens ? &o->lens : &o->min_gap);
         g->lens = 1;
+    } else if (!strcmp(key, "stiffness_reference")) {
+        s = ranged(c, *i, 0.0, 1, HUGE_VAL, "N/m", &o->stiffness_reference);
+        g->stiffness_reference = 1;
     } else if (!strcmp(key, "emissivity")) {
         s = ranged(c, *i, 0.0, 0, 1.0, NULL, &o->emissivity);
         g->emissivity = 1;
@@ -124,6 +127,8 @@ static bfb_args_status consistent(const bfb_args_cursor *c, const bfb_heat_gran_
         return bfb_args_fail(c, BFB_ARGS_MISSING_KEYWORD, "keyword 'initial_temperature' (K) is required");
     if (g->contact_radius && !o->conduction)
         return bfb_args_fail(c, BFB_ARGS_CONFLICT, "keyword 'contact_radius' needs 'conduction yes'");
+    if (g->stiffness_reference && !o->conduction)
+        return bfb_args_fail(c, BFB_ARGS_CONFLICT, "keyword 'stiffness_reference' needs 'conduction yes'");
     if ((g->gas || g->lens) && !o->pgp)
         return bfb_args_fail(c, BFB_ARGS_CONFLICT, "keywords 'gas_conductivity', 'lens', 'min_gap' need 'pgp yes'");
     if (o->pgp && !g->gas)
@@ -154,7 +159,7 @@ bfb_args_status bfb_heat_gran_args_parse(int narg, const char *const *arg, bfb_h
     out->every = 1;
     out->exact_pair = 1;
     out->pgp_table = out->simd = 1;
-    given_keywords g = {0, 0, 0, 0, 0};
+    given_keywords g = {0, 0, 0, 0, 0, 0};
     for (int i = 0; i < narg;) {
         const bfb_args_status s = keyword(&c, &i, out, &g);
         if (s) return s;

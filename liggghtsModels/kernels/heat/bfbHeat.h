@@ -174,6 +174,21 @@ static inline double bfb_heat_contact_factor(double ki, double kj)
     return 4.0 * ki * kj / (ki + kj);
 }
 
+/* The contact radius of a softened contact scaled to a reference stiffness: R_c' =
+ * R_c (k_n/k_ref)^(1/2).  A linear spring under a load F holds the overlap F/k_n, and
+ * R_c^2 = R* delta - delta^2/4 ~ R* delta (R* = r_i r_j/(r_i + r_j), equal spheres
+ * R* = r/2, small overlaps), so R_c ~ k_n^(-1/2) for the enduring contacts of a
+ * packed bed, where the load is the weight above, not the impact (under impact the
+ * peak overlap goes as v sqrt(m/k_n) and R_c ~ k_n^(-1/4); not this correction).
+ * LIGGGHTS's heat/gran/conduction 'area_correction' does the same for Hertz contacts
+ * with Young's modulus.  H_pp is linear in R_c in both length modes, so the factor
+ * scales the conductance; 1 when k_ref <= 0 (off) or k_n is not > 0. */
+static inline double bfb_heat_stiffness_correction(double kn, double k_ref)
+{
+    if (!(k_ref > 0.0) || !(kn > 0.0)) return 1.0;
+    return __builtin_sqrt(kn / k_ref);
+}
+
 /* H_pp = factor * L(R_c) from the contact radius. */
 static inline double bfb_heat_contact_conductance_rc_inline(double factor, double rc, int mode)
 {

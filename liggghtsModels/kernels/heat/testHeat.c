@@ -162,6 +162,27 @@ static void test_contact_radius(void)
     BFB_CHECK(bfb_heat_contact_conductance(0.0, 10.0, R, R, 1.9 * R, 0) == 0.0);
 }
 
+/* 'stiffness_reference': a static linear contact under a load F overlaps F/k_n; the
+ * corrected conductance at k_n equals the conductance at k_ref up to the small-overlap
+ * form of R_c (R_c^2 = R delta - delta^2/4), i.e. within delta/(8 R) relative. */
+static void test_stiffness_correction(void)
+{
+    const double k_ref = 1000.0, load = 1.72e-8; /* N: the weight of about one 125 um particle */
+    const double stiff[4] = {10.0, 30.0, 100.0, 300.0};
+    for (int m = 0; m < 4; ++m) {
+        const double kn = stiff[m];
+        const double corr = bfb_heat_stiffness_correction(kn, k_ref);
+        BFB_CHECK(corr == sqrt(kn / k_ref)); /* the formula itself, to the bit */
+        const double soft = bfb_heat_contact_conductance(10.0, 10.0, R, R, 2 * R - load / kn, 0) * corr;
+        const double ref = bfb_heat_contact_conductance(10.0, 10.0, R, R, 2 * R - load / k_ref, 0);
+        BFB_CHECK_CLOSE(soft, ref, load / kn / (8 * R) * 1.01 + 1e-14);
+        BFB_CHECK(fabs(soft / ref - 1.0) < 1e-3); /* these overlaps: 1.7e-9 to 1.7e-11 m */
+    }
+    BFB_CHECK(bfb_heat_stiffness_correction(10.0, 0.0) == 1.0);  /* off */
+    BFB_CHECK(bfb_heat_stiffness_correction(0.0, 1000.0) == 1.0); /* no k_n: nothing to scale */
+    BFB_CHECK(bfb_heat_stiffness_correction(1000.0, 1000.0) == 1.0);
+}
+
 static void test_pgp_against_quadrature(void)
 {
     const bfb_heat_lens lens = {0.2, 1e-4};
@@ -365,6 +386,7 @@ int main(void)
 {
     test_quadrature_itself();
     test_contact_radius();
+    test_stiffness_correction();
     test_pgp_against_quadrature();
     test_pgp_beyond_lens_and_continuity();
     test_pgp_table();
