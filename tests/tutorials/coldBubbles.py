@@ -137,9 +137,22 @@ def main():
             n_file = len(f["id"])
         drawn = [p["particles"] for p in s["panels"] if p.get("panel") == "particles"]
         anim = [f for f in s["files"] if f.startswith("particles.")]
-        check(drawn == [n_file] and os.path.isfile(os.path.join(snap, "particles_%s.png" % last)) and anim,
+        png = os.path.join(snap, "particles_%s.png" % last)
+        check(drawn == [n_file] and os.path.isfile(png) and anim,
               "bfbSnapshots: particles_%s.png with %s discs (particles.h5: %d), animation %s"
               % (last, drawn, n_file, anim))
+        if os.path.isfile(png):
+            import matplotlib
+            matplotlib.use("Agg")
+            import matplotlib.image as mpimg
+            img = mpimg.imread(png)
+            h, w = img.shape[:2]
+            # the bed: the lower quarter of the picture (the quick column is 30 mm, the bed
+            # below about 12 mm), in both panels
+            bed = img[int(0.7 * h):int(0.88 * h), :, :3]
+            check(h > 600 and w > 300 and bed.std() > 0.05,
+                  "particles_%s.png: %d x %d pixels, the bed region not uniform (pixel std %.3f)"
+                  % (last, w, h, bed.std()))
     else:
         check(False, "bfbSnapshots wrote %s (log.bfbSnapshots)" % summary)
     heave = np.ptp(h_bed[developed])
