@@ -47,7 +47,7 @@ static void write_h5(const char *dir, const char *time_name, double time, size_t
 
 int main(void)
 {
-    char dir[] = "/tmp/bfb_xdmf_test_XXXXXX";
+    char dir[] = "bfb_xdmf_test_XXXXXX"; /* in the working folder (ctest: the build tree) */
     CHECK(mkdtemp(dir) != NULL);
     char msg[1024], path[512];
     size_t times = 0, last = 0;
