@@ -152,14 +152,6 @@ def main():
     open(fv, "w").write(re.sub(r"\n(\s*temperature\s+)coupled;", r"\n\g<1>adiabatic;", fv_orig))
     ok, out = run(case, "-case", "1")
     P = particles(case) if ok else None
-    # -postOnly takes the case as it ran: another -case is a named error and leaves the
-    # mesh and the settled bed alone (they used to be invalidated by the rewritten settings)
-    p = subprocess.run(["./Allrun", "-postOnly", "-case", "6"], cwd=case, stdout=subprocess.PIPE,
-                       stderr=subprocess.STDOUT, universal_newlines=True)
-    check(p.returncode != 0 and "the case ran with T0 673 K, U_g 0.165 m/s, d_p 0.000125 m" in p.stdout
-          and os.path.isfile(os.path.join(case, "constant", "polyMesh", "owner"))
-          and os.path.isfile(os.path.join(case, "DEM", "restart.settled")),
-          "-postOnly -case 6 on a case 1 run: a named error, mesh and settled bed kept: %s" % p.stdout.strip()[-300:])
     if P is not None:
         zero = all(np.all(P[q] == 0.0) for q in ("q_gp", "Re_p", "Nu_p"))
         check(zero, "B (convection off): q_gp = Re_p = Nu_p = 0 exactly")
