@@ -15,14 +15,16 @@ add_library(bfbliggghtskernels STATIC
   kernels/args/bfbExchangeArgs.c
   kernels/args/bfbContactLsdArgs.c
   kernels/args/bfbHeatGranArgs.c
+  kernels/args/bfbNveSphereArgs.c
   kernels/contact/bfbLsdContacts.c
   kernels/exchange/bfbExchangeInputs.c
   kernels/exchange/bfbRelaxation.c
   kernels/heat/bfbHeat.c
   kernels/heat/bfbHeatPairs.c
   kernels/heat/bfbPairList.c
+  kernels/integrate/bfbSphereIntegrate.c
   kernels/restart/bfbRestartFile.c)
-target_include_directories(bfbliggghtskernels PUBLIC kernels/args kernels/contact kernels/exchange kernels/heat kernels/restart)
+target_include_directories(bfbliggghtskernels PUBLIC kernels/args kernels/contact kernels/exchange kernels/heat kernels/integrate kernels/restart)
 # Also linked into the coupling kernels (shared): the restart check serves both sides.
 set_target_properties(bfbliggghtskernels PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_link_libraries(bfbliggghtskernels PUBLIC bfbphysics m)
@@ -37,6 +39,7 @@ add_library(bfbliggghts SHARED
   styles/fix_contact_lsd.cpp
   styles/fix_bfb_exchange.cpp
   styles/fix_heat_gran_bfb.cpp
+  styles/fix_nve_sphere_bfb.cpp
   styles/pair_gran_lsd.cpp
   styles/fix_contact_history_bfb.cpp)
 target_include_directories(bfbliggghts PUBLIC launcher styles ${LIGGGHTS_INCLUDE_DIR})

@@ -162,10 +162,13 @@ def check(source, case, settings):
     if m is None:
         return None
     saved = dict(m.get("settings") or {})
+    # states saved before the settings named the contact all ran LIGGGHTS's hooke/stiffness
+    saved.setdefault("contact", "hooke/stiffness")
     wanted = dict(settings)
     if saved.pop("endTime", None) is None or saved != {k: v for k, v in wanted.items() if k != "endTime"}:
         raise StudyStateError("-state %s: case %d's state was saved with %s, not this study's %s"
-                              % (source, case, json.dumps(m.get("settings"), sort_keys=True),
+                              % (source, case, json.dumps(dict(saved, endTime=(m.get("settings") or {}).get("endTime")),
+                                                          sort_keys=True),
                                  json.dumps(settings, sort_keys=True)))
     if not m["time_s"] < settings["endTime"]:
         raise StudyStateError("-state %s: case %d's state is at t = %g s, not before this study's -endTime %g"

@@ -21,7 +21,7 @@ and .json (temporary files, then renamed).
 reports the solver's wall time, its DEM phase and LIGGGHTS's timer parts.
 
 usage: run.py --launcher build/bin/liggghtsBFB [--rounds 7] [--steps N] [--ranks 1,2] [--tune]
-              [--beds packed,fluidized] [--coupled T]"""
+              [--beds packed,fluidized] [--fluidized RESTART] [--coupled T] [--paired-from JSON]"""
 import argparse
 import json
 import os
@@ -38,6 +38,14 @@ RESULTS = os.path.join(ROOT, "benchmarks", "results")
 BED_DIR = os.path.join(ROOT, "benchmarks", "liggghts_heat_cost", "bed")
 HOOKE = 'if "1 > 0" then "pair_style gran model hooke/stiffness tangential history absolute_damping on" "pair_coeff * *"'
 LSD = 'if "1 > 0" then "pair_style gran/lsd" "pair_coeff * *"'
+# The whole DEM step as LIGGGHTS gives it (A) and as the product does (B): B also
+# integrates with fix nve/sphere/bfb, gravity in its kicks (bit-identical to fix gravity +
+# nve/sphere, liggghts_lsd_integrate).  in.setup defines fix gravity and nve/sphere.
+NVE = ('"unfix integrate" "fix gravity all gravity 9.81 vector 0.0 -1.0 0.0" '
+       '"fix integrate all nve/sphere"')
+NVE_BFB = '"unfix integrate" "unfix gravity" "fix integrate all nve/sphere/bfb gravity 9.81 vector 0.0 -1.0 0.0"'
+HOOKE_STEP = HOOKE + " " + NVE
+LSD_STEP = LSD + " " + NVE_BFB
 LSD_SCALAR = 'if "1 > 0" then "pair_style gran/lsd simd no" "pair_coeff * *"'
 PARTS = ["Pair", "Neigh", "Comm", "Outpt", "Other"]
 BEDS = {
@@ -57,7 +65,9 @@ def tuning():
             ("sort bins of 1 d (1.25e-4 m)", LSD, "atom_modify sort 1000 0.0", "atom_modify sort 1000 1.25e-4"),
             ("rebuild check every 5 steps", LSD, "neigh_modify delay 0 every 1 check yes",
              "neigh_modify delay 0 every 5 check yes"),
-            ("four contacts at a time (AVX2) against scalar", "print scalar", LSD_SCALAR, LSD)]
+            ("four contacts at a time (AVX2) against scalar", "print scalar", LSD_SCALAR, LSD),
+            ("nve/sphere/bfb with its gravity against fix gravity + nve/sphere", LSD, 'if "1 > 0" then ' + NVE,
+             'if "1 > 0" then ' + NVE_BFB)]
 
 
 def env():
@@ -125,37 +135,48 @@ def paired(launcher, bed, ranks, rounds, setup, a, b, steps=None):
     return res
 
 
-def coupled(end_time):
-    """The quick methanation tutorial with each style: {lsd: figures}."""
-    sys.path.insert(0, os.path.join(ROOT, "tests", "python"))
+def coupled_run(end_time, lsd):
+    """One run of the quick methanation tutorial with pair style hooke/stiffness (lsd 0) or
+    gran/lsd (1), in a fresh copy: its figures."""
     from bfbtest import copy_tutorial
-    out = {}
-    for lsd in (0, 1):
-        case = copy_tutorial("methanationBFB", os.path.join(tempfile.mkdtemp(prefix="bfb_dem_contact_coupled_"), "case"))
-        for script in ("in.settle", "in.liggghts"):
-            path = os.path.join(case, "DEM", script)
-            text = open(path).read()
-            open(path, "w").write(re.sub(r"^variable        lsd index [01]$", "variable        lsd index %d" % lsd, text,
-                                         flags=re.M))
-        t0 = time.time()
-        subprocess.run(["./Allrun", "-np", "2", "-endTime", repr(end_time), "-noPost"], cwd=case, check=True,
-                       env=env(), stdout=subprocess.DEVNULL)
-        wall = time.time() - t0
-        log = open(os.path.join(case, "log.bfbReactingDEMFoam")).read()
-        settle = open(os.path.join(case, "log.settle")).read()
+    case = copy_tutorial("methanationBFB", os.path.join(tempfile.mkdtemp(prefix="bfb_dem_contact_coupled_"), "case"))
+    for script in ("in.settle", "in.liggghts"):
+        path = os.path.join(case, "DEM", script)
+        text = open(path).read()
+        open(path, "w").write(re.sub(r"^variable        lsd index [01]$", "variable        lsd index %d" % lsd, text,
+                                     flags=re.M))
+    t0 = time.time()
+    subprocess.run(["./Allrun", "-np", "2", "-endTime", repr(end_time), "-noPost"], cwd=case, check=True,
+                   env=env(), stdout=subprocess.DEVNULL)
+    wall = time.time() - t0
+    log = open(os.path.join(case, "log.bfbReactingDEMFoam")).read()
+    settle = open(os.path.join(case, "log.settle")).read()
 
-        def seconds(pattern, text=log):
-            m = re.findall(pattern, text)
-            return float(m[-1]) if m else float("nan")
-        out[lsd] = dict(allrun_s=wall, clock_s=seconds(r"ClockTime = ([0-9.e+-]+) s"),
-                        dem_s=seconds(r"DEM \(LIGGGHTS\)\s*:\s*([0-9.e+-]+) s"),
-                        loop_s=seconds(r"LIGGGHTS's loop time ([0-9.e+-]+) s"),
-                        settle_loop_s=sum(float(x) for x in re.findall(r"^Loop time of ([0-9.e+-]+)", settle, re.M)))
-        for part in ("Pair", "Neigh", "Comm", "Other"):
-            out[lsd][part + "_s"] = seconds(r"%s\s*:\s*([0-9.e+-]+) s \(" % part)
-        print("coupled quick tutorial, %s: ./Allrun %.0f s, solver %.0f s, DEM %.1f s, Pair %.1f s" % (
-            "gran/lsd" if lsd else "hooke/stiffness", wall, out[lsd]["clock_s"], out[lsd]["dem_s"],
-            out[lsd]["Pair_s"]), flush=True)
+    def seconds(pattern, text=log):
+        m = re.findall(pattern, text)
+        return float(m[-1]) if m else float("nan")
+    out = dict(allrun_s=wall, clock_s=seconds(r"ClockTime = ([0-9.e+-]+) s"),
+               dem_s=seconds(r"DEM \(LIGGGHTS\)\s*:\s*([0-9.e+-]+) s"),
+               loop_s=seconds(r"LIGGGHTS's loop time ([0-9.e+-]+) s"),
+               settle_loop_s=sum(float(x) for x in re.findall(r"^Loop time of ([0-9.e+-]+)", settle, re.M)))
+    for part in ("Pair", "Neigh", "Comm", "Other"):
+        out[part + "_s"] = seconds(r"%s\s*:\s*([0-9.e+-]+) s \(" % part)
+    print("coupled quick tutorial, %s: ./Allrun %.0f s, solver %.0f s, DEM %.1f s, Pair %.1f s" % (
+        "gran/lsd" if lsd else "hooke/stiffness", wall, out["clock_s"], out["dem_s"], out["Pair_s"]), flush=True)
+    return out
+
+
+def coupled(end_time, rounds):
+    """The quick methanation tutorial with each style, alternating, rounds times:
+    {0: medians, 1: medians, "runs": [[hooke figures, lsd figures], ...]}.  A coupled run
+    is chaotic and the host shared: one run each says little."""
+    sys.path.insert(0, os.path.join(ROOT, "tests", "python"))
+    runs = [[coupled_run(end_time, lsd) for lsd in (0, 1)] for _ in range(rounds)]
+    out = {"runs": runs}
+    for lsd in (0, 1):
+        out[lsd] = {k: statistics.median(r[lsd][k] for r in runs) for k in runs[0][lsd]}
+    out["solver_ratio"] = [r[0]["clock_s"] / r[1]["clock_s"] for r in runs]
+    out["dem_ratio"] = [r[0]["dem_s"] / r[1]["dem_s"] for r in runs]
     return out
 
 
@@ -183,10 +204,24 @@ def report(results, args, coupled_runs=None, end_time=None):
              "integration, gravity) and, on 2 ranks, the wait for the slower rank."
              % (" ".join(args), time.strftime("%Y-%m-%d")), ""]
     for bed in BEDS:
+        steps = [r for r in results if r["bed"] == bed and r["kind"] == "step"]
         rows = [r for r in results if r["bed"] == bed and r["kind"] == "contact"]
+        if steps:
+            lines += ["## %s: the whole DEM step" % BEDS[bed]["label"], "",
+                      "A: LIGGGHTS's own (hooke/stiffness, fix gravity, fix nve/sphere); B: the product's (gran/lsd, "
+                      "fix nve/sphere/bfb with gravity in its kicks). Same fix contact/lsd and walls.", "",
+                      "| ranks | rounds x steps | whole step A/B | Pair A/B | Other A/B | ms/step A, B | "
+                      "particle-steps/s per core A, B |", "|---|---|---|---|---|---|---|"]
+            for r in steps:
+                pps = [r["atoms"] / (r[k] * r["ranks"]) for k in ("loop_A_s_per_step", "loop_B_s_per_step")]
+                lines.append("| %d | %d x %d | %s | %s | %s | %.3f, %.3f | %.2e, %.2e |" % (
+                    r["ranks"], r["rounds"], r["steps"], fmt_range(r["loop_ratio"]), fmt_range(r["Pair_ratio"]),
+                    fmt_range(r["Other_ratio"]) if "Other_ratio" in r else "-", 1e3 * r["loop_A_s_per_step"],
+                    1e3 * r["loop_B_s_per_step"], pps[0], pps[1]))
+            lines.append("")
         if not rows:
             continue
-        lines += ["## %s" % BEDS[bed]["label"], "",
+        lines += ["## %s: the contact alone" % BEDS[bed]["label"], "",
                   "| ranks | rounds x steps | whole step A/B | Pair A/B | Pair ms/step A, B | Other A/B | "
                   "pair share p (A) | pair speed-up 1.5x needs | whole step at the measured pair speed-up | "
                   "particle-steps/s per core A, B |",
@@ -214,8 +249,12 @@ def report(results, args, coupled_runs=None, end_time=None):
         lines.append("")
     if coupled_runs:
         h, l = coupled_runs[0], coupled_runs[1]
+        n = len(coupled_runs["runs"])
         lines += ["## The coupled quick methanation tutorial (./Allrun -np 2 -endTime %g -noPost, its settling "
-                  "included; one run each, one after the other)" % end_time, "",
+                  "included; %d runs of each, alternating; medians)" % (end_time, n), "",
+                  "Per round, hooke/stiffness's over gran/lsd's: solver wall time %s, its DEM phase %s." % (
+                      ", ".join("%.2f" % x for x in coupled_runs["solver_ratio"]),
+                      ", ".join("%.2f" % x for x in coupled_runs["dem_ratio"])), "",
                   "| | hooke/stiffness | gran/lsd | ratio |", "|---|---|---|---|"]
         for key, label in (("allrun_s", "./Allrun wall time (s)"), ("settle_loop_s", "settling, LIGGGHTS loop (s)"),
                            ("clock_s", "coupled solver wall time (s)"), ("dem_s", "its DEM phase (s)"),
@@ -235,8 +274,14 @@ def main():
     ap.add_argument("--beds", default="packed,fluidized")
     ap.add_argument("--tune", action="store_true")
     ap.add_argument("--output", default=os.path.join(RESULTS, "dem_contact"))
+    ap.add_argument("--fluidized", default=BEDS["fluidized"]["restart"],
+                    help="the fluidized bed's DEM restart (default: the quick tutorial's at 0.2 s)")
+    ap.add_argument("--coupled-rounds", type=int, default=3, help="alternating runs of each style (medians)")
+    ap.add_argument("--paired-from", default="",
+                    help="take the paired results of the beds not measured now from this earlier .json")
     ap.add_argument("--coupled", type=float, default=0.0, help="simulated time of the coupled tutorial runs (0: none)")
     a = ap.parse_args()
+    BEDS["fluidized"]["restart"] = os.path.abspath(a.fluidized)
     build_bed(a.launcher)
     beds = [b for b in a.beds.split(",") if b]
     if "fluidized" in beds and not os.path.exists(BEDS["fluidized"]["restart"]):
@@ -248,18 +293,24 @@ def main():
     results = []
     for bed in beds:
         for ranks in [int(x) for x in a.ranks.split(",")]:
-            r = paired(a.launcher, bed, ranks, a.rounds, "print hooke-vs-lsd", HOOKE, LSD, a.steps or None)
-            r.update(kind="contact", label="hooke/stiffness vs gran/lsd")
-            results.append(r)
-            print("%s, %d rank(s): whole step %s, Pair %s (%.0f s)" % (
-                bed, ranks, fmt_range(r["loop_ratio"]), fmt_range(r["Pair_ratio"]), r["wall_s"]), flush=True)
+            for kind, label, ca, cb in (("contact", "hooke/stiffness vs gran/lsd", HOOKE, LSD),
+                                        ("step", "LIGGGHTS's step vs the product's", HOOKE_STEP, LSD_STEP)):
+                r = paired(a.launcher, bed, ranks, a.rounds, "print " + kind, ca, cb, a.steps or None)
+                r.update(kind=kind, label=label)
+                results.append(r)
+                print("%s, %d rank(s), %s: whole step %s, Pair %s (%.0f s)" % (
+                    bed, ranks, label, fmt_range(r["loop_ratio"]), fmt_range(r["Pair_ratio"]), r["wall_s"]),
+                    flush=True)
         if a.tune:
             for label, setup, ca, cb in tuning():
                 r = paired(a.launcher, bed, 1, a.rounds, setup, ca, cb, a.steps or None)
                 r.update(kind="tune", label=label)
                 results.append(r)
                 print("%s, tune %s: whole step %s" % (bed, label, fmt_range(r["loop_ratio"])), flush=True)
-    coupled_runs = coupled(a.coupled) if a.coupled > 0 else None
+    if a.paired_from:
+        with open(a.paired_from) as f:
+            results += [r for r in json.load(f)["paired"] if r["bed"] not in beds]
+    coupled_runs = coupled(a.coupled, a.coupled_rounds) if a.coupled > 0 else None
     os.makedirs(RESULTS, exist_ok=True)
     atomic_write(a.output + ".json", json.dumps(dict(paired=results, coupled=coupled_runs), indent=1) + "\n")
     atomic_write(a.output + ".md", report(results, sys.argv[1:], coupled_runs, a.coupled))

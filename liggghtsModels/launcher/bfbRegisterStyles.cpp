@@ -20,6 +20,7 @@
 #include "fix_contact_history_bfb.h"
 #include "fix_contact_lsd.h"
 #include "fix_heat_gran_bfb.h"
+#include "fix_nve_sphere_bfb.h"
 #include "pair_gran_lsd.h"
 
 #include <map>
@@ -64,6 +65,7 @@ const char *const styleNames[] = {
     "fix contact/lsd",
     "fix bfb/exchange",
     "fix heat/gran/bfb",
+    "fix nve/sphere/bfb",
     "pair gran/lsd",
     "fix contacthistory (also for gran/lsd)",
     "command read_restart (checked)",
@@ -79,6 +81,7 @@ void bfbRegisterStyles(LAMMPS *lmp)
     fixes["contact/lsd"] = &createFix<FixContactLsd>;
     fixes["bfb/exchange"] = &createFix<FixBfbExchange>;
     fixes["heat/gran/bfb"] = &createFix<FixHeatGranBfb>;
+    fixes["nve/sphere/bfb"] = &createFix<FixNveSphereBfb>;
     (*lmp->force->pair_map)["gran/lsd"] = &createPair<PairGranLsd>;
     // LIGGGHTS's contact history knows only pair styles named "gran" (fix_contact_history_bfb.h)
     fixes["contacthistory"] = &createFix<FixContactHistoryBfb>;

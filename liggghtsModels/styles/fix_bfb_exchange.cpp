@@ -85,7 +85,7 @@ FixBfbExchange::FixBfbExchange(LAMMPS *lmp, int narg, char **arg)
     : Fix(lmp, narg, arg), momentum_(true), heat_(false), explicit_(false), fixedParticles_(false),
       selfIntegrate_(true),
       dragCoefficient_(0.0),
-      gasTemperature_(0.0), hA_(0.0), noiseVariance_(0.0), random_(nullptr), checkInInitialIntegrate_(false),
+      gasTemperature_(0.0), hA_(0.0), noiseVariance_(0.0), random_(nullptr), gravity_(false), acceleration_(), checkInInitialIntegrate_(false),
       fixK_(nullptr), fixU_(nullptr), fixFp_(nullptr), fixTg_(nullptr), fixHA_(nullptr),
       fixImpulse_(nullptr), fixHeat_(nullptr), fixVStart_(nullptr), fixFStart_(nullptr),
       fixMomentumCache_(nullptr), fixHeatCache_(nullptr), fixTemp_(nullptr), fixHeatFlux_(nullptr), fixCapacity_(nullptr), totalsValid_(false)
@@ -111,6 +111,8 @@ FixBfbExchange::FixBfbExchange(LAMMPS *lmp, int narg, char **arg)
         pressureForce_[k] = a.pressure_force[k];
     }
     gasTemperature_ = a.gas_temperature;
+    gravity_ = a.gravity;
+    for (int k = 0; k < 3; ++k) acceleration_[k] = a.acceleration[k];
     hA_ = a.heat_transfer_coefficient;
     noiseVariance_ = a.noise_variance;
     if (noiseVariance_ > 0.0) {
@@ -215,6 +217,11 @@ void FixBfbExchange::init()
             bfbFailAll(lmp, FLERR, "fix bfb/exchange: 'integrator explicit' only adds a force: it needs "
                               "'fix ... nve/sphere' before it");
     }
+    if (gravity_)
+        for (int f = 0; f < modify->nfix; ++f)
+            if (!std::strcmp(modify->fix[f]->style, "gravity"))
+                bfbFailAll(lmp, FLERR, std::string("fix bfb/exchange: it has 'gravity' and fix ") + modify->fix[f]->id +
+                                           " (gravity) adds the weight too: use one of them");
     if (heat_) {
         for (int f = me + 1; f < modify->nfix; ++f)
             if (!std::strncmp(modify->fix[f]->style, "heat/gran", 9))
@@ -394,6 +401,7 @@ void FixBfbExchange::post_force(int)
             const double dt = update->dt;
             for (int i = 0; i < nlocal; ++i) {
                 if (!(mask[i] & groupbit)) continue;
+                if (gravity_) addWeight(atom->rmass[i], f[i]);
                 for (int k = 0; k < 3; ++k) {
                     const double drag = K[i] * (u[i][k] - v[i][k]);
                     f[i][k] += fp[i][k] + drag;
@@ -404,9 +412,18 @@ void FixBfbExchange::post_force(int)
             double *const f0 = f[0];
             const double *const fp0 = fp[0];
             const int bit = groupbit;
-            for (int i = 0; i < nlocal; ++i)
-                if (mask[i] & bit)
-                    for (int k = 0; k < 3; ++k) f0[3 * i + k] += fp0[3 * i + k];
+            if (gravity_) {
+                const double *const rmass = atom->rmass;
+                for (int i = 0; i < nlocal; ++i)
+                    if (mask[i] & bit) {
+                        addWeight(rmass[i], f0 + 3 * i);
+                        for (int k = 0; k < 3; ++k) f0[3 * i + k] += fp0[3 * i + k];
+                    }
+            } else {
+                for (int i = 0; i < nlocal; ++i)
+                    if (mask[i] & bit)
+                        for (int k = 0; k < 3; ++k) f0[3 * i + k] += fp0[3 * i + k];
+            }
         }
     }
     if (heat_) {
@@ -463,8 +480,23 @@ void FixBfbExchange::final_integrate()
     }
 }
 
+void FixBfbExchange::addWeight(double mass, double *f) const
+{
+    // As fix gravity's post_force: f += m a, a = g times the unit vector.
+    f[0] += mass * acceleration_[0];
+    f[1] += mass * acceleration_[1];
+    f[2] += mass * acceleration_[2];
+}
+
 void FixBfbExchange::setup(int)
 {
+    // The weight at setup too, as fix gravity adds it (its setup calls its post_force).
+    if (gravity_) {
+        double **f = atom->f;
+        const int *mask = atom->mask;
+        for (int i = 0; i < atom->nlocal; ++i)
+            if (mask[i] & groupbit) addWeight(atom->rmass[i], f[i]);
+    }
     // A held bed is at rest, whatever velocities a restart file brought along.
     if (!fixedParticles_) return;
     double **v = atom->v, **omega = atom->omega;

@@ -4,7 +4,7 @@
  *   fix ID group bfb/exchange [momentum yes|no] [heat yes|no] [integrator exact|explicit]
  *       [drag_coefficient K] [gas_velocity ux uy uz] [pressure_force fx fy fz]
  *       [gas_temperature T] [hA value] [noise <velocity variance, m2/s2> <seed>]
- *       [particles moving|fixed]
+ *       [particles moving|fixed] [gravity <g (m/s2)> vector <x> <y> <z>]
  *
  * 'noise': the seed goes to LIGGGHTS's Park-Miller generator, rank r drawing from seed + r;
  * it must be a prime in 10007..2147483646 - (ranks - 1) (LIGGGHTS's own rule, checked
@@ -38,6 +38,10 @@
  * packed beds): the particles are set at rest and the impulse is K u dt.
  * Heat: define it after the heat fixes (heat/gran/...); it adds to heatFlux the flow that
  * makes the explicit temperature update exact for m c dT/dt = hA (T_g - T) + q_other.
+ * 'gravity': the weight m g is added to f in this fix's post_force pass, before the
+ * pressure force, in place of a 'fix gravity' (which it refuses: the weight would count
+ * twice).  The same bits as 'fix gravity' defined just before this fix (a coupled script's
+ * order), one pass over the atoms fewer; as fix gravity, it also adds the weight at setup.
  * What is switched off allocates nothing and costs nothing per step. */
 #ifndef BFB_FIX_BFB_EXCHANGE_H
 #define BFB_FIX_BFB_EXCHANGE_H
@@ -101,6 +105,9 @@ private:
     double dragCoefficient_, gasVelocity_[3], pressureForce_[3], gasTemperature_, hA_;
     double noiseVariance_; // m2/s2 per component; 0: no stochastic forcing
     class RanPark *random_;
+    bool gravity_;           // 'gravity': the weight added in post_force
+    double acceleration_[3]; // m/s2
+    void addWeight(double mass, double *f) const;
     // The per-atom inputs change only between runs (the coupling writes them before its
     // 'run N pre no post no', scripts with 'set ... property/atom'): they are checked once,
     // in the first callback of each run's first step, before anything integrates them.

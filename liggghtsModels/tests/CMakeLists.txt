@@ -12,11 +12,12 @@ bfb_kernel_test(testHeatPairs heat/testHeatPairs.c liggghts_heat_pairs)
 bfb_kernel_test(testRestartFile restart/testRestartFile.c liggghts_restart_file)
 bfb_kernel_test(testFixArgs args/testFixArgs.c liggghts_fix_args)
 bfb_kernel_test(testLsdContacts contact/testLsdContacts.c liggghts_lsd_contacts)
+bfb_kernel_test(testSphereIntegrate integrate/testSphereIntegrate.c liggghts_sphere_integrate)
 bfb_kernel_test(testExchangeInputs exchange/testExchangeInputs.c liggghts_exchange_inputs)
 
 # Real LIGGGHTS runs through liggghtsBFB (Debian's python3 with numpy reads the output).
 set(BFB_LIGGGHTS_EXE /usr/bin/liggghts CACHE FILEPATH "Debian's LIGGGHTS, the reference for liggghtsBFB")
-foreach(check headon wall oblique guard plain mpi equivalent history)
+foreach(check headon wall oblique guard plain mpi equivalent history integrate)
   bfb_add_test(NAME liggghts_lsd_${check} LABEL integration
     COMMAND ${BFB_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/collisions.py ${check}
             --launcher $<TARGET_FILE:liggghtsBFB> --liggghts ${BFB_LIGGGHTS_EXE}
@@ -55,7 +56,8 @@ set(BFB_FUZZ_RUNNER ${PROJECT_SOURCE_DIR}/tests/python/run_fuzz.py)
 if(BFB_CLANG)
   set(ARGS_DIR ${CMAKE_CURRENT_SOURCE_DIR}/../kernels/args)
   set(ARGS_FUZZ_SRC ${ARGS_DIR}/fuzzFixArgs.c ${ARGS_DIR}/bfbFixArgs.c ${ARGS_DIR}/bfbExchangeArgs.c
-                    ${ARGS_DIR}/bfbContactLsdArgs.c ${ARGS_DIR}/bfbHeatGranArgs.c)
+                    ${ARGS_DIR}/bfbContactLsdArgs.c ${ARGS_DIR}/bfbHeatGranArgs.c
+                    ${ARGS_DIR}/bfbNveSphereArgs.c)
   set(ARGS_FUZZ_BIN ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}/liggghts_fuzz_fix_args)
   add_custom_command(OUTPUT ${ARGS_FUZZ_BIN}
     COMMAND ${BFB_CLANG} -std=c11 -g -O1 -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined

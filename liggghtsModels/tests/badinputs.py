@@ -1,10 +1,11 @@
 #!/usr/bin/python3
-"""Bad inputs to the three styles through liggghtsBFB, with stdout redirected to a file
+"""Bad inputs to the styles through liggghtsBFB, with stdout redirected to a file
 (fully buffered: what an abort loses is lost here too), serial and some under mpirun -np 2.
 
 usage: badinputs.py tally --launcher PATH [--workdir DIR]
 
-The styles: fix bfb/exchange, fix contact/lsd, pair_style gran/lsd and fix heat/gran/bfb.
+The styles: fix bfb/exchange, fix nve/sphere/bfb, fix contact/lsd, pair_style gran/lsd and fix
+heat/gran/bfb.
 
 Each case is a script that must stop with a non-zero exit and an ERROR line in the output
 file that holds the words expected (the fix's name, the keyword or property at fault).
@@ -86,6 +87,11 @@ def exchange_cases():
         ("noise 1e-4 15485863 momentum no heat yes", ["'noise' needs 'momentum yes'"]),
         ("particles fixed noise 1e-4 15485863", ["'particles fixed'", "'noise'"]),
         ("heat yes", ["'heat yes' needs a heat fix"]),
+        ("gravity 9.81 vector 0 -1", ["'gravity' needs 5 value(s)"]),
+        ("gravity 9.81 vector 0 0 0", ["'gravity'", "non-zero length"]),
+        ("gravity 9.81 direction 0 -1 0", ["'gravity'", "vector <x>"]),
+        ("gravity 9.81 vector 0 -1 0", ["'gravity'", "fix gravity", "use one of them"]),
+        ("particles fixed gravity 9.81 vector 0 -1 0", ["'gravity'", "moving particles"]),
     ]]
     explicit = dict(EXCHANGE_VARS, integrator="explicit")
     cases += [
@@ -116,6 +122,24 @@ def exchange_cases():
     ]]
     cases.append(per_atom("bfbDragCoefficient nan", ["bfbDragCoefficient"], variables=explicit))
     return cases
+
+
+def integrator_cases():
+    """fix nve/sphere/bfb: its arguments, and its gravity with another source of weight."""
+    nve = "fix             integrate all nve/sphere\n"
+
+    def fix(args, words, drop=""):
+        script = replaced("in.exchangeMomentum", nve, "fix             integrate all nve/sphere/bfb %s\n" % args)
+        return (args, script.replace(drop, "") if drop else script, EXCHANGE_VARS, ["nve/sphere/bfb"] + words)
+    gravity = "fix             gravity all gravity ${g} vector 0.0 -1.0 0.0\n"
+    return [fix(a, w, d) for a, w, d in [
+        ("update dipole", ["unknown keyword 'update'", "gravity"], ""),
+        ("gravity -9.81 vector 0 -1 0", ["'gravity'", "non-negative"], ""),
+        ("gravity 9.81 vector 0 -1 nan", ["'vector'", "nan"], ""),
+        ("gravity 9.81", ["'gravity' needs 5 value(s)"], ""),
+        ("gravity 9.81 vector 0 -1 0", ["fix gravity", "adds the weight too"], ""),
+        ("gravity 9.81 vector 0 -1 0", ["fix exch (bfb/exchange)", "integrates the particles itself"], gravity),
+    ]]
 
 
 def contact_cases():
@@ -263,7 +287,8 @@ def run_case(a, label, script, variables, ranks):
 
 
 def tally(a):
-    cases = [c + (1,) if len(c) == 4 else c for c in exchange_cases() + contact_cases() + pair_cases() + heat_cases()]
+    cases = [c + (1,) if len(c) == 4 else c for c in exchange_cases() + integrator_cases() + contact_cases() + pair_cases() +
+                                                       heat_cases()]
     cases += [c[:4] + (2,) for c in mpi_cases()]
     counts = collections.Counter()
     for label, script, variables, words, ranks in cases:

@@ -2,7 +2,7 @@
 """Integration tests of fix contact/lsd and the liggghtsBFB launcher: real LIGGGHTS runs.
 
 usage: collisions.py <check> --launcher PATH [--liggghts PATH] [--workdir DIR]
-checks: headon wall oblique guard plain mpi equivalent
+checks: headon wall oblique guard plain mpi equivalent history integrate
 
 headon, oblique and mpi run each case with both contact styles under fix contact/lsd:
 LIGGGHTS's 'pair_style gran model hooke/stiffness' (contact=hooke) and our 'pair_style
@@ -299,9 +299,43 @@ def history(a):
     check(dvz > 1e-2, "history: the tangential spring matters (without friction vz1 ends %.1f%% apart)" % (100 * dvz))
 
 
+def integrate(a):
+    """The weight given by fix nve/sphere/bfb or fix bfb/exchange ('gravity') against
+    LIGGGHTS's fix gravity, on the dense, rattling bed (gravity off the axes, so that its
+    unit vector is rounded): every particle's final state identical to the last bit.
+    nve/sphere/bfb against nve/sphere (with its own gravity and with fix gravity), serial,
+    on 2 ranks re-neighbouring every step, gran/lsd and hooke/stiffness; bfb/exchange in a
+    uniform gas (drag, pressure force) with its gravity against fix gravity, its exact
+    integrator and its explicit one (over nve/sphere)."""
+    cases = (("gran/lsd", dict(steps=3000, contact="lsd"), 1, (("nve", 0), ("bfb", 1), ("bfbForce", 2))),
+             ("gran/lsd, 2 ranks, re-neighbouring every step", dict(steps=3000, contact="lsd", check="no"), 2,
+              (("nve", 0), ("bfb", 1), ("bfbForce", 2))),
+             ("hooke/stiffness", dict(steps=1500, contact="hooke"), 1, (("nve", 0), ("bfb", 1), ("bfbForce", 2))),
+             ("bfb/exchange exact, gran/lsd", dict(steps=3000, contact="lsd"), 1, (("fix gravity", 3), ("bfb", 4))),
+             ("bfb/exchange exact, 2 ranks", dict(steps=3000, contact="lsd", check="no"), 2,
+              (("fix gravity", 3), ("bfb", 4))),
+             ("bfb/exchange explicit", dict(steps=3000, contact="lsd"), 1, (("fix gravity", 5), ("bfb", 6))))
+    labels = {"bfb": "its own gravity", "bfbForce": "fix gravity"}
+    for label, variables, ranks, variants in cases:
+        states = {}
+        for integrator, number in variants:
+            wd = tempfile.mkdtemp(dir=a.workdir, prefix="integrate_%d_" % number)
+            run(a, a.launcher, wd, dict(variables, integrator=number), "in.denseBed", np_ranks=ranks)
+            states[integrator] = np.loadtxt(os.path.join(wd, "bed.dump"), skiprows=9)
+        reference = states[variants[0][0]]
+        moving = np.max(np.abs(reference[:, 4:7]))
+        for integrator, _ in variants[1:]:
+            differing = int(np.sum(np.any(states[integrator] != reference, axis=1)))
+            check(differing == 0 and moving > 1e-5 and reference.shape[0] == 306,
+                  "integrate, %s: %s, %d particles, %d steps, speeds up to %.1e m/s: %d particles differ from "
+                  "fix gravity's" % (label, labels.get(integrator, "its gravity"), len(reference),
+                                     variables["steps"], moving, differing))
+
+
 def main():
     run_check_from_command_line({"headon": headon, "wall": wall, "oblique": oblique, "guard": guard, "plain": plain, "mpi": mpi,
-                                 "equivalent": equivalent, "history": history}, "bfb_collisions_")
+                                 "equivalent": equivalent, "history": history,
+                                 "integrate": integrate}, "bfb_collisions_")
 
 
 if __name__ == "__main__":

@@ -17,7 +17,8 @@
   - the killed case's state saved (-saveState: an archive of its latest complete time and
     the analysis of the times before it), restored in a new study folder (-state) as on
     another machine, resumes and ends within the same tolerance; a state of other
-    settings is a named error, as is a second driver on a case in use.
+    settings is a named error, as is a second driver on a case in use, and folders of the
+    other contact style (-contact).
 usage: studyDriver.py [--keep DIR]"""
 import argparse
 import json
@@ -48,7 +49,8 @@ def driver(args, **kw):
 def bad_options(work):
     out = os.path.join(work, "bad")
     for args, named in ((["-cases", "1,8"], "-cases"), (["-average", "0.3:0.5"], "-average"),
-                        (["-average", "0.3:0.35"], "-writeInterval"), (["-jobs", "4", "-np", "2"], "-jobs")):
+                        (["-average", "0.3:0.35"], "-writeInterval"), (["-jobs", "4", "-np", "2"], "-jobs"),
+                        (["-contact", "hertz"], "-contact")):
         p = driver(args + ["-out", out])
         check(p.returncode == 2 and named in p.stdout and not os.path.exists(out),
               "Allrun-study %s: a named error (%s) before anything runs: %s"
@@ -102,6 +104,13 @@ def run_two_cases(work):
     p = driver(["-cases", "1,4", "-jobs", "2"] + SHORT + ["-out", study])
     check(p.returncode == 0 and p.stdout.count("not run again") == 2 and stats_of(study) == first,
           "run again: both cases finished earlier, not run again; the same statistics")
+    # the other contact style on these folders: a named error, nothing run again or lost
+    p = driver(["-cases", "1,4", "-jobs", "2", "-contact", "hooke/stiffness"] + SHORT + ["-out", study])
+    check(p.returncode == 2 and "runs the contact gran/lsd" in p.stdout and stats_of(study) == first,
+          "-contact hooke/stiffness on folders that ran gran/lsd: a named error (%s)"
+          % (p.stdout.strip().splitlines()[-1] if p.stdout.strip() else "no output"))
+    settings = json.load(open(os.path.join(study, "case1", "study.finished")))
+    check(settings.get("contact") == "gran/lsd", "a case's settings name its contact (%s)" % settings.get("contact"))
     # carried over: only DIR/cases/ (the summaries) in a new study folder
     carried = os.path.join(work, "carried")
     shutil.copytree(os.path.join(study, "cases"), os.path.join(carried, "cases"))
@@ -170,6 +179,10 @@ def kill_and_resume(work, uninterrupted):
     p = driver(["-cases", "1"] + other + ["-out", os.path.join(work, "wrong"), "-state", saved])
     check(p.returncode == 2 and "state was saved with" in p.stdout and not os.path.exists(os.path.join(work, "wrong")),
           "a state of other settings (-writeInterval 0.00025): a named error before anything runs")
+    p = driver(["-cases", "1", "-contact", "hooke/stiffness"] + SHORT + ["-out", os.path.join(work, "wrong"),
+                                                                         "-state", saved])
+    check(p.returncode == 2 and "hooke/stiffness" in p.stdout and not os.path.exists(os.path.join(work, "wrong")),
+          "a state of the other contact style: a named error before anything runs")
     restored = os.path.join(work, "restored")
     p = driver(["-cases", "1"] + SHORT + ["-out", restored, "-state", saved])
     lines = [x for x in p.stdout.splitlines() if "restored from" in x or "resuming from" in x]

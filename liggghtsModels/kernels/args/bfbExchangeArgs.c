@@ -6,7 +6,7 @@
 #include <string.h>
 
 static const char *const allowed =
-    "momentum heat integrator drag_coefficient gas_velocity pressure_force gas_temperature hA noise particles";
+    "momentum heat integrator drag_coefficient gas_velocity pressure_force gas_temperature hA noise particles gravity";
 
 static const bfb_args_range non_negative_k = {0.0, HUGE_VAL, 0, "a non-negative number (kg/s)", ""};
 static const bfb_args_range non_negative_ha = {0.0, HUGE_VAL, 0, "a non-negative number (W/K)", ""};
@@ -71,6 +71,9 @@ static bfb_args_status keyword(const bfb_args_cursor *c, int *i, int ranks, int 
             s = bfb_args_number(c, key, arg[*i + 1], &non_negative_variance, &o->noise_variance);
         if (!s) s = seed_word(c, arg[*i + 2], ranks, tolerant, &o->seed);
         *i += 3;
+    } else if (!strcmp(key, "gravity")) {
+        if (!(s = bfb_args_gravity(c, *i, 3, o->acceleration))) o->gravity = 1;
+        *i += 6;
     } else {
         char shown[BFB_ARGS_SHOWN_SIZE];
         s = bfb_args_fail(c, BFB_ARGS_UNKNOWN_KEYWORD, "unknown keyword '%s'; allowed: %s", bfb_args_shown(key, shown),
@@ -90,6 +93,9 @@ static bfb_args_status consistent(const bfb_args_cursor *c, const bfb_exchange_a
     if (o->fixed_particles && (o->explicit_integrator || noise))
         return bfb_args_fail(c, BFB_ARGS_CONFLICT,
                              "'particles fixed' takes neither 'integrator explicit' nor 'noise' (with a variance > 0)");
+    if (o->gravity && (!o->momentum || o->fixed_particles))
+        return bfb_args_fail(c, BFB_ARGS_CONFLICT, "keyword 'gravity' needs 'momentum yes' and moving particles "
+                                                   "(a held bed takes no weight)");
     return BFB_ARGS_OK;
 }
 

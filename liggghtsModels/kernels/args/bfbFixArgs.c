@@ -156,3 +156,28 @@ void bfb_park_seed_rule(int ranks, int tolerant, char *text, size_t size)
     if (tolerant) snprintf(text, size, "a whole number in 1..%ld", largest_seed(ranks));
     else snprintf(text, size, "a prime number in 10007..%ld", largest_seed(ranks));
 }
+
+static const bfb_args_range gravity_magnitude = {0.0, HUGE_VAL, 0, "a non-negative number (m/s2)", ""};
+static const bfb_args_range gravity_component = {-HUGE_VAL, HUGE_VAL, 0, "a number", ""};
+
+/* 'gravity <g> vector <x> <y> <z>' at arg[i]: a = g (x, y, z)/|(x, y, z)|, as fix gravity
+ * sets its acceleration (the unit vector first, then times g). */
+bfb_args_status bfb_args_gravity(const bfb_args_cursor *c, int i, int dimension, double acceleration[3])
+{
+    const char *const *arg = c->arg;
+    bfb_args_status s = bfb_args_need(c, i, 5, "<g (m/s2)> vector <x> <y> <z>");
+    double g = 0.0, d[3] = {0.0, 0.0, 0.0};
+    if (!s) s = bfb_args_number(c, "gravity", arg[i + 1], &gravity_magnitude, &g);
+    if (!s && strcmp(arg[i + 2], "vector"))
+        s = bfb_args_fail(c, BFB_ARGS_BAD_VALUE, "use 'gravity <g (m/s2)> vector <x> <y> <z>' (keyword 'gravity')");
+    for (int k = 0; k < 3 && !s; ++k) s = bfb_args_number(c, "vector", arg[i + 3 + k], &gravity_component, &d[k]);
+    if (s) return s;
+    if (dimension == 2) d[2] = 0.0;
+    const double length = sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+    if (!(length > 0.0) || !isfinite(length))
+        return bfb_args_fail(c, BFB_ARGS_BAD_VALUE, "keyword 'gravity' needs a direction 'vector <x> <y> <z>' of "
+                                                    "finite, non-zero length%s",
+                             dimension == 2 ? " in the x-y plane (a 2-D run)" : "");
+    for (int k = 0; k < 3; ++k) acceleration[k] = g * (d[k] / length);
+    return BFB_ARGS_OK;
+}

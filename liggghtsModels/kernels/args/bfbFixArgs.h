@@ -63,6 +63,8 @@ typedef struct {
     double heat_transfer_coefficient; /* hA, W/K, default 0 */
     double noise_variance;            /* m2/s2 per component; 0: no noise */
     int seed;                         /* the noise's seed (valid), 0 if 'noise' is not given */
+    int gravity;                      /* 'gravity <g> vector <x> <y> <z>' given */
+    double acceleration[3];           /* m/s2, as fix gravity computes it (3-D) */
 } bfb_exchange_args;
 
 /* ranks: MPI ranks of the run; seed_tolerant: LIGGGHTS runs with -seedtolerant. */
@@ -110,6 +112,16 @@ typedef struct {
 
 bfb_args_status bfb_heat_gran_args_parse(int narg, const char *const *arg, bfb_heat_gran_args *out,
                                          char *message, size_t size);
+
+/* ---- fix nve/sphere/bfb ---------------------------------------------------------------- */
+typedef struct {
+    int gravity;            /* 'gravity <g> vector <x> <y> <z>' given */
+    double acceleration[3]; /* m/s2: g times the unit vector, as fix gravity computes it */
+} bfb_nve_sphere_args;
+
+/* dimension: the run's (2 or 3); in 2-D the vector's z is ignored, as fix gravity does. */
+bfb_args_status bfb_nve_sphere_args_parse(int narg, const char *const *arg, int dimension, bfb_nve_sphere_args *out,
+                                          char *message, size_t size);
 
 #ifdef __cplusplus
 }

@@ -42,6 +42,10 @@ bfb_args_status bfb_args_choice(const bfb_args_cursor *c, const char *key, const
                                 const char *second, int *which);
 bfb_args_status bfb_args_name(const bfb_args_cursor *c, const char *key, const char *word,
                               char name[BFB_ARGS_NAME_SIZE]);
+/* 'gravity <g> vector <x> <y> <z>' at arg[i] (fix nve/sphere/bfb, fix bfb/exchange):
+ * acceleration = g (x, y, z)/|(x, y, z)| (m/s2), as fix gravity sets it (the unit vector
+ * first, then times g); in 2-D (dimension 2) z is ignored, as fix gravity does. */
+bfb_args_status bfb_args_gravity(const bfb_args_cursor *c, int i, int dimension, double acceleration[3]);
 /* A decimal whole number in lo..hi, digits only (an optional leading '-'), 1; else 0. */
 int bfb_args_whole_number(const char *word, long lo, long hi, long *x);
 

@@ -1,7 +1,7 @@
 /* libFuzzer target for the fix argument parsers (bfbFixArgs.h).
  * Input: a selector byte b, then the words, split at NUL bytes and blanks (empty words
- * kept: a quoted "" is one).  b % 3 picks the parser (bfb/exchange, contact/lsd,
- * heat/gran/bfb); ntypes = 1 + (b / 3) % 4, ranks = 1 + (b / 12) % 4, -seedtolerant if
+ * kept: a quoted "" is one).  b % 4 picks the parser (bfb/exchange, contact/lsd,
+ * heat/gran/bfb, nve/sphere/bfb in 3-D, or 2-D if (b / 48) % 2); ntypes = 1 + (b / 3) % 4, ranks = 1 + (b / 12) % 4, -seedtolerant if
  * (b / 48) % 2.  The harness asserts the contract: a status of the enum, an error
  * message that starts with the fix's name and fits its buffer (also a short one, where it
  * is cut), none on success; on success the values in their documented ranges; the same
@@ -40,6 +40,8 @@ static void exchange_ranges(const bfb_exchange_args *a, int ranks, int tolerant)
     require(bfb_exchange_temperature_ok(a->gas_temperature));
     require(a->heat_transfer_coefficient >= 0.0 && isfinite(a->heat_transfer_coefficient));
     require(a->noise_variance >= 0.0 && isfinite(a->noise_variance));
+    for (int k = 0; k < 3; ++k) require(isfinite(a->acceleration[k]) && (a->gravity || a->acceleration[k] == 0.0));
+    if (a->gravity) require(a->momentum && !a->fixed_particles);
     if (a->noise_variance > 0.0) {
         require(a->momentum && !a->explicit_integrator && !a->fixed_particles);
         require(a->seed >= 1 && (long)a->seed + ranks - 1 <= 2147483646L);
@@ -70,6 +72,13 @@ static void heat_ranges(const bfb_heat_gran_args *a)
     if (a->radiation && a->tenv_mode == BFB_ARGS_TENV_ATOM) require(a->tenv_atom[0] != '\0');
 }
 
+static void nve_ranges(const bfb_nve_sphere_args *a, int dimension)
+{
+    for (int k = 0; k < 3; ++k) require(isfinite(a->acceleration[k]));
+    if (!a->gravity) require(a->acceleration[0] == 0.0 && a->acceleration[1] == 0.0 && a->acceleration[2] == 0.0);
+    if (dimension == 2) require(a->acceleration[2] == 0.0);
+}
+
 /* One parse into out with a message buffer of exactly size bytes (NULL for 0). */
 static int parse(int which, int n, const char *const *w, int ntypes, int ranks, int tolerant, void *out, size_t size,
                  char *copy)
@@ -78,8 +87,10 @@ static int parse(int which, int n, const char *const *w, int ntypes, int ranks, 
     int status;
     if (which == 0) status = bfb_exchange_args_parse(n, w, ranks, tolerant, out, message, size);
     else if (which == 1) status = bfb_contact_lsd_args_parse(n, w, ntypes, out, message, size);
-    else status = bfb_heat_gran_args_parse(n, w, out, message, size);
-    static const char *const prefix[3] = {"fix bfb/exchange: ", "fix contact/lsd: ", "fix heat/gran/bfb: "};
+    else if (which == 2) status = bfb_heat_gran_args_parse(n, w, out, message, size);
+    else status = bfb_nve_sphere_args_parse(n, w, tolerant ? 2 : 3, out, message, size);
+    static const char *const prefix[4] = {"fix bfb/exchange: ", "fix contact/lsd: ", "fix heat/gran/bfb: ",
+                                          "fix nve/sphere/bfb: "};
     if (message) check_message(status, message, size, prefix[which]);
     if (copy && message) strcpy(copy, message);
     free(message);
@@ -89,7 +100,7 @@ static int parse(int which, int n, const char *const *w, int ntypes, int ranks, 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 {
     if (size < 1) return 0;
-    const int b = data[0], which = b % 3, ntypes = 1 + (b / 3) % 4, ranks = 1 + (b / 12) % 4, tolerant = (b / 48) % 2;
+    const int b = data[0], which = b % 4, ntypes = 1 + (b / 3) % 4, ranks = 1 + (b / 12) % 4, tolerant = (b / 48) % 2;
     char *text = malloc(size); /* the words, each NUL-terminated */
     memcpy(text, data + 1, size - 1);
     text[size - 1] = '\0';
@@ -107,6 +118,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         bfb_exchange_args e;
         bfb_contact_lsd_args c;
         bfb_heat_gran_args h;
+        bfb_nve_sphere_args v;
     } first, second;
     char message[BFB_ARGS_MESSAGE_SIZE], again[BFB_ARGS_MESSAGE_SIZE];
     const int status = parse(which, n, w, ntypes, ranks, tolerant, &first, sizeof message, message);
@@ -128,9 +140,12 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         }
         bfb_contact_lsd_args_free(&first.c);
         bfb_contact_lsd_args_free(&second.c);
-    } else {
+    } else if (which == 2) {
         require(!memcmp(&first.h, &second.h, sizeof first.h));
         if (status == BFB_ARGS_OK) heat_ranges(&first.h);
+    } else {
+        require(!memcmp(&first.v, &second.v, sizeof first.v));
+        if (status == BFB_ARGS_OK) nve_ranges(&first.v, tolerant ? 2 : 3);
     }
     free(text);
     return 0;

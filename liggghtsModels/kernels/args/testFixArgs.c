@@ -43,6 +43,14 @@ static int heat(const char *line, bfb_heat_gran_args *a)
     return bfb_heat_gran_args_parse(n, w, a, message, sizeof message);
 }
 
+static int nve(const char *line, int dimension, bfb_nve_sphere_args *a)
+{
+    char storage[512];
+    const char *w[MAX_WORDS];
+    const int n = split(line, storage, sizeof storage, w);
+    return bfb_nve_sphere_args_parse(n, w, dimension, a, message, sizeof message);
+}
+
 /* The message holds every one of the words (NULL-terminated). */
 static int says(const char *prefix, const char *a, const char *b)
 {
@@ -199,11 +207,44 @@ static void heat_parser(void)
     BFB_CHECK(heat("initial_temperature", &a) == BFB_ARGS_MISSING_VALUE);
 }
 
+static void exchange_gravity(void)
+{
+    bfb_exchange_args a;
+    BFB_CHECK(exchange("drag_coefficient 1e-7", 1, 0, &a) == BFB_ARGS_OK && !a.gravity);
+    BFB_CHECK(exchange("drag_coefficient 1e-7 gravity 9.81 vector 0 -1 0", 1, 0, &a) == BFB_ARGS_OK && a.gravity);
+    BFB_CHECK(a.acceleration[1] == -9.81 && a.acceleration[0] == 0.0 && a.drag_coefficient == 1e-7);
+    BFB_CHECK(exchange("gravity 9.81 vector 0 -1 0 momentum no heat yes", 1, 0, &a) == BFB_ARGS_CONFLICT);
+    BFB_CHECK(says("fix bfb/exchange: ", "'gravity'", "moving particles"));
+    BFB_CHECK(exchange("particles fixed gravity 9.81 vector 0 -1 0", 1, 0, &a) == BFB_ARGS_CONFLICT);
+    BFB_CHECK(exchange("gravity 9.81 vector 0 0 0", 1, 0, &a) == BFB_ARGS_BAD_VALUE && says("fix bfb/exchange: ", "non-zero", NULL));
+    BFB_CHECK(exchange("gravity 9.81 vector 0 -1", 1, 0, &a) == BFB_ARGS_MISSING_VALUE);
+}
+
+static void nve_parser(void)
+{
+    bfb_nve_sphere_args a;
+    BFB_CHECK(nve("", 3, &a) == BFB_ARGS_OK && !a.gravity && a.acceleration[1] == 0.0);
+    BFB_CHECK(nve("gravity 9.81 vector 0.0 -1.0 0.0", 3, &a) == BFB_ARGS_OK && a.gravity);
+    BFB_CHECK(a.acceleration[0] == 0.0 && a.acceleration[1] == -9.81 && a.acceleration[2] == 0.0);
+    BFB_CHECK(nve("gravity 2 vector 3 0 4", 3, &a) == BFB_ARGS_OK && a.acceleration[0] == 2 * (3 / 5.0));
+    BFB_CHECK(a.acceleration[2] == 2 * (4 / 5.0));
+    BFB_CHECK(nve("gravity 2 vector 3 0 4", 2, &a) == BFB_ARGS_OK && a.acceleration[0] == 2.0 && a.acceleration[2] == 0.0);
+    BFB_CHECK(nve("gravity 9.81 vector 0 0 0", 3, &a) == BFB_ARGS_BAD_VALUE && says("fix nve/sphere/bfb: ", "non-zero", NULL));
+    BFB_CHECK(nve("gravity 9.81 vector 0 0 1", 2, &a) == BFB_ARGS_BAD_VALUE && says("fix", "x-y plane", NULL));
+    BFB_CHECK(nve("gravity -9.81 vector 0 -1 0", 3, &a) == BFB_ARGS_BAD_VALUE && says("fix", "'gravity'", "-9.81"));
+    BFB_CHECK(nve("gravity 9.81 direction 0 -1 0", 3, &a) == BFB_ARGS_BAD_VALUE && says("fix", "vector <x>", NULL));
+    BFB_CHECK(nve("gravity 9.81 vector 0 -1", 3, &a) == BFB_ARGS_MISSING_VALUE && says("fix nve/sphere/bfb: ", "'gravity'", NULL));
+    BFB_CHECK(nve("gravity 9.81 vector 0 nan 0", 3, &a) == BFB_ARGS_BAD_VALUE);
+    BFB_CHECK(nve("update dipole", 3, &a) == BFB_ARGS_UNKNOWN_KEYWORD && says("fix nve/sphere/bfb: ", "'update'", "gravity"));
+}
+
 int main(void)
 {
     seeds();
     exchange_parser();
     contact_parser();
     heat_parser();
+    nve_parser();
+    exchange_gravity();
     return bfb_check_summary("testFixArgs");
 }
