@@ -17,6 +17,9 @@ bfb_add_test(NAME tutorial_time_average LABEL unit
 # The study's per-case series and statistics on a constructed case (bfbStudyStats.py)
 bfb_add_test(NAME tutorial_study_stats LABEL unit
   COMMAND ${BFB_PYTHON} ${PROJECT_SOURCE_DIR}/tutorials/tests/studyStats.py)
+# A setting's error against a reference, statistic by statistic, with its verdict (bfbStudyCompare.py)
+bfb_add_test(NAME tutorial_study_compare LABEL unit
+  COMMAND ${BFB_PYTHON} ${PROJECT_SOURCE_DIR}/tutorials/tests/studyCompare.py)
 bfb_add_test(NAME tutorial_time_average_coverage LABEL unit
   COMMAND ${BFB_PYTHON} ${PROJECT_SOURCE_DIR}/tutorials/tests/timeAverageCoverage.py)
 
