@@ -94,16 +94,22 @@ def compare(reference, setting, cases=None):
 
 
 def table(rows, reference_label, setting_label):
-    out = ["| case | statistic | %s | %s | difference | 95%% interval | tolerance | verdict |"
-           % (reference_label, setting_label), "|---|---|---|---|---|---|---|---|"]
+    """The Markdown table; 'outside' marks a difference outside its interval (|d| > h)."""
+    out = ["| case | statistic | %s | %s | difference | 95%% interval | outside | tolerance | verdict |"
+           % (reference_label, setting_label), "|---|---|---|---|---|---|---|---|---|"]
     for case, stat, a, b, d, h, tol, v in rows:
-        out.append("| %s | %s | %.4g | %.4g | %.3g | %s | %s | %s |" % (
-            case, stat, a, b, d, "+-%.3g" % h if math.isfinite(h) else "none", "%.3g" % tol if tol else "-", v))
+        out.append("| %s | %s | %.4g | %.4g | %.3g | %s | %s | %s | %s |" % (
+            case, stat, a, b, d, "+-%.3g" % h if math.isfinite(h) else "none",
+            ("yes" if abs(d) > h else "") if math.isfinite(h) else "-", "%.3g" % tol if tol else "-", v))
     counts = {}
     for r in rows:
         if r[7]:
             counts[r[7]] = counts.get(r[7], 0) + 1
-    out += ["", "Verdicts: " + (", ".join("%s %d" % (k, counts[k]) for k in sorted(counts)) or "none")]
+    judged = [r for r in rows if math.isfinite(r[5])]
+    outside = sum(1 for r in judged if abs(r[4]) > r[5])
+    out += ["", "Verdicts: " + (", ".join("%s %d" % (k, counts[k]) for k in sorted(counts)) or "none") + ".",
+            "Differences outside their 95%% interval: %d of the %d statistics with an interval (by chance alone "
+            "about %.1f would be)." % (outside, len(judged), 0.05 * len(judged))]
     return "\n".join(out) + "\n"
 
 

@@ -47,7 +47,8 @@ def main():
     check(rows["T_diff_K"][7] == "" and rows["T_diff_K"][6] is None, "T_diff: no tolerance stated, no verdict")
     check(rows["V_b_m3"][7] == "no interval", "V_b: the reference has no interval: no verdict but that")
     text = C.table(C.compare(ref, setting), "hooke", "lsd")
-    check("| 1 | Y_CH4 |" in text and "Verdicts: no interval 1, not valid 1, unresolved 1, valid 3" in text,
+    check("| 1 | Y_CH4 |" in text and "Verdicts: no interval 1, not valid 1, unresolved 1, valid 3." in text
+          and "outside their 95% interval: 2 of the 6 statistics" in text,
           "the table and its tally")
     work = tempfile.mkdtemp(prefix="bfb_study_compare_")
     a, b = os.path.join(work, "a.json"), os.path.join(work, "b.json")
